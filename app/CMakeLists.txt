@@ -1,0 +1,14 @@
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB SEMGRASP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+# OBJECT, not STATIC: commands register themselves from static initialisers, which a static
+# library would drop.
+add_library(semgrasp_cli OBJECT ${SEMGRASP_CLI_SOURCES})
+target_include_directories(semgrasp_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(semgrasp_cli PUBLIC semgrasp_core nlohmann_json::nlohmann_json)
+target_compile_definitions(semgrasp_cli PRIVATE SEMGRASP_CLI_VERSION="${PROJECT_VERSION}")
+semgrasp_warnings(semgrasp_cli)
+
+add_executable(semgrasp semgrasp_main.cpp)
+target_link_libraries(semgrasp PRIVATE semgrasp_cli)
+semgrasp_warnings(semgrasp)

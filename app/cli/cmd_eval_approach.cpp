@@ -1,0 +1,84 @@
+// semgrasp eval-approach: the paper's Fig. 12 experiment on one source map and one target.
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/output.h"
+#include "core/common/error.h"
+#include "core/common/thread_pool.h"
+#include "core/common/bar_chart.h"
+#include "core/map/map_io.h"
+
+namespace semgrasp::cli {
+namespace {
+
+void savePlot(const ApproachEvalResult& r, const std::string& title, const std::string& path) {
+  BarChart c;
+  c.title = title;
+  c.valueSuffix = "%";
+  const double n = static_cast<double>(std::max<size_t>(1, r.trials.size()));
+  for (size_t b = 0; b < r.histogram.size(); ++b) {
+    c.values.push_back(100.0 * r.histogram[b] / n);
+    c.labels.push_back(std::to_string(b * 10) + "-" + std::to_string(b * 10 + 10));
+  }
+  drawBarChart(c).savePng(path);
+}
+
+int run(const Argv& argv) {
+  const Args args(argv);
+  auto known = kApproachOptions;
+  known.insert({"map", "target", "yaw", "json", "models", "plot", "trials", "per-trial"});
+  args.allowOnly(known);
+  const std::string mapPath = args.required("map");
+  const AffordanceMap map = loadMap(mapPath);
+  const ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
+  ApproachEvalParams params = approachParams(args, map);
+  params.yawDeg = args.number("yaw", 0.0);
+  const int trials = args.integer("trials", 0);
+  if (trials < 0) throw InvalidArgument("--trials must be 0 (all directions) or positive");
+  params.maxTrials = static_cast<size_t>(trials);
+  ApproachEvalResult r;
+  {
+    ProgressBar bar("eval-approach " + target.info.name);
+    r = evaluateApproach(map, target, params, bar.callback());
+  }
+  std::printf("eval-approach: map %s (source %s) -> target %s, yaw %g deg, %s, k = %d, %s vote\n", mapPath.c_str(),
+              map.meta.objectName.c_str(), target.info.name.c_str(), params.yawDeg,
+              describeExtraViews(params.extraViews, map.meta.sphere.stepDeg).c_str(), params.estimator.k,
+              params.estimator.weightedVote ? "weighted" : "paper");
+  std::printf("  %zu trials: %.1f %% under 10 deg, %.1f %% under 20 deg, mean error %.1f deg\n", r.trials.size(),
+              100 * r.within10, 100 * r.within20, r.meanErrorDeg);
+  std::printf("  error histogram (10 deg brackets):");
+  for (const int h : r.histogram) std::printf(" %d", h);
+  std::printf("\n  %.3f ms per query (feature + search + vote), %.3f ms per depth view, %.1f s total\n", r.msPerQuery,
+              r.msPerRender, r.seconds);
+  if (args.has("plot")) {
+    char title[160];
+    std::snprintf(title, sizeof title, "%s -> %s: %.0f%% <10, %.0f%% <20 deg", map.meta.objectName.c_str(), target.info.name.c_str(),
+                  100 * r.within10, 100 * r.within20);
+    savePlot(r, title, args.str("plot"));
+    std::printf("  histogram plot -> %s\n", args.str("plot").c_str());
+  }
+  if (args.has("json")) {
+    nlohmann::json j = toJson(r, args.str("per-trial", "no") == "yes");
+    j["target"] = target.info.name;
+    j["map"] = mapPath;
+    j["source"] = map.meta.objectName;
+    j["yaw_deg"] = params.yawDeg;
+    j["k"] = params.estimator.k;
+    j["vote"] = params.estimator.weightedVote ? "weighted" : "paper";
+    j["views"] = describeExtraViews(params.extraViews, map.meta.sphere.stepDeg);
+    writeJson(args.str("json"), j);
+  }
+  return 0;
+}
+
+SEMGRASP_COMMAND(CommandInfo{
+    "eval-approach", "approach-direction accuracy on a target over every sampled view (paper Fig. 12)",
+    "semgrasp eval-approach --map MAP --target OBJECT [--k 5] [--yaw DEG] [--vote paper|weighted]\n"
+    "                       [--extra-views lon:20,-20] [--trials N] [--plot PNG] [--json FILE [--per-trial yes]]\n"
+    "                       [--renderer embree|osmesa] [--threads N]\n"
+    "  Error = angle between the estimated and the true approach direction in the target's frame.",
+    run});
+
+}  // namespace
+}  // namespace semgrasp::cli

@@ -1,0 +1,69 @@
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "app/cli/commands.h"
+#include "core/common/error.h"
+
+namespace semgrasp::cli {
+namespace {
+std::map<std::string, CommandInfo>& table() {
+  static std::map<std::string, CommandInfo> t;
+  return t;
+}
+
+void printHelp() {
+  std::cout << "semgrasp — semantic grasp planning (Dang & Allen 2014), headless tool\n\n"
+               "usage: semgrasp COMMAND [options]   (semgrasp help COMMAND for details)\n\ncommands:\n";
+  for (const auto& [name, info] : table()) std::printf("  %-15s %s\n", name.c_str(), info.summary.c_str());
+}
+}  // namespace
+
+bool registerCommand(CommandInfo info) {
+  const std::string name = info.name;
+  table()[name] = std::move(info);
+  return true;
+}
+
+const std::map<std::string, CommandInfo>& commands() { return table(); }
+
+int runSemgrasp(const Argv& argv) {
+  if (argv.empty() || argv[0] == "help" || argv[0] == "--help" || argv[0] == "-h") {
+    if (argv.size() >= 2 && table().count(argv[1]) != 0) {
+      std::cout << table().at(argv[1]).usage << '\n';
+      return 0;
+    }
+    printHelp();
+    return argv.empty() ? 2 : 0;
+  }
+  if (argv[0] == "--version") {
+    std::cout << "semgrasp " << SEMGRASP_CLI_VERSION << '\n';
+    return 0;
+  }
+  const auto it = table().find(argv[0]);
+  if (it == table().end()) {
+    std::cerr << "semgrasp: unknown command \"" << argv[0] << "\" (try: semgrasp help)\n";
+    return 2;
+  }
+  const Argv rest(argv.begin() + 1, argv.end());
+  for (const auto& a : rest) {
+    if (a == "--help" || a == "-h") {
+      std::cout << it->second.usage << '\n';
+      return 0;
+    }
+  }
+  try {
+    return it->second.run(rest);
+  } catch (const InvalidArgument& e) {
+    std::cerr << "semgrasp " << argv[0] << ": " << e.what() << "\nusage:\n" << it->second.usage << '\n';
+    return 2;
+  } catch (const Cancelled&) {
+    std::cerr << "semgrasp " << argv[0] << ": cancelled\n";
+    return 130;
+  } catch (const std::exception& e) {
+    std::cerr << "semgrasp " << argv[0] << ": error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace semgrasp::cli

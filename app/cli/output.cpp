@@ -1,0 +1,107 @@
+#include "app/cli/output.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/map/map_io.h"
+
+namespace semgrasp::cli {
+using nlohmann::json;
+
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), tty_(::isatty(STDERR_FILENO) != 0) {}
+
+ProgressBar::~ProgressBar() {
+  if (drawn_) std::fputc('\n', stderr);
+}
+
+bool ProgressBar::update(size_t done, size_t total) {
+  if (!tty_ || total == 0) return true;
+  const int pct = static_cast<int>(100 * done / total);
+  if (pct == lastPercent_) return true;
+  lastPercent_ = pct;
+  constexpr int kWidth = 30;
+  const int fill = pct * kWidth / 100;
+  std::fprintf(stderr, "\r%s [%s%s] %3d%% %zu/%zu", label_.c_str(), std::string(static_cast<size_t>(fill), '#').c_str(),
+               std::string(static_cast<size_t>(kWidth - fill), ' ').c_str(), pct, done, total);
+  std::fflush(stderr);
+  drawn_ = true;
+  return true;
+}
+
+Progress ProgressBar::callback() {
+  return [this](size_t d, size_t t) { return update(d, t); };
+}
+
+void writeJson(const std::string& path, const json& j) { writeFileAtomically(path, j.dump(2) + "\n"); }
+
+json toJson(const MapMetadata& meta) { return json::parse(mapMetadataJson(meta)); }
+
+json toJson(const ApproachEvalResult& r, bool withTrials) {
+  json j{{"trials", r.trials.size()},      {"within_10_deg", r.within10}, {"within_20_deg", r.within20},
+         {"mean_error_deg", r.meanErrorDeg}, {"histogram", r.histogram},   {"histogram_bracket_deg", 10},
+         {"ms_per_query", r.msPerQuery},   {"ms_per_render", r.msPerRender}, {"seconds", r.seconds}};
+  if (withTrials) {
+    json t = json::array();
+    for (const auto& tr : r.trials) {
+      t.push_back({{"truth", {tr.truth.latDeg, tr.truth.lonDeg}}, {"estimate", {tr.estimate.latDeg, tr.estimate.lonDeg}}, {"error_deg", tr.errorDeg}});
+    }
+    j["per_trial"] = t;
+  }
+  return j;
+}
+
+const std::set<std::string> kMapBuildOptions = {"step-deg", "lat-min", "lat-max", "lon-min", "lon-max",
+                                                "resolution", "fov-x", "fov-y", "renderer", "threads"};
+
+MapBuildParams mapBuildParams(const Args& a) {
+  MapBuildParams p;
+  p.sphere.stepDeg = a.number("step-deg", p.sphere.stepDeg);
+  p.sphere.latMinDeg = a.number("lat-min", p.sphere.latMinDeg);
+  p.sphere.latMaxDeg = a.number("lat-max", p.sphere.latMaxDeg);
+  p.sphere.lonMinDeg = a.number("lon-min", p.sphere.lonMinDeg);
+  // The default longitude range ends one step short of 360 whatever the step.
+  p.sphere.lonMaxDeg = a.number("lon-max", 360.0 - p.sphere.stepDeg);
+  p.camera.width = p.camera.height = a.integer("resolution", p.camera.width);
+  p.camera.fovXDeg = a.number("fov-x", p.camera.fovXDeg);
+  p.camera.fovYDeg = a.number("fov-y", p.camera.fovYDeg);
+  p.renderer = parseRendererKind(a.str("renderer", "embree"));
+  p.threads = a.integer("threads", 0);
+  if (p.threads < 0) throw InvalidArgument("--threads must be 0 (all) or positive");
+  sampleViewSphere(p.sphere);  // validates the range now, before any work
+  return p;
+}
+
+const std::set<std::string> kApproachOptions = {"k", "vote", "extra-views", "renderer", "threads"};
+
+ApproachEvalParams approachParams(const Args& a, const AffordanceMap& map) {
+  ApproachEvalParams p;
+  p.estimator.k = a.integer("k", 5);
+  if (p.estimator.k < 1 || p.estimator.k > 1000) throw InvalidArgument("--k must be between 1 and 1000");
+  const std::string vote = a.str("vote", "paper");
+  if (vote != "paper" && vote != "weighted") throw InvalidArgument("--vote must be paper or weighted");
+  p.estimator.weightedVote = vote == "weighted";
+  p.extraViews = parseExtraViews(a.str("extra-views", ""), map.meta.sphere.stepDeg);
+  p.renderer = parseRendererKind(a.str("renderer", "embree"));
+  p.threads = a.integer("threads", 0);
+  return p;
+}
+
+std::string describeExtraViews(const std::vector<std::pair<int, int>>& views, double stepDeg) {
+  if (views.empty()) return "single view (paper)";
+  std::ostringstream os;
+  os << views.size() + 1 << " views (extra at";
+  for (const auto& [la, lo] : views) {
+    if (la != 0) os << " dlat " << la * stepDeg;
+    if (lo != 0) os << " dlon " << lo * stepDeg;
+  }
+  os << " deg)";
+  return os.str();
+}
+
+std::string modelsDirFrom(const Args& args) { return args.str("models", defaultModelsDir()); }
+
+}  // namespace semgrasp::cli

@@ -1,0 +1,21 @@
+# semgrasp_core: the whole method, with no Qt and no VTK. Public headers expose Eigen and the
+# standard library only; assimp, Embree, OSMesa and JSON stay inside the .cpp files.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Sources are globbed so that a new file in a stage folder needs no edit here.
+file(GLOB_RECURSE SEMGRASP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(semgrasp_core ${SEMGRASP_CORE_SOURCES})
+
+target_include_directories(semgrasp_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(semgrasp_core
+  PUBLIC SEMGRASP_MODEL_DIR="${SEMGRASP_MODEL_DIR}"
+  PRIVATE SEMGRASP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(semgrasp_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS})
+semgrasp_warnings(semgrasp_core)

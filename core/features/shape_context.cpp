@@ -1,0 +1,82 @@
+#include "core/features/shape_context.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+Feature shapeContext(const DepthImage& image, const ShapeContextParams& p) {
+  if (p.binsD < 1 || p.binsAlpha < 1 || p.binsBeta < 1 || p.size() > 100000) {
+    throw InvalidArgument("shape-context bins must be positive (and at most 100000 in all)");
+  }
+  const Camera& cam = image.camera;
+  const int w = cam.width, h = cam.height;
+  // For a pixel ray (x/z, y/z, 1), alpha = atan2(x, z) depends on the column only and
+  // beta = atan2(y, z) on the row only, so both are tabulated once per image.
+  std::vector<float> alphaOf(static_cast<size_t>(w)), betaOf(static_cast<size_t>(h)), rx(static_cast<size_t>(w)), ry(static_cast<size_t>(h));
+  for (int u = 0; u < w; ++u) {
+    rx[static_cast<size_t>(u)] = static_cast<float>((u + 0.5 - cam.cx()) / cam.fx());
+    alphaOf[static_cast<size_t>(u)] = std::atan(rx[static_cast<size_t>(u)]);
+  }
+  for (int v = 0; v < h; ++v) {
+    ry[static_cast<size_t>(v)] = static_cast<float>((v + 0.5 - cam.cy()) / cam.fy());
+    betaOf[static_cast<size_t>(v)] = std::atan(ry[static_cast<size_t>(v)]);
+  }
+  struct Pt {
+    float d;
+    int u, v;
+  };
+  std::vector<Pt> pts;
+  pts.reserve(image.depth.size() / 2);
+  float dLo = 1e30f, dHi = -1e30f;
+  int uLo = w, uHi = -1, vLo = h, vHi = -1;
+  for (int v = 0; v < h; ++v) {
+    const float* row = image.depth.data() + static_cast<size_t>(v) * w;
+    const float ry2 = ry[static_cast<size_t>(v)] * ry[static_cast<size_t>(v)];
+    for (int u = 0; u < w; ++u) {
+      const float z = row[u];
+      if (z <= 0.0f) continue;
+      const float d = z * std::sqrt(1.0f + rx[static_cast<size_t>(u)] * rx[static_cast<size_t>(u)] + ry2);  // |CP|
+      pts.push_back({d, u, v});
+      dLo = std::min(dLo, d);
+      dHi = std::max(dHi, d);
+      uLo = std::min(uLo, u);
+      uHi = std::max(uHi, u);
+      vLo = std::min(vLo, v);
+      vHi = std::max(vHi, v);
+    }
+  }
+  Feature f(static_cast<size_t>(p.size()), 0.0f);
+  if (pts.empty()) return f;
+  // Min-max normalisation per image: object size and camera distance drop out. alpha and beta
+  // are monotonic in u and v, so their extremes lie on the extreme hit columns and rows.
+  auto bin = [](float x, float lo, float hi, int bins) {
+    const float range = hi - lo;
+    const float t = range > 0.0f ? (x - lo) / range : 0.0f;
+    return std::min(bins - 1, static_cast<int>(t * static_cast<float>(bins)));
+  };
+  const float aLo = alphaOf[static_cast<size_t>(uLo)], aHi = alphaOf[static_cast<size_t>(uHi)];
+  const float bLo = betaOf[static_cast<size_t>(vLo)], bHi = betaOf[static_cast<size_t>(vHi)];
+  const float weight = 1.0f / static_cast<float>(pts.size());
+  for (const Pt& pt : pts) {
+    const int id = bin(pt.d, dLo, dHi, p.binsD);
+    const int ia = bin(alphaOf[static_cast<size_t>(pt.u)], aLo, aHi, p.binsAlpha);
+    const int ib = bin(betaOf[static_cast<size_t>(pt.v)], bLo, bHi, p.binsBeta);
+    f[static_cast<size_t>((id * p.binsAlpha + ia) * p.binsBeta + ib)] += weight;
+  }
+  return f;
+}
+
+double chi2Distance(const float* a, const float* b, int n) {
+  // Written branch-free so the compiler vectorises it: a bin empty in both gives 0 / tiny = 0.
+  float s = 0.0f;
+  for (int i = 0; i < n; ++i) {
+    const float diff = a[i] - b[i];
+    s += diff * diff / (a[i] + b[i] + 1e-30f);
+  }
+  return 0.5 * static_cast<double>(s);
+}
+
+}  // namespace semgrasp

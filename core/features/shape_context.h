@@ -1,0 +1,30 @@
+#pragma once
+// The depth-image feature of SPEC step 2 (the paper's "shape context in 3-D"): every object pixel
+// is back-projected to P in the camera frame and described by
+//   d = |CP|, alpha = angle between z and CP's projection on the xz plane (atan2(x, z)),
+//   beta = angle between z and CP's projection on the yz plane (atan2(y, z)),
+// each normalised to [0, 1] over the image, then histogrammed into binsD x binsAlpha x binsBeta
+// bins (default 10 x 6 x 6 = 360) as fractions of the points. Bin index = (id * binsAlpha + ia) * binsBeta + ib.
+#include <string>
+#include <vector>
+
+#include "core/render/depth_image.h"
+
+namespace semgrasp {
+
+struct ShapeContextParams {
+  int binsD = 10;
+  int binsAlpha = 6;
+  int binsBeta = 6;
+  int size() const { return binsD * binsAlpha * binsBeta; }
+};
+
+using Feature = std::vector<float>;
+
+// All zeros when the image holds no object pixel (the caller decides whether that is an error).
+Feature shapeContext(const DepthImage& image, const ShapeContextParams& params = {});
+
+// Chi-squared distance of the paper: 1/2 sum (a - b)^2 / (a + b), bins empty in both skipped.
+double chi2Distance(const float* a, const float* b, int n);
+
+}  // namespace semgrasp

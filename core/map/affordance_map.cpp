@@ -1,0 +1,73 @@
+#include "core/map/affordance_map.h"
+
+#include <cmath>
+#include <ctime>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+namespace {
+int gridCount(double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; }
+}  // namespace
+
+long AffordanceMap::shiftedIndex(size_t from, int dLatSteps, int dLonSteps) const {
+  const ViewSphereParams& s = meta.sphere;
+  const int nLon = gridCount(s.lonMinDeg, s.lonMaxDeg, s.stepDeg);
+  const int nLat = gridCount(s.latMinDeg, s.latMaxDeg, s.stepDeg);
+  const int lat = static_cast<int>(from / static_cast<size_t>(nLon)) + dLatSteps;
+  int lon = static_cast<int>(from % static_cast<size_t>(nLon)) + dLonSteps;
+  if (lat < 0 || lat >= nLat) return -1;
+  const bool fullCircle = std::abs(nLon * s.stepDeg - 360.0) < 1e-6;
+  if (fullCircle) {
+    lon = ((lon % nLon) + nLon) % nLon;
+  } else if (lon < 0 || lon >= nLon) {
+    return -1;
+  }
+  return static_cast<long>(lat) * nLon + lon;
+}
+
+void AffordanceMap::prepareSearch() {
+  const size_t n = size(), dim = static_cast<size_t>(featureSize());
+  binMajor_.assign(n * dim, 0.0f);
+  sums_.assign(n, 0.0f);
+  for (size_t e = 0; e < n; ++e) {
+    for (size_t b = 0; b < dim; ++b) {
+      binMajor_[b * n + e] = features[e * dim + b];
+      sums_[e] += features[e * dim + b];
+    }
+  }
+}
+
+void AffordanceMap::validate(const std::string& label) const {
+  const auto expected = sampleViewSphere(meta.sphere);
+  if (expected.size() != entries.size()) {
+    throw FileError(label, "map has " + std::to_string(entries.size()) + " entries but its sampling gives " +
+                               std::to_string(expected.size()));
+  }
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (std::abs(expected[i].latDeg - entries[i].direction.latDeg) > 1e-6 ||
+        std::abs(expected[i].lonDeg - entries[i].direction.lonDeg) > 1e-6) {
+      throw FileError(label, "entry " + std::to_string(i) + " is not at its sampled direction");
+    }
+  }
+  if (features.size() != entries.size() * static_cast<size_t>(featureSize())) {
+    throw FileError(label, "feature table size does not match entries x feature length");
+  }
+  for (const float f : features) {
+    if (!std::isfinite(f) || f < 0.0f || f > 1.0f + 1e-5f) throw FileError(label, "feature value out of [0, 1] or not finite");
+  }
+}
+
+std::string utcTimestamp() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string programVersion() { return SEMGRASP_VERSION; }
+
+}  // namespace semgrasp

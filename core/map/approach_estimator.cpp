@@ -1,0 +1,59 @@
+#include "core/map/approach_estimator.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+ApproachEstimate estimateApproach(const AffordanceMap& map, const std::vector<ViewObservation>& views,
+                                  const EstimatorParams& params) {
+  if (views.empty()) throw InvalidArgument("no view to estimate from");
+  float mass = 0;
+  for (const float f : views.front().feature) mass += f;
+  if (mass <= 0.0f) throw Error("the object is not in view (the depth image holds no object pixel)");
+  std::vector<double> total = distancesToAll(map, views.front().feature);
+  for (size_t v = 1; v < views.size(); ++v) {
+    const std::vector<double> dv = distancesToAll(map, views[v].feature);
+    for (size_t i = 0; i < map.size(); ++i) {
+      const long j = map.shiftedIndex(i, views[v].dLatSteps, views[v].dLonSteps);
+      total[i] = j < 0 ? std::numeric_limits<double>::infinity() : total[i] + dv[static_cast<size_t>(j)];
+    }
+  }
+  ApproachEstimate est;
+  est.neighbours = nearestOf(total, params.k);
+  if (est.neighbours.empty()) throw Error("no map entry is consistent with the hand motions given");
+  est.chosen = mostAgreedNeighbour(map, est.neighbours, params.weightedVote);
+  est.entry = est.neighbours[est.chosen].entry;
+  est.direction = map.entries[est.entry].direction;
+  return est;
+}
+
+std::vector<std::pair<int, int>> parseExtraViews(const std::string& spec, double stepDeg) {
+  // Grammar: item[;item...], item = "lon:" or "lat:" followed by comma-separated degrees.
+  std::vector<std::pair<int, int>> out;
+  if (spec.empty() || spec == "none") return out;
+  std::stringstream items(spec);
+  for (std::string item; std::getline(items, item, ';');) {
+    const auto colon = item.find(':');
+    const std::string axis = colon == std::string::npos ? "" : item.substr(0, colon);
+    if (axis != "lon" && axis != "lat") throw InvalidArgument("extra views \"" + spec + "\": expected lon:DEG[,DEG] or lat:DEG[,DEG]");
+    std::stringstream degs(item.substr(colon + 1));
+    for (std::string d; std::getline(degs, d, ',');) {
+      char* end = nullptr;
+      const double deg = std::strtod(d.c_str(), &end);
+      if (d.empty() || *end != '\0') throw InvalidArgument("extra views: \"" + d + "\" is not a number");
+      const double steps = deg / stepDeg;
+      if (std::abs(steps - std::round(steps)) > 1e-6 || std::round(steps) == 0) {
+        throw InvalidArgument("extra view offset " + d + " deg must be a non-zero multiple of the map step " + std::to_string(stepDeg));
+      }
+      const int s = static_cast<int>(std::lround(steps));
+      out.emplace_back(axis == "lat" ? s : 0, axis == "lon" ? s : 0);
+    }
+  }
+  return out;
+}
+
+}  // namespace semgrasp

@@ -1,0 +1,43 @@
+#pragma once
+// Step 2 of the planner: estimate the hand's current approach direction from depth views.
+// The paper's method uses one view: k nearest entries by chi-squared, then Algorithm 1.
+// SemGrasp adds, as options beside it:
+//  - multi-view: further views taken after known hand motions (the eye-in-hand camera orbits the
+//    vertical axis through the object's centre by dLon, or changes elevation by dLat, which a robot
+//    knows from its own arm and the table's normal whatever the object's unknown heading). An
+//    entry is scored by the summed chi-squared of every view against the entry shifted by that
+//    motion, so views that look alike alone (the back of a mug) are told apart jointly.
+//  - a weighted Algorithm 1 (see mostAgreedNeighbour).
+#include <vector>
+
+#include "core/map/map_query.h"
+
+namespace semgrasp {
+
+struct ViewObservation {
+  Feature feature;
+  int dLatSteps = 0;  // this view's offset from the view being estimated, in map grid steps
+  int dLonSteps = 0;
+};
+
+struct EstimatorParams {
+  int k = 5;
+  bool weightedVote = false;
+};
+
+struct ApproachEstimate {
+  ViewDirection direction;  // estimated approach direction of the first view (map frame)
+  size_t entry = 0;         // the map entry chosen
+  std::vector<Neighbour> neighbours;
+  size_t chosen = 0;        // position of `entry` in `neighbours`
+};
+
+// Throws Error when the first view holds no object pixel.
+ApproachEstimate estimateApproach(const AffordanceMap& map, const std::vector<ViewObservation>& views,
+                                  const EstimatorParams& params = {});
+
+// Extra views as the command line gives them: "" (the paper's single view) or "dLon:20,-20" style
+// lists of orbit offsets in degrees; each must be a multiple of the map's step.
+std::vector<std::pair<int, int>> parseExtraViews(const std::string& spec, double stepDeg);
+
+}  // namespace semgrasp

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per label folder; a new test file in a folder needs no edit here.
+#   unit/   fast, no display, no OSMesa: what the sanitizer preset runs
+#   render/ needs the OSMesa backend (software GL, no X server)
+#   cli/    runs `semgrasp` commands in-process on bundled objects
+#   slow/   whole-pipeline runs over bundled objects (full maps, evaluations)
+set(SEMGRASP_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
+function(semgrasp_test_suite folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target semgrasp_${folder}_tests)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_link_libraries(${target} PRIVATE semgrasp_cli GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}")
+  semgrasp_warnings(${target})
+  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+semgrasp_test_suite(unit unit)
+semgrasp_test_suite(render render)
+semgrasp_test_suite(cli unit)
+semgrasp_test_suite(slow slow)
+
+if(SEMGRASP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,36 @@
+#include "tests/support/test_support.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+
+namespace semgrasp::test {
+namespace fs = std::filesystem;
+
+std::string modelsDir() { return SEMGRASP_MODEL_DIR; }
+std::string dataDir() { return SEMGRASP_TEST_DATA_DIR; }
+std::string outputDir() {
+  fs::create_directories(SEMGRASP_TEST_OUTPUT_DIR);
+  return SEMGRASP_TEST_OUTPUT_DIR;
+}
+
+std::string tempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("semgrasp-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+TriangleMesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i) {
+    m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  }
+  // Two triangles per face, counter-clockwise seen from outside.
+  const int f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                        {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& t : f) m.triangles.emplace_back(t[0], t[1], t[2]);
+  return m;
+}
+
+}  // namespace semgrasp::test

@@ -1,0 +1,17 @@
+#pragma once
+// Shared helpers for SemGrasp's test suites: model and data locations, temporary folders.
+#include <string>
+
+#include "core/mesh/triangle_mesh.h"
+
+namespace semgrasp::test {
+
+std::string modelsDir();           // the bundled models (SEMGRASP_MODEL_DIR)
+std::string dataDir();             // tests/data
+std::string outputDir();           // build/test-output: images written by tests, kept by CI
+std::string tempDir(const std::string& name);  // a fresh, empty folder for one test
+
+// An axis-aligned box mesh with outward-facing triangles.
+TriangleMesh boxMesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
+
+}  // namespace semgrasp::test

@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "core/common/error.h"
+#include "core/map/approach_eval.h"
+#include "core/map/map_builder.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+ObjectModel lShape() {
+  // An L of two boxes: no symmetry, so every view direction looks different.
+  ObjectModel o;
+  o.info.name = "ell";
+  o.mesh = test::boxMesh({-0.05, -0.02, 0}, {0.05, 0.02, 0.03});
+  o.mesh.append(test::boxMesh({0.02, -0.02, 0.03}, {0.05, 0.02, 0.12}));
+  o.mesh.append(test::boxMesh({-0.05, 0.02, 0}, {-0.03, 0.06, 0.05}));
+  o.contentHash = o.mesh.contentHash();
+  return o;
+}
+
+MapBuildParams coarse() {
+  MapBuildParams p;
+  p.sphere.stepDeg = 10;
+  p.sphere.latMaxDeg = 80;
+  p.sphere.lonMaxDeg = 350;
+  p.camera.width = p.camera.height = 64;
+  return p;
+}
+
+TEST(MapBuilder, RecordsWhatBuiltIt) {
+  const ObjectModel o = lShape();
+  const AffordanceMap m = buildMap(o, coarse());
+  EXPECT_EQ(m.size(), 9u * 36u);
+  EXPECT_EQ(m.meta.objectName, "ell");
+  EXPECT_EQ(m.meta.objectHash, o.contentHash);
+  EXPECT_EQ(m.meta.camera.width, 64);
+  EXPECT_EQ(m.meta.renderer, "embree");
+  EXPECT_FALSE(m.meta.createdUtc.empty());
+  for (size_t i = 0; i < m.size(); ++i) {
+    float s = 0;
+    for (int b = 0; b < m.featureSize(); ++b) s += m.feature(i)[b];
+    EXPECT_NEAR(s, 1.0f, 1e-4f) << "every view sees the object";
+  }
+}
+
+TEST(MapBuilder, ThreadCountDoesNotChangeTheResult) {
+  MapBuildParams p = coarse();
+  p.threads = 1;
+  const AffordanceMap a = buildMap(lShape(), p);
+  p.threads = 2;
+  const AffordanceMap b = buildMap(lShape(), p);
+  EXPECT_EQ(a.features, b.features);
+}
+
+TEST(MapBuilder, ReportsProgressAndCancels) {
+  std::atomic<size_t> last{0};
+  buildMap(lShape(), coarse(), [&](size_t done, size_t total) {
+    EXPECT_EQ(total, 324u);
+    EXPECT_GT(done, last.load());
+    last = done;
+    return true;
+  });
+  EXPECT_EQ(last.load(), 324u);
+  EXPECT_THROW(buildMap(lShape(), coarse(), [](size_t done, size_t) { return done < 20; }), Cancelled);
+}
+
+TEST(ApproachEval, TheSourceItselfIsRecognisedFromEveryView) {
+  // Viewing the source object from its own sampled directions must give back those directions
+  // (error 0) for all but near-ambiguous views; k = 1 removes the vote from the question.
+  const ObjectModel o = lShape();
+  const AffordanceMap m = buildMap(o, coarse());
+  ApproachEvalParams p;
+  p.estimator.k = 1;
+  const ApproachEvalResult r = evaluateApproach(m, o, p);
+  EXPECT_EQ(r.trials.size(), m.size());
+  EXPECT_GE(r.within10, 0.97);
+  ASSERT_EQ(r.histogram.size(), 18u);
+  int total = 0;
+  for (const int h : r.histogram) total += h;
+  EXPECT_EQ(total, static_cast<int>(r.trials.size()));
+}
+
+TEST(ApproachEval, YawedTargetIsMeasuredInItsOwnFrame) {
+  // Turning the target by a multiple of the step keeps every view on the grid: the estimate of
+  // world view (lat, lon) must be the entry (lat, lon - yaw) of the unturned map.
+  const ObjectModel o = lShape();
+  const AffordanceMap m = buildMap(o, coarse());
+  ApproachEvalParams p;
+  p.estimator.k = 1;
+  p.yawDeg = 90;
+  p.maxTrials = 60;
+  const ApproachEvalResult r = evaluateApproach(m, o, p);
+  EXPECT_GE(r.within10, 0.95);
+  EXPECT_DOUBLE_EQ(r.trials[0].truth.lonDeg, -90.0);  // world (0, 0) is (0, -90) in the turned target's frame
+  EXPECT_LT(r.trials[0].errorDeg, 1e-6);
+}
+
+}  // namespace
+}  // namespace semgrasp
