@@ -75,23 +75,29 @@ MapBuildParams mapBuildParams(const Args& a) {
   return p;
 }
 
-const std::set<std::string> kApproachOptions = {"k", "vote", "extra-views", "renderer", "threads"};
+const std::set<std::string> kApproachOptions = {"k", "vote", "extra-views", "gravity-prior", "renderer", "threads", "method"};
 
 ApproachEvalParams approachParams(const Args& a, const AffordanceMap& map) {
-  ApproachEvalParams p;
-  p.estimator.k = a.integer("k", 5);
+  // --method names a preset; the single options below refine it.
+  ApproachEvalParams p = approachMethod(a.str("method", "paper"), map.meta.sphere.stepDeg);
+  p.estimator.k = a.integer("k", p.estimator.k);
   if (p.estimator.k < 1 || p.estimator.k > 1000) throw InvalidArgument("--k must be between 1 and 1000");
-  const std::string vote = a.str("vote", "paper");
+  const std::string vote = a.str("vote", p.estimator.weightedVote ? "weighted" : "paper");
   if (vote != "paper" && vote != "weighted") throw InvalidArgument("--vote must be paper or weighted");
   p.estimator.weightedVote = vote == "weighted";
-  p.extraViews = parseExtraViews(a.str("extra-views", ""), map.meta.sphere.stepDeg);
+  if (a.has("extra-views")) p.extraViews = parseExtraViews(a.str("extra-views"), map.meta.sphere.stepDeg);
+  if (a.has("gravity-prior")) {
+    p.estimator.gravityPrior = true;
+    p.estimator.latToleranceDeg = a.number("gravity-prior", 4.0);
+    if (!(p.estimator.latToleranceDeg >= 0)) throw InvalidArgument("--gravity-prior takes a tolerance in degrees >= 0");
+  }
   p.renderer = parseRendererKind(a.str("renderer", "embree"));
   p.threads = a.integer("threads", 0);
   return p;
 }
 
 std::string describeExtraViews(const std::vector<std::pair<int, int>>& views, double stepDeg) {
-  if (views.empty()) return "single view (paper)";
+  if (views.empty()) return "single view";
   std::ostringstream os;
   os << views.size() + 1 << " views (extra at";
   for (const auto& [la, lo] : views) {

@@ -22,6 +22,13 @@ ApproachEstimate estimateApproach(const AffordanceMap& map, const std::vector<Vi
       total[i] = j < 0 ? std::numeric_limits<double>::infinity() : total[i] + dv[static_cast<size_t>(j)];
     }
   }
+  if (params.gravityPrior) {
+    for (size_t i = 0; i < map.size(); ++i) {
+      if (std::abs(map.entries[i].direction.latDeg - params.knownLatDeg) > params.latToleranceDeg + 1e-9) {
+        total[i] = std::numeric_limits<double>::infinity();
+      }
+    }
+  }
   ApproachEstimate est;
   est.neighbours = nearestOf(total, params.k);
   if (est.neighbours.empty()) throw Error("no map entry is consistent with the hand motions given");

@@ -8,6 +8,9 @@
 //    entry is scored by the summed chi-squared of every view against the entry shifted by that
 //    motion, so views that look alike alone (the back of a mug) are told apart jointly.
 //  - a weighted Algorithm 1 (see mostAgreedNeighbour).
+//  - a gravity prior: objects rest upright on the table, and the arm knows the camera's elevation
+//    above the table plane, so only entries whose latitude lies within a tolerance of that
+//    elevation are candidates. The unknown left is the object's heading (longitude).
 #include <vector>
 
 #include "core/map/map_query.h"
@@ -23,6 +26,9 @@ struct ViewObservation {
 struct EstimatorParams {
   int k = 5;
   bool weightedVote = false;
+  bool gravityPrior = false;
+  double knownLatDeg = 0;          // with gravityPrior: the camera's elevation the arm reports
+  double latToleranceDeg = 4.0;    // with gravityPrior: entries within this of knownLatDeg
 };
 
 struct ApproachEstimate {

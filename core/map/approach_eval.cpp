@@ -51,7 +51,9 @@ ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& rende
     }
     views.push_back(std::move(o));
   }
-  ApproachEstimate est = estimateApproach(map, views, params.estimator);
+  EstimatorParams ep = params.estimator;
+  ep.knownLatDeg = worldDir.latDeg;  // turning the object about +z leaves the elevation unchanged
+  ApproachEstimate est = estimateApproach(map, views, ep);
   if (queryMs != nullptr) *queryMs = msSince(t0);
   return est;
 }
@@ -111,7 +113,7 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
 
 namespace semgrasp {
 
-std::vector<std::string> approachMethodNames() { return {"paper", "weighted", "multiview"}; }
+std::vector<std::string> approachMethodNames() { return {"paper", "weighted", "multiview", "gravity", "multiview+gravity"}; }
 
 ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg) {
   ApproachEvalParams p;
@@ -120,8 +122,11 @@ ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg) {
     p.estimator.weightedVote = true;
     return p;
   }
-  if (name == "multiview") {
-    p.extraViews = parseExtraViews("lon:-20,20", mapStepDeg);
+  const bool multi = name == "multiview" || name == "multiview+gravity";
+  const bool gravity = name == "gravity" || name == "multiview+gravity";
+  if (multi || gravity) {
+    if (multi) p.extraViews = parseExtraViews(kMultiViewMotions, mapStepDeg);
+    p.estimator.gravityPrior = gravity;
     return p;
   }
   std::string known;

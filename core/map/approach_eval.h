@@ -55,9 +55,12 @@ namespace semgrasp {
 // Named estimation methods, so the demo, the README table and the app compare the same things:
 //   "paper"     one view, k = 5, Algorithm 1 (Dang & Allen)
 //   "weighted"  one view, k = 5, Algorithm 1 weighted by feature similarity
-//   "multiview" the paper's vote over the joint chi-squared of three views: the current one and
-//               two after orbiting the hand by -20 and +20 degrees about the vertical axis
+//   "multiview" the paper's vote over the joint chi-squared of five views: the current one and
+//               four after orbiting the hand by -60, -30, +30, +60 degrees about the vertical axis
+//   "gravity"   one view, candidates restricted to the camera's known elevation (+-4 deg)
+//   "multiview+gravity" both
 // Unknown names throw InvalidArgument listing the known ones.
+constexpr const char* kMultiViewMotions = "lon:-60,-30,30,60";
 ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg);
 std::vector<std::string> approachMethodNames();
 

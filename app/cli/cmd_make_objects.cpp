@@ -1,0 +1,45 @@
+// semgrasp make-objects: (re)writes the generated bundled objects (mugs, handsets, handles,
+// drills made by core/shapes) into the models directory. Deterministic: same bytes every run.
+#include <cstdio>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "core/common/error.h"
+#include "core/mesh/object_model.h"
+#include "core/shapes/catalog.h"
+#include "core/shapes/object_writer.h"
+
+namespace semgrasp::cli {
+namespace {
+
+int run(const Argv& argv) {
+  const Args args(argv);
+  args.allowOnly({"out", "only"});
+  if (!args.positionals().empty()) {
+    throw InvalidArgument("unexpected argument \"" + args.positionals().front() + "\"");
+  }
+  const std::string out = args.str("out", defaultModelsDir() + "/objects");
+  std::vector<std::string> names = shapes::generatedObjectNames();
+  if (args.has("only")) names = {args.str("only")};
+  for (const auto& name : names) {
+    const shapes::GeneratedObject obj = shapes::buildGeneratedObject(name);  // throws if unknown
+    const std::string dir = shapes::writeGeneratedObject(obj, out);
+    const Eigen::Vector3d size = obj.mesh.bounds().sizes() * 100.0;
+    std::printf("%-18s %-6s %-6s %6zu triangles  %5.1f x %5.1f x %5.1f cm  -> %s\n",
+                obj.name.c_str(), obj.objectClass.c_str(), obj.role.c_str(),
+                obj.mesh.triangles.size(), size.x(), size.y(), size.z(), dir.c_str());
+  }
+  return 0;
+}
+
+SEMGRASP_COMMAND(CommandInfo{
+    "make-objects",
+    "write the generated bundled objects (procedural mugs, phones, handles, drills)",
+    "semgrasp make-objects [--out DIR] [--only NAME]\n"
+    "  Builds every generated object (or only NAME) and writes DIR/NAME/{NAME.obj, object.json,\n"
+    "  ATTRIBUTION.md}. DIR defaults to the models directory's objects/ folder. Real (copied)\n"
+    "  objects there are not touched. The output is byte-identical on every run.",
+    run});
+
+}  // namespace
+}  // namespace semgrasp::cli
