@@ -58,10 +58,10 @@ int run(const Argv& argv) {
   const MapBuildParams params = mapBuildParams(args);
   const std::string cache = args.str("cache", defaultCacheDir());
   std::vector<std::string> methods;
-  std::stringstream ms(args.str("methods", "paper,multiview"));
+  std::stringstream ms(args.str("methods", "paper,multiview,multiview+gravity"));
   for (std::string m; std::getline(ms, m, ',');) methods.push_back(m);
   for (const auto& m : methods) approachMethod(m, params.sphere.stepDeg);  // reject unknown names before any work
-  const int trials = args.integer("trials", 0);
+  const int trials = args.integer("trials", 2025);  // every fourth direction; 0: all
   const double yaw = args.number("yaw", 0.0);
 
   std::vector<ObjectModel> objects;
@@ -118,7 +118,8 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "demo", "headless main job: maps of the bundled sources, approach accuracy on every bundled target",
-    "semgrasp demo [--methods paper,multiview] [--trials N] [--yaw DEG] [--cache DIR] [--json FILE]\n"
+    "semgrasp demo [--methods paper,multiview,multiview+gravity] [--trials 2025 (0: all 8100)] [--yaw DEG]\n"
+    "              [--cache DIR] [--json FILE]\n"
     "              [map options as build-map: --step-deg --resolution --renderer --threads ...]\n"
     "  Maps are cached in --cache (default ~/.cache/semgrasp/maps) and rebuilt when the mesh or parameters change.",
     run});

@@ -31,11 +31,10 @@ int run(const Argv& argv) {
   double queryMs = 0;
   const ApproachEstimate est = estimateFromView(map, *renderer, posed, world, params, &queryMs);
   if (args.has("depth-png")) saveDepthPng(renderView(*renderer, posed, world, map.meta.camera), args.str("depth-png"));
-  const ViewDirection truth{lat, lon - params.yawDeg};
+  const ViewDirection truth{lat, wrapLongitudeDeg(lon - params.yawDeg)};
   const double err = angleBetweenDeg(truth.unit(), est.direction.unit());
-  std::printf("target %s (yaw %g deg) viewed from lat %g lon %g; map of %s; %s, k = %d, %s vote\n", target.info.name.c_str(),
-              params.yawDeg, lat, lon, map.meta.objectName.c_str(), describeExtraViews(params.extraViews, map.meta.sphere.stepDeg).c_str(),
-              params.estimator.k, params.estimator.weightedVote ? "weighted" : "paper");
+  std::printf("target %s (yaw %g deg) viewed from lat %g lon %g; map of %s; %s\n", target.info.name.c_str(),
+              params.yawDeg, lat, lon, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());
   std::printf("  estimate  lat %6.1f lon %6.1f\n  truth     lat %6.1f lon %6.1f (target frame)\n  error     %.1f deg  (%.2f ms)\n",
               est.direction.latDeg, est.direction.lonDeg, truth.latDeg, truth.lonDeg, err, queryMs);
   std::printf("  neighbours:");
@@ -65,8 +64,8 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "estimate", "estimate the approach direction to a target from one depth view",
-    "semgrasp estimate --map MAP --target OBJECT --view LAT,LON [--k 5] [--yaw DEG] [--vote paper|weighted]\n"
-    "                  [--extra-views lon:20,-20] [--renderer embree|osmesa] [--depth-png PNG] [--json FILE]\n"
+    "semgrasp estimate --map MAP --target OBJECT --view LAT,LON [--k 5] [--yaw DEG] [--method NAME] [--vote paper|weighted]\n"
+    "                  [--extra-views lon:-30,30] [--gravity-prior TOL_DEG] [--renderer embree|osmesa] [--depth-png PNG] [--json FILE]\n"
     "  --yaw turns the target about +z before viewing; truth and error are in the target's own frame.\n"
     "  --extra-views adds views after known hand motions (orbit about the vertical by dlon, or dlat).",
     run});

@@ -41,10 +41,9 @@ int run(const Argv& argv) {
     ProgressBar bar("eval-approach " + target.info.name);
     r = evaluateApproach(map, target, params, bar.callback());
   }
-  std::printf("eval-approach: map %s (source %s) -> target %s, yaw %g deg, %s, k = %d, %s vote\n", mapPath.c_str(),
+  std::printf("eval-approach: map %s (source %s) -> target %s, yaw %g deg, %s\n", mapPath.c_str(),
               map.meta.objectName.c_str(), target.info.name.c_str(), params.yawDeg,
-              describeExtraViews(params.extraViews, map.meta.sphere.stepDeg).c_str(), params.estimator.k,
-              params.estimator.weightedVote ? "weighted" : "paper");
+              describeMethod(params, map.meta.sphere.stepDeg).c_str());
   std::printf("  %zu trials: %.1f %% under 10 deg, %.1f %% under 20 deg, mean error %.1f deg\n", r.trials.size(),
               100 * r.within10, 100 * r.within20, r.meanErrorDeg);
   std::printf("  error histogram (10 deg brackets):");
@@ -65,8 +64,7 @@ int run(const Argv& argv) {
     j["source"] = map.meta.objectName;
     j["yaw_deg"] = params.yawDeg;
     j["k"] = params.estimator.k;
-    j["vote"] = params.estimator.weightedVote ? "weighted" : "paper";
-    j["views"] = describeExtraViews(params.extraViews, map.meta.sphere.stepDeg);
+    j["method"] = describeMethod(params, map.meta.sphere.stepDeg);
     writeJson(args.str("json"), j);
   }
   return 0;
@@ -74,10 +72,11 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "eval-approach", "approach-direction accuracy on a target over every sampled view (paper Fig. 12)",
-    "semgrasp eval-approach --map MAP --target OBJECT [--k 5] [--yaw DEG] [--vote paper|weighted]\n"
-    "                       [--extra-views lon:20,-20] [--trials N] [--plot PNG] [--json FILE [--per-trial yes]]\n"
+    "semgrasp eval-approach --map MAP --target OBJECT [--k 5] [--yaw DEG] [--method NAME] [--vote paper|weighted]\n"
+    "                       [--extra-views lon:-30,30] [--gravity-prior TOL_DEG] [--trials N] [--plot PNG] [--json FILE [--per-trial yes]]\n"
     "                       [--renderer embree|osmesa] [--threads N]\n"
-    "  Error = angle between the estimated and the true approach direction in the target's frame.",
+    "  Error = angle between the estimated and the true approach direction in the target's frame.\n"
+    "  --method: paper (default), weighted, multiview, gravity, multiview+gravity (see README).",
     run});
 
 }  // namespace

@@ -96,15 +96,20 @@ ApproachEvalParams approachParams(const Args& a, const AffordanceMap& map) {
   return p;
 }
 
-std::string describeExtraViews(const std::vector<std::pair<int, int>>& views, double stepDeg) {
-  if (views.empty()) return "single view";
+std::string describeMethod(const ApproachEvalParams& p, double stepDeg) {
   std::ostringstream os;
-  os << views.size() + 1 << " views (extra at";
-  for (const auto& [la, lo] : views) {
-    if (la != 0) os << " dlat " << la * stepDeg;
-    if (lo != 0) os << " dlon " << lo * stepDeg;
+  if (p.extraViews.empty()) {
+    os << "single view";
+  } else {
+    os << p.extraViews.size() + 1 << " views (extra at";
+    for (const auto& [la, lo] : p.extraViews) {
+      if (la != 0) os << " dlat " << la * stepDeg;
+      if (lo != 0) os << " dlon " << lo * stepDeg;
+    }
+    os << " deg)";
   }
-  os << " deg)";
+  os << ", k = " << p.estimator.k << ", " << (p.estimator.weightedVote ? "weighted" : "paper") << " vote";
+  if (p.estimator.gravityPrior) os << ", gravity prior +-" << p.estimator.latToleranceDeg << " deg";
   return os.str();
 }
 

@@ -39,7 +39,8 @@ extern const std::set<std::string> kMapBuildOptions;
 ApproachEvalParams approachParams(const Args& args, const AffordanceMap& map);
 extern const std::set<std::string> kApproachOptions;
 
-std::string describeExtraViews(const std::vector<std::pair<int, int>>& views, double stepDeg);
+// "5 views (extra at dlon -60 ...), k = 5, paper vote, gravity prior +-4 deg"
+std::string describeMethod(const ApproachEvalParams& params, double stepDeg);
 
 // The models directory: --models DIR or the default.
 std::string modelsDirFrom(const Args& args);

@@ -15,10 +15,10 @@ RgbImage drawBarChart(const BarChart& c) {
   const size_t n = c.values.size();
   if (n == 0) return img;
   const double vmax = std::max(1e-12, *std::max_element(c.values.begin(), c.values.end()));
-  const int slot = plotW / static_cast<int>(n);
+  const double slot = static_cast<double>(plotW) / static_cast<double>(n);  // fractional: bars fill the width
   for (size_t i = 0; i < n; ++i) {
-    const int x0 = left + static_cast<int>(i) * slot + slot / 8;
-    const int x1 = left + static_cast<int>(i + 1) * slot - slot / 8;
+    const int x0 = left + static_cast<int>(std::lround(static_cast<double>(i) * slot + slot / 8));
+    const int x1 = std::max(x0 + 1, left + static_cast<int>(std::lround(static_cast<double>(i + 1) * slot - slot / 8)));
     const int h = static_cast<int>(std::lround(plotH * std::max(0.0, c.values[i]) / vmax));
     img.fillRect(x0, top + plotH - h, x1, top + plotH, 52, 101, 164);
     if (!c.valueSuffix.empty()) {

@@ -82,7 +82,7 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
         const ApproachEstimate est =
             estimateFromView(map, *renderers[static_cast<size_t>(worker)], posed, dirs[i], params, &qms[i], &rms[i]);
         ApproachTrial& t = res.trials[i];
-        t.truth = {dirs[i].latDeg, dirs[i].lonDeg - params.yawDeg};  // the world view in the target's frame
+        t.truth = {dirs[i].latDeg, wrapLongitudeDeg(dirs[i].lonDeg - params.yawDeg)};  // the world view in the target's frame
         t.estimate = est.direction;
         t.errorDeg = angleBetweenDeg(t.truth.unit(), t.estimate.unit());
       },

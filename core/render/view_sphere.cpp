@@ -34,6 +34,11 @@ std::vector<ViewDirection> sampleViewSphere(const ViewSphereParams& p) {
   return out;
 }
 
+double wrapLongitudeDeg(double lonDeg) {
+  const double w = std::fmod(lonDeg, 360.0);
+  return w < 0 ? w + 360.0 : w;
+}
+
 double angleBetweenDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   // atan2 of cross and dot stays accurate for tiny and near-opposite angles.
   return std::atan2(a.cross(b).norm(), a.dot(b)) / kDeg;

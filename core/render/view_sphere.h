@@ -27,6 +27,9 @@ struct ViewDirection {
 // Latitude-major: all longitudes of the lowest ring first. Throws InvalidArgument on a bad range.
 std::vector<ViewDirection> sampleViewSphere(const ViewSphereParams& p);
 
+// Longitude folded into [0, 360).
+double wrapLongitudeDeg(double lonDeg);
+
 // Angle between two directions, degrees.
 double angleBetweenDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 

@@ -94,7 +94,7 @@ TEST(ApproachEval, YawedTargetIsMeasuredInItsOwnFrame) {
   p.maxTrials = 60;
   const ApproachEvalResult r = evaluateApproach(m, o, p);
   EXPECT_GE(r.within10, 0.95);
-  EXPECT_DOUBLE_EQ(r.trials[0].truth.lonDeg, -90.0);  // world (0, 0) is (0, -90) in the turned target's frame
+  EXPECT_DOUBLE_EQ(r.trials[0].truth.lonDeg, 270.0);  // world (0, 0) is (0, -90) in the turned target's frame
   EXPECT_LT(r.trials[0].errorDeg, 1e-6);
 }
 

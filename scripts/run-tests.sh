@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds SemGrasp (release preset, warnings as errors) and runs every
+# test suite with CTest. The one command CI runs (.ci/run).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake --preset release
+cmake --build --preset release -j "$(nproc)"
+# Image-producing tests write into build/release/test-output (kept by CI on failure).
+ctest --preset release -j 2 --timeout 900

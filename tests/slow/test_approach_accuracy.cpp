@@ -1,0 +1,56 @@
+// The paper's experiment at full scale on one bundled pair: a default 8100-view map of the YCB
+// mug, evaluated on the MuJoCo mug. The floors sit a few points under the figures measured when
+// they were written (README table), so a regression in rendering, features, search or voting fails.
+#include <gtest/gtest.h>
+
+#include "core/map/approach_eval.h"
+#include "core/map/map_builder.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+class FullMugMap : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    source_ = new ObjectModel(loadObject("ycb_025_mug", test::modelsDir()));
+    map_ = new AffordanceMap(buildMap(*source_, MapBuildParams{}));
+  }
+  static void TearDownTestSuite() {
+    delete map_;
+    delete source_;
+  }
+  static ApproachEvalResult run(const std::string& method, double yaw) {
+    ApproachEvalParams p = approachMethod(method, map_->meta.sphere.stepDeg);
+    p.yawDeg = yaw;
+    p.maxTrials = 2025;  // every fourth direction: the same spread as all 8100, a quarter of the time
+    return evaluateApproach(*map_, loadObject("mujoco_mug", test::modelsDir()), p);
+  }
+  static ObjectModel* source_;
+  static AffordanceMap* map_;
+};
+ObjectModel* FullMugMap::source_ = nullptr;
+AffordanceMap* FullMugMap::map_ = nullptr;
+
+TEST_F(FullMugMap, HasThePapersSampling) { EXPECT_EQ(map_->size(), 8100u); }
+
+TEST_F(FullMugMap, PaperMethodOnAnotherMug) {
+  const ApproachEvalResult r = run("paper", 0);
+  // Measured: about 79 % under 10 deg, 87 % under 20 deg (the issue quotes 73 % / 86 %).
+  EXPECT_GE(r.within20, 0.82);
+  EXPECT_GE(r.within10, 0.72);
+  EXPECT_LT(r.msPerQuery, 50.0) << "sanity only; latency is measured by semgrasp bench";
+}
+
+TEST_F(FullMugMap, MultiViewWithGravityPriorBeatsThePaperAtAnyHeading) {
+  for (const double yaw : {0.0, 90.0, 200.0}) {
+    const ApproachEvalResult paper = run("paper", yaw), ours = run("multiview+gravity", yaw);
+    // Measured at yaw 0: about 99 % under 10 deg and under 20 deg.
+    EXPECT_GE(ours.within20, 0.95) << "yaw " << yaw;
+    EXPECT_GE(ours.within10, 0.90) << "yaw " << yaw;
+    EXPECT_GT(ours.within10, paper.within10) << "yaw " << yaw;
+  }
+}
+
+}  // namespace
+}  // namespace semgrasp
