@@ -76,7 +76,7 @@ SEMGRASP_COMMAND(CommandInfo{
     "                       [--extra-views lon:-30,30] [--gravity-prior TOL_DEG] [--trials N] [--plot PNG] [--json FILE [--per-trial yes]]\n"
     "                       [--renderer embree|osmesa] [--threads N]\n"
     "  Error = angle between the estimated and the true approach direction in the target's frame.\n"
-    "  --method: paper (default), weighted, multiview, gravity, multiview+gravity (see README).",
+    "  --method: paper (default), weighted, multiview, gravity, multiview+gravity, orbit (see README).",
     run});
 
 }  // namespace

@@ -113,7 +113,9 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
 
 namespace semgrasp {
 
-std::vector<std::string> approachMethodNames() { return {"paper", "weighted", "multiview", "gravity", "multiview+gravity"}; }
+std::vector<std::string> approachMethodNames() {
+  return {"paper", "weighted", "multiview", "gravity", "multiview+gravity", "orbit"};
+}
 
 ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg) {
   ApproachEvalParams p;
@@ -127,6 +129,12 @@ ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg) {
   if (multi || gravity) {
     if (multi) p.extraViews = parseExtraViews(kMultiViewMotions, mapStepDeg);
     p.estimator.gravityPrior = gravity;
+    return p;
+  }
+  if (name == "orbit") {
+    p.extraViews = parseExtraViews(kOrbitMotions, mapStepDeg);
+    p.estimator.gravityPrior = true;
+    p.estimator.latToleranceDeg = 8.0;
     return p;
   }
   std::string known;

@@ -20,11 +20,12 @@ class FullMugMap : public ::testing::Test {
     delete map_;
     delete source_;
   }
-  static ApproachEvalResult run(const std::string& method, double yaw) {
+  static ApproachEvalResult run(const std::string& method, double yaw, const std::string& target = "mujoco_mug",
+                                size_t trials = 2025) {
     ApproachEvalParams p = approachMethod(method, map_->meta.sphere.stepDeg);
     p.yawDeg = yaw;
-    p.maxTrials = 2025;  // every fourth direction: the same spread as all 8100, a quarter of the time
-    return evaluateApproach(*map_, loadObject("mujoco_mug", test::modelsDir()), p);
+    p.maxTrials = trials;  // 2025: every fourth direction, the same spread as all 8100 in a quarter of the time
+    return evaluateApproach(*map_, loadObject(target, test::modelsDir()), p);
   }
   static ObjectModel* source_;
   static AffordanceMap* map_;
@@ -50,6 +51,15 @@ TEST_F(FullMugMap, MultiViewWithGravityPriorBeatsThePaperAtAnyHeading) {
     EXPECT_GE(ours.within10, 0.90) << "yaw " << yaw;
     EXPECT_GT(ours.within10, paper.within10) << "yaw " << yaw;
   }
+}
+
+TEST_F(FullMugMap, OrbitRecoversTheThinConcaveMugThePaperFailsOn) {
+  const ApproachEvalResult paper = run("paper", 0, "mug_thin_concave", 600);
+  const ApproachEvalResult orbit = run("orbit", 0, "mug_thin_concave", 600);
+  // Measured on all 8100 views: paper about 31 % / 76 %, orbit about 97 % / 100 % (README).
+  EXPECT_LT(paper.within10, 0.5);
+  EXPECT_GE(orbit.within10, 0.88);
+  EXPECT_GE(orbit.within20, 0.95);
 }
 
 }  // namespace
