@@ -58,7 +58,7 @@ int run(const Argv& argv) {
   const MapBuildParams params = mapBuildParams(args);
   const std::string cache = args.str("cache", defaultCacheDir());
   std::vector<std::string> methods;
-  std::stringstream ms(args.str("methods", "paper,multiview,multiview+gravity"));
+  std::stringstream ms(args.str("methods", "paper,multiview+gravity,orbit"));
   for (std::string m; std::getline(ms, m, ',');) methods.push_back(m);
   for (const auto& m : methods) approachMethod(m, params.sphere.stepDeg);  // reject unknown names before any work
   const int trials = args.integer("trials", 2025);  // every fourth direction; 0: all
@@ -118,7 +118,7 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "demo", "headless main job: maps of the bundled sources, approach accuracy on every bundled target",
-    "semgrasp demo [--methods paper,multiview,multiview+gravity] [--trials 2025 (0: all 8100)] [--yaw DEG]\n"
+    "semgrasp demo [--methods paper,multiview+gravity,orbit] [--trials 2025 (0: all 8100)] [--yaw DEG]\n"
     "              [--cache DIR] [--json FILE]\n"
     "              [map options as build-map: --step-deg --resolution --renderer --threads ...]\n"
     "  Maps are cached in --cache (default ~/.cache/semgrasp/maps) and rebuilt when the mesh or parameters change.",
