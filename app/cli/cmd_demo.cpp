@@ -61,7 +61,7 @@ int run(const Argv& argv) {
   std::stringstream ms(args.str("methods", "paper,multiview+gravity,orbit"));
   for (std::string m; std::getline(ms, m, ',');) methods.push_back(m);
   for (const auto& m : methods) approachMethod(m, params.sphere.stepDeg);  // reject unknown names before any work
-  const int trials = args.integer("trials", 2025);  // every fourth direction; 0: all
+  const int trials = args.integer("trials", 2025);  // about a quarter: 11 whole rings; 0: all
   const double yaw = args.number("yaw", 0.0);
 
   std::vector<ObjectModel> objects;

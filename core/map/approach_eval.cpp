@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <tuple>
 
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
@@ -58,88 +60,123 @@ ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& rende
   return est;
 }
 
+std::vector<ViewDirection> trialSubset(const std::vector<ViewDirection>& dirs, size_t wanted) {
+  size_t nLon = 0;
+  while (nLon < dirs.size() && dirs[nLon].latDeg == dirs.front().latDeg) ++nLon;
+  const size_t nLat = dirs.size() / nLon;
+  std::vector<ViewDirection> subset;
+  if (wanted >= nLon && nLat * nLon == dirs.size()) {
+    // Whole latitude rings, spread evenly: every longitude of a ring stays, so the orbit views of
+    // one trial are the first views of others and are rendered once.
+    const size_t rings = std::clamp<size_t>((wanted + nLon / 2) / nLon, 1, nLat);
+    for (size_t k = 0; k < rings; ++k) {
+      const size_t ring = k * nLat / rings;
+      subset.insert(subset.end(), dirs.begin() + static_cast<std::ptrdiff_t>(ring * nLon),
+                    dirs.begin() + static_cast<std::ptrdiff_t>((ring + 1) * nLon));
+    }
+    return subset;
+  }
+  const double stride = static_cast<double>(dirs.size()) / static_cast<double>(wanted);
+  for (size_t i = 0; i < wanted; ++i) subset.push_back(dirs[static_cast<size_t>(std::floor(static_cast<double>(i) * stride))]);
+  return subset;
+}
+
 ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel& target, const ApproachEvalParams& params,
                                     const Progress& progress) {
   const auto start = Clock::now();
   std::vector<ViewDirection> dirs = sampleViewSphere(map.meta.sphere);
-  if (params.maxTrials > 0 && params.maxTrials < dirs.size()) {
-    std::vector<ViewDirection> subset;
-    const double stride = static_cast<double>(dirs.size()) / static_cast<double>(params.maxTrials);
-    for (size_t i = 0; i < params.maxTrials; ++i) subset.push_back(dirs[static_cast<size_t>(std::floor(static_cast<double>(i) * stride))]);
-    dirs.swap(subset);
+  if (params.maxTrials > 0 && params.maxTrials < dirs.size()) dirs = trialSubset(dirs, params.maxTrials);
+  // Every view any trial needs is rendered and encoded once: on the full sphere a trial's extra
+  // views are other trials' first views, which saves most of the multi-view methods' work.
+  const double step = map.meta.sphere.stepDeg;
+  std::map<std::pair<long long, long long>, size_t> viewIndex;
+  std::vector<ViewDirection> views;
+  std::vector<std::vector<size_t>> trialViews(dirs.size());
+  for (size_t t = 0; t < dirs.size(); ++t) {
+    for (size_t v = 0; v <= params.extraViews.size(); ++v) {
+      ViewDirection d = dirs[t];
+      if (v > 0) {
+        d.latDeg = std::clamp(d.latDeg + params.extraViews[v - 1].first * step, -90.0, 90.0);
+        d.lonDeg = wrapLongitudeDeg(d.lonDeg + params.extraViews[v - 1].second * step);
+      }
+      const auto key = std::make_pair(std::llround(d.latDeg * 1e6), std::llround(wrapLongitudeDeg(d.lonDeg) * 1e6));
+      const auto [it, added] = viewIndex.emplace(key, views.size());
+      if (added) views.push_back(d);
+      trialViews[t].push_back(it->second);
+    }
   }
   const TriangleMesh posed = yawedMesh(target.mesh, params.yawDeg);
-  const int threads = std::min(resolveThreadCount(params.threads), static_cast<int>(std::max<size_t>(1, dirs.size())));
+  const int threads = std::min(resolveThreadCount(params.threads), static_cast<int>(std::max<size_t>(1, views.size())));
   std::vector<std::unique_ptr<DepthRenderer>> renderers(static_cast<size_t>(threads));
   for (auto& r : renderers) r = makeDepthRenderer(params.renderer, posed);
+  const size_t total = views.size() + dirs.size();
+  auto phase = [&](size_t offset) -> Progress {
+    if (!progress) return {};
+    return [&progress, offset, total](size_t done, size_t) { return progress(offset + done, total); };
+  };
+
+  std::vector<Feature> features(views.size());
+  std::vector<double> renderMs(views.size()), featureMs(views.size());
+  parallelFor(
+      views.size(), threads,
+      [&](size_t v, int worker) {
+        auto t0 = Clock::now();
+        const DepthImage img = renderView(*renderers[static_cast<size_t>(worker)], posed, views[v], map.meta.camera);
+        renderMs[v] = msSince(t0);
+        t0 = Clock::now();
+        features[v] = shapeContext(img, map.meta.feature);
+        featureMs[v] = msSince(t0);
+      },
+      phase(0));
 
   ApproachEvalResult res;
   res.trials.resize(dirs.size());
-  std::vector<double> qms(dirs.size()), rms(dirs.size());
+  std::vector<double> qms(dirs.size());
   parallelFor(
       dirs.size(), threads,
-      [&](size_t i, int worker) {
-        const ApproachEstimate est =
-            estimateFromView(map, *renderers[static_cast<size_t>(worker)], posed, dirs[i], params, &qms[i], &rms[i]);
+      [&](size_t i, int) {
+        std::vector<ViewObservation> obs;
+        double ms = 0;
+        for (size_t v = 0; v < trialViews[i].size(); ++v) {
+          const size_t id = trialViews[i][v];
+          ViewObservation o;
+          o.feature = features[id];
+          if (v > 0) std::tie(o.dLatSteps, o.dLonSteps) = params.extraViews[v - 1];
+          obs.push_back(std::move(o));
+          ms += featureMs[id];  // a real query encodes each of its views
+        }
+        EstimatorParams ep = params.estimator;
+        ep.knownLatDeg = dirs[i].latDeg;  // turning the object about +z leaves the elevation unchanged
+        const auto t0 = Clock::now();
+        const ApproachEstimate est = estimateApproach(map, obs, ep);
+        qms[i] = ms + msSince(t0);
         ApproachTrial& t = res.trials[i];
         t.truth = {dirs[i].latDeg, wrapLongitudeDeg(dirs[i].lonDeg - params.yawDeg)};  // the world view in the target's frame
         t.estimate = est.direction;
         t.errorDeg = angleBetweenDeg(t.truth.unit(), t.estimate.unit());
       },
-      progress);
+      phase(views.size()));
+
   res.histogram.assign(18, 0);
   size_t n10 = 0, n20 = 0;
-  double qsum = 0, rsum = 0, esum = 0;
-  for (size_t i = 0; i < res.trials.size(); ++i) {
-    const double e = res.trials[i].errorDeg;
-    res.histogram[static_cast<size_t>(std::min(17, static_cast<int>(e / 10.0)))]++;
-    n10 += e < 10.0 ? 1 : 0;
-    n20 += e < 20.0 ? 1 : 0;
-    esum += e;
-    qsum += qms[i];
-    rsum += rms[i];
+  double esum = 0;
+  for (const auto& t : res.trials) {
+    res.histogram[static_cast<size_t>(std::min(17, static_cast<int>(t.errorDeg / 10.0)))]++;
+    n10 += t.errorDeg < 10.0 ? 1 : 0;
+    n20 += t.errorDeg < 20.0 ? 1 : 0;
+    esum += t.errorDeg;
   }
   const double n = static_cast<double>(std::max<size_t>(1, res.trials.size()));
   res.within10 = static_cast<double>(n10) / n;
   res.within20 = static_cast<double>(n20) / n;
   res.meanErrorDeg = esum / n;
+  double qsum = 0, rsum = 0;
+  for (const double q : qms) qsum += q;
+  for (const double r : renderMs) rsum += r;
   res.msPerQuery = qsum / n;
-  res.msPerRender = rsum / n;
+  res.msPerRender = rsum / static_cast<double>(std::max<size_t>(1, views.size()));
   res.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return res;
-}
-
-}  // namespace semgrasp
-
-namespace semgrasp {
-
-std::vector<std::string> approachMethodNames() {
-  return {"paper", "weighted", "multiview", "gravity", "multiview+gravity", "orbit"};
-}
-
-ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg) {
-  ApproachEvalParams p;
-  if (name == "paper") return p;
-  if (name == "weighted") {
-    p.estimator.weightedVote = true;
-    return p;
-  }
-  const bool multi = name == "multiview" || name == "multiview+gravity";
-  const bool gravity = name == "gravity" || name == "multiview+gravity";
-  if (multi || gravity) {
-    if (multi) p.extraViews = parseExtraViews(kMultiViewMotions, mapStepDeg);
-    p.estimator.gravityPrior = gravity;
-    return p;
-  }
-  if (name == "orbit") {
-    p.extraViews = parseExtraViews(kOrbitMotions, mapStepDeg);
-    p.estimator.gravityPrior = true;
-    p.estimator.latToleranceDeg = 8.0;
-    return p;
-  }
-  std::string known;
-  for (const auto& n : approachMethodNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InvalidArgument("unknown approach method \"" + name + "\" (known: " + known + ")");
 }
 
 }  // namespace semgrasp

@@ -14,7 +14,7 @@ struct ApproachEvalParams {
   std::vector<std::pair<int, int>> extraViews;  // (dLatSteps, dLonSteps) hand motions, see estimator
   RendererKind renderer = RendererKind::Embree;
   int threads = 0;
-  size_t maxTrials = 0;  // 0: every direction of the map's sampling; else an even subset
+  size_t maxTrials = 0;  // 0: every direction of the map's sampling; else about this many (trialSubset)
 };
 
 struct ApproachTrial {
@@ -45,26 +45,11 @@ ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& rende
                                   const ViewDirection& worldDir, const ApproachEvalParams& params,
                                   double* queryMs = nullptr, double* renderMs = nullptr);
 
+// About `wanted` of the sampled directions, spread evenly: whole latitude rings when `wanted` is at
+// least one ring (so trials share their orbit views), else every n-th direction.
+std::vector<ViewDirection> trialSubset(const std::vector<ViewDirection>& dirs, size_t wanted);
+
 ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel& target, const ApproachEvalParams& params,
                                     const Progress& progress = {});
-
-}  // namespace semgrasp
-
-namespace semgrasp {
-
-// Named estimation methods, so the demo, the README table and the app compare the same things:
-//   "paper"     one view, k = 5, Algorithm 1 (Dang & Allen)
-//   "weighted"  one view, k = 5, Algorithm 1 weighted by feature similarity
-//   "multiview" the paper's vote over the joint chi-squared of five views: the current one and
-//               four after orbiting the hand by -60, -30, +30, +60 degrees about the vertical axis
-//   "gravity"   one view, candidates restricted to the camera's known elevation (+-4 deg)
-//   "multiview+gravity" both
-//   "orbit"     a full circle: twelve views 30 degrees apart about the vertical, with the gravity
-//               prior at +-8 deg (the most views and the widest prior: the hand explores)
-// Unknown names throw InvalidArgument listing the known ones.
-constexpr const char* kMultiViewMotions = "lon:-60,-30,30,60";
-constexpr const char* kOrbitMotions = "lon:-150,-120,-90,-60,-30,30,60,90,120,150,180";
-ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg);
-std::vector<std::string> approachMethodNames();
 
 }  // namespace semgrasp

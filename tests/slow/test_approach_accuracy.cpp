@@ -3,7 +3,7 @@
 // they were written (README table), so a regression in rendering, features, search or voting fails.
 #include <gtest/gtest.h>
 
-#include "core/map/approach_eval.h"
+#include "core/map/approach_methods.h"
 #include "core/map/map_builder.h"
 #include "tests/support/test_support.h"
 
@@ -24,7 +24,7 @@ class FullMugMap : public ::testing::Test {
                                 size_t trials = 2025) {
     ApproachEvalParams p = approachMethod(method, map_->meta.sphere.stepDeg);
     p.yawDeg = yaw;
-    p.maxTrials = trials;  // 2025: every fourth direction, the same spread as all 8100 in a quarter of the time
+    p.maxTrials = trials;  // 2025: 11 whole latitude rings spread from 0 to 80 deg (trialSubset)
     return evaluateApproach(*map_, loadObject(target, test::modelsDir()), p);
   }
   static ObjectModel* source_;

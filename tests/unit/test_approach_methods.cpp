@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
-#include "core/map/approach_eval.h"
+#include "core/map/approach_methods.h"
 
 namespace semgrasp {
 namespace {

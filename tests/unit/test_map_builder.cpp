@@ -100,3 +100,21 @@ TEST(ApproachEval, YawedTargetIsMeasuredInItsOwnFrame) {
 
 }  // namespace
 }  // namespace semgrasp
+
+namespace semgrasp {
+namespace {
+
+TEST(ApproachEval, TrialSubsetsKeepWholeRingsSoOrbitViewsAreShared) {
+  const auto all = sampleViewSphere({});  // 45 rings x 180
+  const auto rings = trialSubset(all, 2025);
+  ASSERT_EQ(rings.size(), 11u * 180u);  // 2025 / 180 rounds to 11 rings
+  EXPECT_DOUBLE_EQ(rings.front().latDeg, 0.0);
+  EXPECT_DOUBLE_EQ(rings[180].latDeg, 8.0);  // ring 45 / 11 = 4, i.e. lat 8
+  for (size_t i = 0; i < 180; ++i) EXPECT_DOUBLE_EQ(rings[i].lonDeg, 2.0 * static_cast<double>(i));
+  const auto few = trialSubset(all, 90);  // under one ring: every n-th direction
+  ASSERT_EQ(few.size(), 90u);
+  EXPECT_DOUBLE_EQ(few[1].lonDeg, 180.0);
+}
+
+}  // namespace
+}  // namespace semgrasp
