@@ -29,30 +29,37 @@ TriangleMesh yawedMesh(const TriangleMesh& mesh, double yawDeg) {
   return m;
 }
 
+std::vector<ViewDirection> viewsOfTrial(const ViewDirection& worldDir, const std::vector<std::pair<int, int>>& extraViews,
+                                        double stepDeg) {
+  std::vector<ViewDirection> out{worldDir};
+  for (const auto& [dLat, dLon] : extraViews) {
+    out.push_back({std::clamp(worldDir.latDeg + dLat * stepDeg, -90.0, 90.0), wrapLongitudeDeg(worldDir.lonDeg + dLon * stepDeg)});
+  }
+  return out;
+}
+
+namespace {
+// The observations of one trial: view v > 0 carries the hand motion that took it.
+ViewObservation observation(Feature feature, size_t v, const ApproachEvalParams& params) {
+  ViewObservation o;
+  o.feature = std::move(feature);
+  if (v > 0) std::tie(o.dLatSteps, o.dLonSteps) = params.extraViews[v - 1];
+  return o;
+}
+}  // namespace
+
 ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& renderer, const TriangleMesh& posedTarget,
                                   const ViewDirection& worldDir, const ApproachEvalParams& params, double* queryMs,
                                   double* renderMs) {
-  const double step = map.meta.sphere.stepDeg;
   std::vector<DepthImage> images;
   auto t0 = Clock::now();
-  images.push_back(renderView(renderer, posedTarget, worldDir, map.meta.camera));
-  for (const auto& [dLat, dLon] : params.extraViews) {
-    ViewDirection d{worldDir.latDeg + dLat * step, worldDir.lonDeg + dLon * step};
-    d.latDeg = std::clamp(d.latDeg, -90.0, 90.0);
+  for (const auto& d : viewsOfTrial(worldDir, params.extraViews, map.meta.sphere.stepDeg)) {
     images.push_back(renderView(renderer, posedTarget, d, map.meta.camera));
   }
   if (renderMs != nullptr) *renderMs = msSince(t0) / static_cast<double>(images.size());
   t0 = Clock::now();
   std::vector<ViewObservation> views;
-  for (size_t v = 0; v < images.size(); ++v) {
-    ViewObservation o;
-    o.feature = shapeContext(images[v], map.meta.feature);
-    if (v > 0) {
-      o.dLatSteps = params.extraViews[v - 1].first;
-      o.dLonSteps = params.extraViews[v - 1].second;
-    }
-    views.push_back(std::move(o));
-  }
+  for (size_t v = 0; v < images.size(); ++v) views.push_back(observation(shapeContext(images[v], map.meta.feature), v, params));
   EstimatorParams ep = params.estimator;
   ep.knownLatDeg = worldDir.latDeg;  // turning the object about +z leaves the elevation unchanged
   ApproachEstimate est = estimateApproach(map, views, ep);
@@ -93,12 +100,7 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
   std::vector<ViewDirection> views;
   std::vector<std::vector<size_t>> trialViews(dirs.size());
   for (size_t t = 0; t < dirs.size(); ++t) {
-    for (size_t v = 0; v <= params.extraViews.size(); ++v) {
-      ViewDirection d = dirs[t];
-      if (v > 0) {
-        d.latDeg = std::clamp(d.latDeg + params.extraViews[v - 1].first * step, -90.0, 90.0);
-        d.lonDeg = wrapLongitudeDeg(d.lonDeg + params.extraViews[v - 1].second * step);
-      }
+    for (const ViewDirection& d : viewsOfTrial(dirs[t], params.extraViews, step)) {
       const auto key = std::make_pair(std::llround(d.latDeg * 1e6), std::llround(wrapLongitudeDeg(d.lonDeg) * 1e6));
       const auto [it, added] = viewIndex.emplace(key, views.size());
       if (added) views.push_back(d);
@@ -139,10 +141,7 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
         double ms = 0;
         for (size_t v = 0; v < trialViews[i].size(); ++v) {
           const size_t id = trialViews[i][v];
-          ViewObservation o;
-          o.feature = features[id];
-          if (v > 0) std::tie(o.dLatSteps, o.dLonSteps) = params.extraViews[v - 1];
-          obs.push_back(std::move(o));
+          obs.push_back(observation(features[id], v, params));
           ms += featureMs[id];  // a real query encodes each of its views
         }
         EstimatorParams ep = params.estimator;

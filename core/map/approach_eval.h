@@ -40,6 +40,11 @@ DepthImage renderView(DepthRenderer& renderer, const TriangleMesh& mesh, const V
 // A copy of the target turned by yaw about +z (the robot does not know the object's heading).
 TriangleMesh yawedMesh(const TriangleMesh& mesh, double yawDeg);
 
+// The world directions one trial looks from: `worldDir`, then each hand motion applied to it
+// (latitude clamped to [-90, 90], longitude wrapped).
+std::vector<ViewDirection> viewsOfTrial(const ViewDirection& worldDir, const std::vector<std::pair<int, int>>& extraViews,
+                                        double stepDeg);
+
 // Estimate the approach from one world direction of the (yawed) target, with the extra views.
 ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& renderer, const TriangleMesh& posedTarget,
                                   const ViewDirection& worldDir, const ApproachEvalParams& params,

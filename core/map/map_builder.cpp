@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <memory>
-#include <mutex>
 
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
