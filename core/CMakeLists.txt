@@ -19,3 +19,8 @@ target_link_libraries(semgrasp_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS})
 semgrasp_warnings(semgrasp_core)
+
+# Hand model (URDF) and collision/distance (FCL), kept private like the others.
+find_package(fcl REQUIRED)
+find_package(urdfdom REQUIRED)
+target_link_libraries(semgrasp_core PRIVATE fcl urdfdom::urdfdom_model)

@@ -44,14 +44,7 @@ double angleBetweenDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) / kDeg;
 }
 
-Camera viewCamera(const Eigen::AlignedBox3d& bounds, const ViewDirection& dir, const CameraParams& params,
-                  double rollRad) {
-  if (params.width < 2 || params.height < 2 || params.width > 8192 || params.height > 8192) {
-    throw InvalidArgument("camera resolution must be between 2 and 8192 pixels per side");
-  }
-  if (!(params.fovXDeg > 1 && params.fovXDeg < 170 && params.fovYDeg > 1 && params.fovYDeg < 170)) {
-    throw InvalidArgument("camera field of view must be between 1 and 170 degrees");
-  }
+Eigen::Matrix3d viewRotation(const ViewDirection& dir, double rollRad) {
   const Eigen::Vector3d u = dir.unit();
   const Eigen::Vector3d z = -u;
   const double lo = dir.lonDeg * kDeg;
@@ -64,6 +57,19 @@ Camera viewCamera(const Eigen::AlignedBox3d& bounds, const ViewDirection& dir, c
   r.col(1) = y;
   r.col(2) = z;
   if (rollRad != 0.0) r = r * Eigen::AngleAxisd(rollRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return r;
+}
+
+Camera viewCamera(const Eigen::AlignedBox3d& bounds, const ViewDirection& dir, const CameraParams& params,
+                  double rollRad) {
+  if (params.width < 2 || params.height < 2 || params.width > 8192 || params.height > 8192) {
+    throw InvalidArgument("camera resolution must be between 2 and 8192 pixels per side");
+  }
+  if (!(params.fovXDeg > 1 && params.fovXDeg < 170 && params.fovYDeg > 1 && params.fovYDeg < 170)) {
+    throw InvalidArgument("camera field of view must be between 1 and 170 degrees");
+  }
+  const Eigen::Vector3d u = dir.unit();
+  const Eigen::Matrix3d r = viewRotation(dir, rollRad);
 
   Camera cam;
   cam.width = params.width;

@@ -40,6 +40,11 @@ struct CameraParams {
   double fovYDeg = 40.0;
 };
 
+// The frame of a view at `dir`: z along the radius toward the centre, x along the latitude line
+// (toward increasing longitude), y = z × x; at the pole x is +y. `rollRad` turns it about z
+// (positive: x toward y). Cameras and the hand's palm frame both use it.
+Eigen::Matrix3d viewRotation(const ViewDirection& dir, double rollRad = 0.0);
+
 // Camera on the sphere at `dir`, depth axis along the radius at the centre, x axis along the
 // latitude line (toward increasing longitude), y = z × x, and backed off along the radius until
 // every corner of `bounds` lies inside the field of view. At the pole (lat = 90) the x axis is +y.

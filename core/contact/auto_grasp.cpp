@@ -1,0 +1,224 @@
+#include "core/contact/auto_grasp.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace semgrasp {
+
+namespace {
+
+// True when joint `j` is `link`'s parent joint or an ancestor of it.
+bool drives(const HandModel& hand, int j, int link) {
+  for (int pj = hand.links()[static_cast<size_t>(link)].parentJoint; pj >= 0;
+       pj = hand.links()[static_cast<size_t>(hand.joints()[static_cast<size_t>(pj)].parentLink)].parentJoint)
+    if (pj == j) return true;
+  return false;
+}
+
+// Largest distance any point of `link` can have from joint j's axis, whatever the joints between
+// them do: joint-origin hops along the chain are rigid, then the link's bounding sphere.
+double reach(const GraspWorld& world, const std::vector<Eigen::Isometry3d>& poses, int j, int link) {
+  const HandModel& hand = world.hand();
+  auto origin = [&](int joint) {
+    const HandJoint& hj = hand.joints()[static_cast<size_t>(joint)];
+    return Eigen::Vector3d(poses[static_cast<size_t>(hj.parentLink)] * hj.origin.translation());
+  };
+  std::vector<int> chain;  // joints from L's parent up to j
+  for (int pj = hand.links()[static_cast<size_t>(link)].parentJoint; pj >= 0;
+       pj = hand.links()[static_cast<size_t>(hand.joints()[static_cast<size_t>(pj)].parentLink)].parentJoint) {
+    chain.push_back(pj);
+    if (pj == j) break;
+  }
+  double r = 0.0;
+  for (size_t k = chain.size() - 1; k > 0; --k) r += (origin(chain[k]) - origin(chain[k - 1])).norm();
+  const auto& s = world.samples(link);
+  r += (origin(chain.front()) - poses[static_cast<size_t>(link)] * s.centre).norm() + s.radius;
+  return r;
+}
+
+struct Mover {
+  std::vector<int> joints;  // joint indices driven in this phase
+  std::vector<double> ratios;
+  std::vector<int> links;   // links they move
+  std::vector<double> speed;  // per link: bound on surface speed per unit DOF value
+};
+
+Mover makeMover(const GraspWorld& world, const std::vector<Eigen::Isometry3d>& poses, const HandDof& dof,
+                size_t firstJoint) {
+  const HandModel& hand = world.hand();
+  Mover m;
+  for (size_t k = firstJoint; k < dof.joints.size(); ++k) {
+    m.joints.push_back(dof.joints[k]);
+    m.ratios.push_back(dof.ratios[k]);
+  }
+  for (size_t l = 0; l < hand.links().size(); ++l) {
+    double speed = 0.0;
+    for (size_t k = 0; k < m.joints.size(); ++k)
+      if (drives(hand, m.joints[k], static_cast<int>(l)))
+        speed += m.ratios[k] * reach(world, poses, m.joints[k], static_cast<int>(l));
+    if (speed > 0.0) {
+      m.links.push_back(static_cast<int>(l));
+      m.speed.push_back(speed);
+    }
+  }
+  return m;
+}
+
+FingerOutcome closeDof(const GraspWorld& world, HandState& s, const HandDof& dof, const AutoGraspParams& p,
+                       const std::vector<std::string>& startCollisions) {
+  const HandModel& hand = world.hand();
+  FingerOutcome out;
+  out.dof = dof.name;
+  const auto poses0 = hand.linkPoses(s);
+  Mover phase = makeMover(world, poses0, dof, 0);
+  for (int l : phase.links)
+    if (std::find(startCollisions.begin(), startCollisions.end(), hand.links()[static_cast<size_t>(l)].name) !=
+        startCollisions.end()) {
+      out.stoppedBy = "start collision";
+      return out;
+    }
+  bool breakawayPhase = false;
+  const int proximalLink = hand.joints()[static_cast<size_t>(dof.joints.front())].childLink;
+  auto toBreakaway = [&](const char* why) {
+    out.stoppedBy = why;
+    if (!dof.breakaway || dof.joints.size() < 2 || breakawayPhase) return false;
+    breakawayPhase = true;
+    phase = makeMover(world, hand.linkPoses(s), dof, 1);
+    return true;
+  };
+  for (; out.steps < p.maxStepsPerFinger; ++out.steps) {
+    const auto poses = hand.linkPoses(s);
+    double dmin = std::numeric_limits<double>::infinity(), step = std::numeric_limits<double>::infinity();
+    int hitLink = -1;
+    for (size_t i = 0; i < phase.links.size(); ++i) {
+      const int l = phase.links[i];
+      const double d = world.linkDistance(l, poses[static_cast<size_t>(l)]).distance;
+      if (d < dmin) {
+        dmin = d;
+        hitLink = l;
+      }
+      // Each link may move until its own gap is half the contact distance.
+      step = std::min(step, (d - 0.5 * p.contactDistance) / phase.speed[i]);
+    }
+    if (dmin <= p.contactDistance) {
+      if (hitLink == proximalLink && toBreakaway("proximal contact")) continue;
+      out.stoppedBy = breakawayPhase ? "proximal contact, distal contact" : "contact";
+      return out;
+    }
+    double room = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < phase.joints.size(); ++k) {
+      const HandJoint& j = hand.joints()[static_cast<size_t>(phase.joints[k])];
+      room = std::min(room, (j.upper - s.joints[j.stateIndex]) / phase.ratios[k]);
+    }
+    if (room <= 1e-9) {
+      const HandJoint& first = hand.joints()[static_cast<size_t>(phase.joints.front())];
+      const bool firstAtLimit = first.upper - s.joints[first.stateIndex] <= 1e-9;
+      if (!breakawayPhase && firstAtLimit && toBreakaway("proximal joint limit")) continue;
+      out.stoppedBy = breakawayPhase ? out.stoppedBy + ", distal joint limit" : "joint limit";
+      return out;
+    }
+    const double dv = std::min(room, step);
+    for (size_t k = 0; k < phase.joints.size(); ++k) {
+      const HandJoint& j = hand.joints()[static_cast<size_t>(phase.joints[k])];
+      s.joints[j.stateIndex] = std::min(j.upper, s.joints[j.stateIndex] + phase.ratios[k] * dv);
+    }
+  }
+  out.stoppedBy = "step limit";
+  return out;
+}
+
+}  // namespace
+
+GraspResult autoGrasp(const GraspWorld& world, const HandState& pregrasp, const AutoGraspParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const HandModel& hand = world.hand();
+  hand.validate(pregrasp);
+  GraspResult r;
+  r.state = pregrasp;
+  r.startCollisions = world.collidingLinks(pregrasp);
+  for (const HandDof& dof : hand.dofs())
+    if (dof.closes) r.fingers.push_back(closeDof(world, r.state, dof, params, r.startCollisions));
+  r.contacts = findContacts(world, r.state, params, &r.tableContacts);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+std::vector<Contact> findContacts(const GraspWorld& world, const HandState& state, const AutoGraspParams& params,
+                                  std::vector<Contact>* tableContacts) {
+  const HandModel& hand = world.hand();
+  const auto poses = hand.linkPoses(state);
+  std::vector<Contact> contacts;
+  for (size_t l = 0; l < poses.size(); ++l) {
+    const int link = static_cast<int>(l);
+    if (world.linkDistance(link, poses[l]).distance > params.detectDistance) continue;
+    const auto& smp = world.samples(link);
+    std::vector<Contact> cand, table;
+    for (size_t i = 0; i < smp.points.size(); ++i) {
+      const Eigen::Vector3d p = poses[l] * smp.points[i];
+      const Eigen::Vector3d hn = poses[l].linear() * smp.normals[i];
+      if (world.options().table && p.z() - world.options().tableZ < params.detectDistance) {
+        Contact c;
+        c.position = Eigen::Vector3d(p.x(), p.y(), world.options().tableZ);
+        c.normal = -Eigen::Vector3d::UnitZ();
+        c.handPoint = p;
+        c.gap = std::max(0.0, p.z() - world.options().tableZ);
+        c.table = true;
+        table.push_back(c);
+      }
+      const auto mp = world.object().closestPoint(p, params.detectDistance);
+      if (!mp) continue;
+      Contact c;
+      c.position = mp->point;
+      c.handPoint = p;
+      c.gap = mp->distance;
+      // From the hand point to its closest object point is along the surface normal, whatever
+      // the mesh's winding; at zero gap fall back on the face normal, turned to face the hand.
+      Eigen::Vector3d n = mp->distance > 1e-6 ? Eigen::Vector3d((mp->point - p) / mp->distance) : -mp->faceNormal;
+      if (mp->distance <= 1e-6 && n.dot(hn) < 0) n = -n;
+      c.normal = n;
+      cand.push_back(c);
+    }
+    // Greedy clustering, nearest first: each cluster becomes one contact at its closest point.
+    for (auto* list : {&cand, &table}) {
+      std::stable_sort(list->begin(), list->end(), [](const Contact& a, const Contact& b) { return a.gap < b.gap; });
+      std::vector<Contact> kept;
+      for (const Contact& c : *list) {
+        bool merged = false;
+        for (const Contact& k : kept)
+          if ((k.position - c.position).norm() < params.clusterRadius) merged = true;
+        if (!merged) kept.push_back(c);
+      }
+      for (Contact& k : kept) {
+        k.link = link;
+        k.linkName = hand.links()[l].name;
+        (list == &cand ? contacts : (tableContacts ? *tableContacts : table)).push_back(k);
+      }
+    }
+  }
+  return contacts;
+}
+
+double approachToContact(const GraspWorld& world, HandState& state, double maxTravel, double gap, bool* touched) {
+  const HandModel& hand = world.hand();
+  hand.validate(state);
+  const Eigen::Vector3d axis = state.wrist.linear().col(2);
+  double travelled = 0.0;
+  if (touched) *touched = false;
+  for (int iter = 0; iter < 400 && travelled < maxTravel; ++iter) {
+    const auto poses = hand.linkPoses(state);
+    double dmin = std::numeric_limits<double>::infinity();
+    for (size_t l = 0; l < poses.size(); ++l)
+      dmin = std::min(dmin, world.linkDistance(static_cast<int>(l), poses[l]).distance);
+    if (dmin <= gap) {
+      if (touched) *touched = true;
+      break;
+    }
+    const double step = std::min(maxTravel - travelled, dmin - 0.5 * gap);
+    state.wrist.pretranslate(axis * step);
+    travelled += step;
+  }
+  return travelled;
+}
+
+}  // namespace semgrasp

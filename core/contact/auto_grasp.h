@@ -1,0 +1,59 @@
+#pragma once
+// Closing the hand as the real Barrett does. From a pre-grasp (wrist pose + DOF values), every
+// closing DOF drives its joints until a link touches: when the proximal link stops, the distal
+// keeps closing alone (breakaway); a touching distal link stops its finger; joint limits stop too.
+// Motion is by conservative advancement: each step is no larger than the gap divided by the
+// fastest possible surface speed of the moving links, so no link ever passes into the object;
+// fingers stop between contactDistance / 2 and contactDistance from it.
+#include <string>
+#include <vector>
+
+#include "core/contact/grasp_world.h"
+
+namespace semgrasp {
+
+struct Contact {
+  int link = -1;
+  std::string linkName;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();   // on the object surface, object frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();    // unit, into the object (the hand's force)
+  Eigen::Vector3d handPoint = Eigen::Vector3d::Zero();  // the link's nearest point, object frame
+  double gap = 0.0;                                     // metres between the two
+  bool table = false;                                   // touching the table, not the object
+};
+
+struct AutoGraspParams {
+  double contactDistance = 0.5e-3;  // a link closer than this has touched
+  double detectDistance = 1.0e-3;   // surface points closer than this are contacts
+  double clusterRadius = 0.006;     // contact points of one link closer than this merge
+  int maxStepsPerFinger = 500;
+};
+
+struct FingerOutcome {
+  std::string dof;
+  std::string stoppedBy;  // "contact", "proximal contact, distal contact", "joint limit", "start collision"
+  int steps = 0;
+};
+
+struct GraspResult {
+  HandState state;                          // final joint values
+  std::vector<Contact> contacts;            // object contacts (table contacts listed separately)
+  std::vector<Contact> tableContacts;
+  std::vector<std::string> startCollisions; // links colliding at the pre-grasp: reported, not fixed
+  std::vector<FingerOutcome> fingers;
+  double seconds = 0.0;
+};
+
+GraspResult autoGrasp(const GraspWorld& world, const HandState& pregrasp, const AutoGraspParams& params = {});
+
+// Contacts of a hand state: every link sample within detectDistance of the object, clustered per
+// link, each at the object-side closest point with the normal from the hand point to it.
+std::vector<Contact> findContacts(const GraspWorld& world, const HandState& state, const AutoGraspParams& params,
+                                  std::vector<Contact>* tableContacts = nullptr);
+
+// Translate the hand along its approach axis (+z of the root link) until a link comes within
+// `gap` of the object, at most `maxTravel`. Returns the travel; `touched` says whether it stopped on
+// contact.
+double approachToContact(const GraspWorld& world, HandState& state, double maxTravel, double gap, bool* touched);
+
+}  // namespace semgrasp

@@ -1,0 +1,173 @@
+#include "core/contact/grasp_world.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+namespace {
+
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+constexpr double kRelErr = 1.0;
+
+std::shared_ptr<Bvh> buildBvh(const TriangleMesh& mesh) {
+  auto model = std::make_shared<Bvh>();
+  std::vector<fcl::Vector3d> pts(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    tris.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]), static_cast<size_t>(t[2]));
+  model->beginModel(static_cast<int>(tris.size()), static_cast<int>(pts.size()));
+  model->addSubModel(pts, tris);
+  model->endModel();
+  return model;
+}
+
+// Points spread over the link surface (a barycentric grid per triangle), thinned to one per
+// voxel, each with its face normal: the points of a link that can touch something. Vertices alone
+// would leave the large flat faces (the palm) unsampled.
+GraspWorld::LinkSamples sampleLink(const TriangleMesh& mesh, double spacing) {
+  GraspWorld::LinkSamples s;
+  if (mesh.empty()) return s;
+  std::map<std::array<long, 3>, size_t> seen;
+  const auto& v = mesh.vertices;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = v[static_cast<size_t>(t[0])];
+    const Eigen::Vector3d& b = v[static_cast<size_t>(t[1])];
+    const Eigen::Vector3d& c = v[static_cast<size_t>(t[2])];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    if (n.norm() == 0.0) continue;
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int steps = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+    for (int i = 0; i <= steps; ++i)
+      for (int k = 0; i + k <= steps; ++k) {
+        const Eigen::Vector3d p = a + (b - a) * (double(i) / steps) + (c - a) * (double(k) / steps);
+        const std::array<long, 3> key{std::lround(std::floor(p.x() / spacing)), std::lround(std::floor(p.y() / spacing)),
+                                      std::lround(std::floor(p.z() / spacing))};
+        if (!seen.emplace(key, s.points.size()).second) continue;
+        s.points.push_back(p);
+        s.normals.push_back(n.normalized());
+      }
+  }
+  const Eigen::AlignedBox3d box = mesh.bounds();
+  s.centre = box.center();
+  for (const auto& p : mesh.vertices) s.radius = std::max(s.radius, (p - s.centre).norm());
+  return s;
+}
+
+}  // namespace
+
+struct GraspWorld::Fcl {
+  std::vector<std::shared_ptr<Bvh>> links;
+  std::shared_ptr<Bvh> object;
+};
+
+Eigen::Vector3d meshCentroid(const TriangleMesh& mesh) {
+  double vol = 0.0, area = 0.0;
+  Eigen::Vector3d cv = Eigen::Vector3d::Zero(), ca = Eigen::Vector3d::Zero();
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<size_t>(t[0])];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<size_t>(t[1])];
+    const Eigen::Vector3d& c = mesh.vertices[static_cast<size_t>(t[2])];
+    const double v = a.dot(b.cross(c)) / 6.0;  // signed tetrahedron with the origin
+    vol += v;
+    cv += v * (a + b + c) / 4.0;
+    const double ar = 0.5 * (b - a).cross(c - a).norm();
+    area += ar;
+    ca += ar * (a + b + c) / 3.0;
+  }
+  const double extent = mesh.bounds().diagonal().norm();
+  if (std::abs(vol) > 1e-6 * extent * extent * extent) return cv / vol;
+  return area > 0 ? Eigen::Vector3d(ca / area) : Eigen::Vector3d::Zero();
+}
+
+GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, const TriangleMesh& object, WorldOptions options)
+    : hand_(std::move(hand)), fcl_(std::make_unique<Fcl>()), options_(options) {
+  if (!hand_) throw InvalidArgument("GraspWorld needs a hand model");
+  if (object.empty()) throw InvalidArgument("GraspWorld needs a non-empty object mesh");
+  if (!std::isfinite(options_.tableZ)) throw InvalidArgument("table height is not finite");
+  objectQuery_ = std::make_unique<MeshQuery>(object);
+  fcl_->object = buildBvh(object);
+  for (const HandLink& l : hand_->links()) {
+    fcl_->links.push_back(l.mesh.empty() ? nullptr : buildBvh(l.mesh));
+    samples_.push_back(sampleLink(l.mesh, 0.002));
+  }
+  com_ = meshCentroid(object);
+  for (const auto& v : object.vertices) maxRadius_ = std::max(maxRadius_, (v - com_).norm());
+}
+
+GraspWorld::~GraspWorld() = default;
+
+double GraspWorld::tableDistance(int link, const Eigen::Isometry3d& pose, Eigen::Vector3d* lowest) const {
+  const TriangleMesh& mesh = hand_->links()[static_cast<size_t>(link)].mesh;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& v : mesh.vertices) {
+    const Eigen::Vector3d p = pose * v;
+    if (p.z() < best) {
+      best = p.z();
+      if (lowest) *lowest = p;
+    }
+  }
+  return best - options_.tableZ;
+}
+
+LinkDistance GraspWorld::linkDistance(int link, const Eigen::Isometry3d& pose) const {
+  LinkDistance out;
+  const auto& bvh = fcl_->links[static_cast<size_t>(link)];
+  if (!bvh) {
+    out.distance = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  // A relative error lets FCL prune early; the result is then an upper bound within a factor
+  // (1 + kRelErr) of the true distance, so dividing gives a safe lower bound for advancement.
+  fcl::DistanceRequestd req(true, false, kRelErr, 0.0);
+  fcl::DistanceResultd res;
+  fcl::distance(bvh.get(), pose, fcl_->object.get(), Eigen::Isometry3d::Identity(), req, res);
+  out.distance = std::max(0.0, res.min_distance / (1.0 + kRelErr));
+  out.linkPoint = res.nearest_points[0];
+  out.objectPoint = res.nearest_points[1];
+  if (options_.table) {
+    Eigen::Vector3d low;
+    const double dt = tableDistance(link, pose, &low);
+    if (dt < out.distance) {
+      out.distance = std::max(0.0, dt);
+      out.linkPoint = low;
+      out.objectPoint = Eigen::Vector3d(low.x(), low.y(), options_.tableZ);
+      out.table = true;
+    }
+  }
+  return out;
+}
+
+bool GraspWorld::linkCollides(int link, const Eigen::Isometry3d& pose) const {
+  const auto& bvh = fcl_->links[static_cast<size_t>(link)];
+  if (!bvh) return false;
+  if (options_.table && tableDistance(link, pose, nullptr) < 0.0) return true;
+  fcl::CollisionRequestd req;
+  fcl::CollisionResultd res;
+  fcl::collide(bvh.get(), pose, fcl_->object.get(), Eigen::Isometry3d::Identity(), req, res);
+  if (res.isCollision()) return true;
+  // FCL's mesh-mesh test only finds crossing triangles: a link wholly inside the object does not
+  // cross any, so test one of its points for containment.
+  const TriangleMesh& mesh = hand_->links()[static_cast<size_t>(link)].mesh;
+  return objectQuery_->contains(pose * mesh.vertices.front());
+}
+
+std::vector<std::string> GraspWorld::collidingLinks(const HandState& state) const {
+  std::vector<std::string> out;
+  const auto poses = hand_->linkPoses(state);
+  for (size_t l = 0; l < poses.size(); ++l)
+    if (linkCollides(static_cast<int>(l), poses[l])) out.push_back(hand_->links()[l].name);
+  return out;
+}
+
+}  // namespace semgrasp

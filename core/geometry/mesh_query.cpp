@@ -1,0 +1,147 @@
+#include "core/geometry/mesh_query.h"
+
+#include <embree3/rtcore.h>
+
+#include <limits>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+namespace {
+
+RTCDevice queryDevice() {
+  // One device for the process; devices are heavy and thread-safe, scenes are per mesh.
+  static RTCDevice device = [] {
+    RTCDevice d = rtcNewDevice("verbose=0");
+    if (d == nullptr) throw Error("Embree unavailable: rtcNewDevice failed");
+    return d;
+  }();
+  return device;
+}
+
+struct PointQueryState {
+  const TriangleMesh* mesh;
+  Eigen::Vector3d p;
+  MeshPoint best;
+  double bestSq;
+};
+
+bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<PointQueryState*>(args->userPtr);
+  const Eigen::Vector3i& tri = s->mesh->triangles[args->primID];
+  const Eigen::Vector3d& a = s->mesh->vertices[static_cast<size_t>(tri[0])];
+  const Eigen::Vector3d& b = s->mesh->vertices[static_cast<size_t>(tri[1])];
+  const Eigen::Vector3d& c = s->mesh->vertices[static_cast<size_t>(tri[2])];
+  const Eigen::Vector3d q = closestPointOnTriangle(s->p, a, b, c);
+  const double sq = (q - s->p).squaredNorm();
+  if (sq >= s->bestSq) return false;
+  s->bestSq = sq;
+  s->best.point = q;
+  s->best.triangle = static_cast<int>(args->primID);
+  s->best.faceNormal = (b - a).cross(c - a).normalized();
+  args->query->radius = static_cast<float>(std::sqrt(sq)) * (1.0f + 1e-6f) + 1e-9f;
+  return true;
+}
+
+}  // namespace
+
+struct MeshQuery::Impl {
+  TriangleMesh mesh;
+  RTCScene scene = nullptr;
+};
+
+MeshQuery::MeshQuery(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+  if (mesh.empty()) throw InvalidArgument("cannot build geometric queries on an empty mesh");
+  impl_->mesh = mesh;
+  RTCDevice device = queryDevice();
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), mesh.vertices.size()));
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                            3 * sizeof(unsigned), mesh.triangles.size()));
+  if (vb == nullptr || ib == nullptr) throw Error("Embree: cannot allocate geometry buffers");
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vb[3 * i + static_cast<size_t>(k)] = static_cast<float>(mesh.vertices[i][k]);
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + static_cast<size_t>(k)] = static_cast<unsigned>(mesh.triangles[i][k]);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(scene);
+  impl_->scene = scene;
+}
+
+MeshQuery::~MeshQuery() {
+  if (impl_ && impl_->scene != nullptr) rtcReleaseScene(impl_->scene);
+}
+
+const TriangleMesh& MeshQuery::mesh() const { return impl_->mesh; }
+
+std::optional<MeshPoint> MeshQuery::closestPoint(const Eigen::Vector3d& p, double maxDistance) const {
+  RTCPointQuery q;
+  q.x = static_cast<float>(p.x());
+  q.y = static_cast<float>(p.y());
+  q.z = static_cast<float>(p.z());
+  q.time = 0.0f;
+  q.radius = static_cast<float>(maxDistance);
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  PointQueryState s{&impl_->mesh, p, {}, maxDistance * maxDistance};
+  rtcPointQuery(impl_->scene, &q, &ctx, pointQueryCallback, &s);
+  if (s.best.triangle < 0) return std::nullopt;
+  s.best.distance = std::sqrt(s.bestSq);
+  return s.best;
+}
+
+std::optional<RayHit> MeshQuery::intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double tMin,
+                                           double tMax) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(origin.x());
+  rh.ray.org_y = static_cast<float>(origin.y());
+  rh.ray.org_z = static_cast<float>(origin.z());
+  rh.ray.dir_x = static_cast<float>(dir.x());
+  rh.ray.dir_y = static_cast<float>(dir.y());
+  rh.ray.dir_z = static_cast<float>(dir.z());
+  rh.ray.tnear = static_cast<float>(tMin);
+  rh.ray.tfar = static_cast<float>(tMax);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  RayHit hit;
+  hit.t = rh.ray.tfar;
+  hit.triangle = static_cast<int>(rh.hit.primID);
+  const Eigen::Vector3i& tri = impl_->mesh.triangles[rh.hit.primID];
+  const auto& v = impl_->mesh.vertices;
+  const Eigen::Vector3d& a = v[static_cast<size_t>(tri[0])];
+  hit.faceNormal = (v[static_cast<size_t>(tri[1])] - a).cross(v[static_cast<size_t>(tri[2])] - a).normalized();
+  return hit;
+}
+
+bool MeshQuery::contains(const Eigen::Vector3d& p) const {
+  static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5774).normalized(),
+                                          Eigen::Vector3d(-0.3102, 0.8211, -0.4790).normalized(),
+                                          Eigen::Vector3d(0.6810, -0.2311, -0.6949).normalized()};
+  int insideVotes = 0;
+  for (const Eigen::Vector3d& d : dirs) {
+    int crossings = 0;
+    double t = 0.0;
+    // Step past each hit by a hair so the same triangle is not counted twice.
+    for (int guard = 0; guard < 10000; ++guard) {
+      const auto hit = intersect(p, d, t, std::numeric_limits<float>::max());
+      if (!hit) break;
+      ++crossings;
+      t = hit->t + 1e-7;
+    }
+    insideVotes += crossings % 2;
+  }
+  return insideVotes >= 2;
+}
+
+}  // namespace semgrasp
