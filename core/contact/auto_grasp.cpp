@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 namespace semgrasp {
@@ -128,6 +129,46 @@ FingerOutcome closeDof(const GraspWorld& world, HandState& s, const HandDof& dof
   return out;
 }
 
+// A link touching along a line or a face gives many close points. They are grouped by normal
+// (within 25 degrees of the group's nearest point), and each group is kept as at most 4 points
+// spread by farthest-point sampling: the corners that span its patch, which is what the grasp
+// wrench space needs, at a cost that does not grow with the patch's area.
+std::vector<Contact> reduceContacts(std::vector<Contact> cand, const AutoGraspParams& p) {
+  std::stable_sort(cand.begin(), cand.end(), [](const Contact& a, const Contact& b) { return a.gap < b.gap; });
+  const double cosGroup = std::cos(25.0 * M_PI / 180.0);
+  std::vector<std::vector<Contact>> groups;
+  for (const Contact& c : cand) {
+    bool placed = false;
+    for (auto& g : groups)
+      if (g.front().normal.dot(c.normal) >= cosGroup) {
+        g.push_back(c);
+        placed = true;
+        break;
+      }
+    if (!placed) groups.push_back({c});
+  }
+  std::vector<Contact> out;
+  for (const auto& g : groups) {
+    std::vector<const Contact*> chosen{&g.front()};
+    while (chosen.size() < 4) {
+      const Contact* far = nullptr;
+      double farDist = p.clusterRadius;
+      for (const Contact& c : g) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Contact* k : chosen) d = std::min(d, (k->position - c.position).norm());
+        if (d > farDist) {
+          farDist = d;
+          far = &c;
+        }
+      }
+      if (far == nullptr) break;
+      chosen.push_back(far);
+    }
+    for (const Contact* k : chosen) out.push_back(*k);
+  }
+  return out;
+}
+
 }  // namespace
 
 GraspResult autoGrasp(const GraspWorld& world, const HandState& pregrasp, const AutoGraspParams& params) {
@@ -179,17 +220,8 @@ std::vector<Contact> findContacts(const GraspWorld& world, const HandState& stat
       c.normal = n;
       cand.push_back(c);
     }
-    // Greedy clustering, nearest first: each cluster becomes one contact at its closest point.
     for (auto* list : {&cand, &table}) {
-      std::stable_sort(list->begin(), list->end(), [](const Contact& a, const Contact& b) { return a.gap < b.gap; });
-      std::vector<Contact> kept;
-      for (const Contact& c : *list) {
-        bool merged = false;
-        for (const Contact& k : kept)
-          if ((k.position - c.position).norm() < params.clusterRadius) merged = true;
-        if (!merged) kept.push_back(c);
-      }
-      for (Contact& k : kept) {
+      for (Contact& k : reduceContacts(*list, params)) {
         k.link = link;
         k.linkName = hand.links()[l].name;
         (list == &cand ? contacts : (tableContacts ? *tableContacts : table)).push_back(k);

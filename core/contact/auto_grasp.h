@@ -25,7 +25,7 @@ struct Contact {
 struct AutoGraspParams {
   double contactDistance = 0.5e-3;  // a link closer than this has touched
   double detectDistance = 1.0e-3;   // surface points closer than this are contacts
-  double clusterRadius = 0.006;     // contact points of one link closer than this merge
+  double clusterRadius = 0.006;     // points of one contact patch closer than this are one contact
   int maxStepsPerFinger = 500;
 };
 
