@@ -88,42 +88,58 @@ FingerOutcome closeDof(const GraspWorld& world, HandState& s, const HandDof& dof
     phase = makeMover(world, hand.linkPoses(s), dof, 1);
     return true;
   };
+  auto advanced = [&](const HandState& from, double dv) {
+    HandState t = from;
+    for (size_t k = 0; k < phase.joints.size(); ++k) {
+      const HandJoint& j = hand.joints()[static_cast<size_t>(phase.joints[k])];
+      t.joints[j.stateIndex] = std::min(j.upper, t.joints[j.stateIndex] + phase.ratios[k] * dv);
+    }
+    return t;
+  };
+  auto touching = [&](const HandState& t) {  // first moving link touching at t, or -1
+    const auto poses = hand.linkPoses(t);
+    for (int l : phase.links)
+      if (world.linkTouches(l, poses[static_cast<size_t>(l)])) return l;
+    return -1;
+  };
   for (; out.steps < p.maxStepsPerFinger; ++out.steps) {
-    const auto poses = hand.linkPoses(s);
-    double dmin = std::numeric_limits<double>::infinity(), step = std::numeric_limits<double>::infinity();
-    int hitLink = -1;
-    for (size_t i = 0; i < phase.links.size(); ++i) {
-      const int l = phase.links[i];
-      const double d = world.linkDistance(l, poses[static_cast<size_t>(l)]).distance;
-      if (d < dmin) {
-        dmin = d;
-        hitLink = l;
-      }
-      // Each link may move until its own gap is half the contact distance.
-      step = std::min(step, (d - 0.5 * p.contactDistance) / phase.speed[i]);
-    }
-    if (dmin <= p.contactDistance) {
-      if (hitLink == proximalLink && toBreakaway("proximal contact")) continue;
-      out.stoppedBy = breakawayPhase ? "proximal contact, distal contact" : "contact";
-      return out;
-    }
-    double room = std::numeric_limits<double>::infinity();
+    double speed = 0.0, room = std::numeric_limits<double>::infinity();
+    for (double v : phase.speed) speed = std::max(speed, v);
     for (size_t k = 0; k < phase.joints.size(); ++k) {
       const HandJoint& j = hand.joints()[static_cast<size_t>(phase.joints[k])];
       room = std::min(room, (j.upper - s.joints[j.stateIndex]) / phase.ratios[k]);
     }
-    if (room <= 1e-9) {
+    if (room <= 1e-12) {
       const HandJoint& first = hand.joints()[static_cast<size_t>(phase.joints.front())];
-      const bool firstAtLimit = first.upper - s.joints[first.stateIndex] <= 1e-9;
+      const bool firstAtLimit = first.upper - s.joints[first.stateIndex] <= 1e-12;
       if (!breakawayPhase && firstAtLimit && toBreakaway("proximal joint limit")) continue;
       out.stoppedBy = breakawayPhase ? out.stoppedBy + ", distal joint limit" : "joint limit";
       return out;
     }
-    const double dv = std::min(room, step);
-    for (size_t k = 0; k < phase.joints.size(); ++k) {
-      const HandJoint& j = hand.joints()[static_cast<size_t>(phase.joints[k])];
-      s.joints[j.stateIndex] = std::min(j.upper, s.joints[j.stateIndex] + phase.ratios[k] * dv);
+    // No point of a moving link travels more than maxStepMotion in one step.
+    const double dv = std::min(room, p.maxStepMotion / speed);
+    const HandState trial = advanced(s, dv);
+    int hit = touching(trial);
+    if (hit < 0) {
+      s = trial;
+      continue;
     }
+    // Bisect to the first touch, ending on the free side.
+    double lo = 0.0, hi = dv;
+    while ((hi - lo) * speed > p.contactTolerance) {
+      const double mid = 0.5 * (lo + hi);
+      const int h = touching(advanced(s, mid));
+      if (h >= 0) {
+        hi = mid;
+        hit = h;
+      } else {
+        lo = mid;
+      }
+    }
+    s = advanced(s, lo);
+    if (hit == proximalLink && toBreakaway("proximal contact")) continue;
+    out.stoppedBy = breakawayPhase ? "proximal contact, distal contact" : "contact";
+    return out;
   }
   out.stoppedBy = "step limit";
   return out;
@@ -217,6 +233,8 @@ std::vector<Contact> findContacts(const GraspWorld& world, const HandState& stat
       // the mesh's winding; at zero gap fall back on the face normal, turned to face the hand.
       Eigen::Vector3d n = mp->distance > 1e-6 ? Eigen::Vector3d((mp->point - p) / mp->distance) : -mp->faceNormal;
       if (mp->distance <= 1e-6 && n.dot(hn) < 0) n = -n;
+      // A hand point beside an edge, facing past it, is not pressing on anything.
+      if (mp->distance > 1e-4 && n.dot(hn) < std::cos(M_PI / 4)) continue;
       c.normal = n;
       cand.push_back(c);
     }
@@ -235,22 +253,53 @@ double approachToContact(const GraspWorld& world, HandState& state, double maxTr
   const HandModel& hand = world.hand();
   hand.validate(state);
   const Eigen::Vector3d axis = state.wrist.linear().col(2);
-  double travelled = 0.0;
+  const HandState start = state;
+  auto at = [&](double t) {
+    HandState s = start;
+    s.wrist.pretranslate(axis * t);
+    return s;
+  };
+  auto touching = [&](double t) {
+    const auto poses = hand.linkPoses(at(t));
+    for (size_t l = 0; l < poses.size(); ++l)
+      if (world.linkTouches(static_cast<int>(l), poses[l])) return true;
+    return false;
+  };
   if (touched) *touched = false;
-  for (int iter = 0; iter < 400 && travelled < maxTravel; ++iter) {
-    const auto poses = hand.linkPoses(state);
+  // Far away: jump by the distance (FCL, a lower bound) less a margin. Near: 1 mm steps checked
+  // for collision, then bisection to the first touch, and back off by `gap`.
+  double t = 0.0;
+  for (int iter = 0; iter < 50 && t < maxTravel; ++iter) {
+    const auto poses = hand.linkPoses(at(t));
     double dmin = std::numeric_limits<double>::infinity();
     for (size_t l = 0; l < poses.size(); ++l)
       dmin = std::min(dmin, world.linkDistance(static_cast<int>(l), poses[l]).distance);
-    if (dmin <= gap) {
-      if (touched) *touched = true;
-      break;
-    }
-    const double step = std::min(maxTravel - travelled, dmin - 0.5 * gap);
-    state.wrist.pretranslate(axis * step);
-    travelled += step;
+    if (dmin < 0.005) break;
+    t = std::min(maxTravel, t + dmin - 0.003);
   }
-  return travelled;
+  if (touching(t)) {  // started in contact
+    if (touched) *touched = true;
+    state = at(t);
+    return t;
+  }
+  while (t < maxTravel) {
+    const double next = std::min(maxTravel, t + 1e-3);
+    if (!touching(next)) {
+      t = next;
+      continue;
+    }
+    double lo = t, hi = next;
+    while (hi - lo > 1e-5) {
+      const double mid = 0.5 * (lo + hi);
+      (touching(mid) ? hi : lo) = mid;
+    }
+    t = std::max(t, lo - std::max(0.0, gap - (hi - lo)));
+    t = std::max(0.0, std::min(t, lo));
+    if (touched) *touched = true;
+    break;
+  }
+  state = at(t);
+  return t;
 }
 
 }  // namespace semgrasp

@@ -2,9 +2,11 @@
 // Closing the hand as the real Barrett does. From a pre-grasp (wrist pose + DOF values), every
 // closing DOF drives its joints until a link touches: when the proximal link stops, the distal
 // keeps closing alone (breakaway); a touching distal link stops its finger; joint limits stop too.
-// Motion is by conservative advancement: each step is no larger than the gap divided by the
-// fastest possible surface speed of the moving links, so no link ever passes into the object;
-// fingers stop between contactDistance / 2 and contactDistance from it.
+// Motion is in steps that move no point of a moving link more than maxStepMotion (a bound from
+// the joint-to-link distances, not an estimate), each checked for collision with FCL; a step
+// that touches is bisected until the touch is located within contactTolerance of surface travel,
+// and the finger stops on the free side. So no link ends inside the object, and an object part
+// thinner than maxStepMotion is the only thing a finger could step over.
 #include <string>
 #include <vector>
 
@@ -23,7 +25,9 @@ struct Contact {
 };
 
 struct AutoGraspParams {
-  double contactDistance = 0.5e-3;  // a link closer than this has touched
+  double maxStepMotion = 2.0e-3;    // metres of surface travel per closing step
+  double contactTolerance = 2.0e-5; // metres: where the first touch is located to
+  double contactDistance = 0.5e-3;  // approach: stop when a link is this close
   double detectDistance = 1.0e-3;   // surface points closer than this are contacts
   double clusterRadius = 0.006;     // points of one contact patch closer than this are one contact
   int maxStepsPerFinger = 500;

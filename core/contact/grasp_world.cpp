@@ -148,14 +148,19 @@ LinkDistance GraspWorld::linkDistance(int link, const Eigen::Isometry3d& pose) c
   return out;
 }
 
-bool GraspWorld::linkCollides(int link, const Eigen::Isometry3d& pose) const {
+bool GraspWorld::linkTouches(int link, const Eigen::Isometry3d& pose) const {
   const auto& bvh = fcl_->links[static_cast<size_t>(link)];
   if (!bvh) return false;
   if (options_.table && tableDistance(link, pose, nullptr) < 0.0) return true;
   fcl::CollisionRequestd req;
   fcl::CollisionResultd res;
   fcl::collide(bvh.get(), pose, fcl_->object.get(), Eigen::Isometry3d::Identity(), req, res);
-  if (res.isCollision()) return true;
+  return res.isCollision();
+}
+
+bool GraspWorld::linkCollides(int link, const Eigen::Isometry3d& pose) const {
+  if (hand_->links()[static_cast<size_t>(link)].mesh.empty()) return false;
+  if (linkTouches(link, pose)) return true;
   // FCL's mesh-mesh test only finds crossing triangles: a link wholly inside the object does not
   // cross any, so test one of its points for containment.
   const TriangleMesh& mesh = hand_->links()[static_cast<size_t>(link)].mesh;

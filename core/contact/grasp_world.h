@@ -44,6 +44,9 @@ class GraspWorld {
   LinkDistance linkDistance(int link, const Eigen::Isometry3d& pose) const;
   // True when the link intersects the object, lies entirely inside it, or goes below the table.
   bool linkCollides(int link, const Eigen::Isometry3d& pose) const;
+  // FCL intersection test with the object, or any vertex below the table; no containment test
+  // (for stepping a link that started outside).
+  bool linkTouches(int link, const Eigen::Isometry3d& pose) const;
   // Names of colliding links for a whole hand state.
   std::vector<std::string> collidingLinks(const HandState& state) const;
 

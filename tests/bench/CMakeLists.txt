@@ -4,3 +4,8 @@ find_package(benchmark REQUIRED)
 add_executable(semgrasp_micro_bench micro_bench.cpp)
 target_link_libraries(semgrasp_micro_bench PRIVATE semgrasp_core benchmark::benchmark)
 semgrasp_warnings(semgrasp_micro_bench)
+
+# Hand mechanics: auto-grasp, tactile, contacts (build/<preset>/tests/bench/semgrasp_hand_bench).
+add_executable(semgrasp_hand_bench hand_bench.cpp)
+target_link_libraries(semgrasp_hand_bench PRIVATE semgrasp_core benchmark::benchmark benchmark::benchmark_main)
+semgrasp_warnings(semgrasp_hand_bench)

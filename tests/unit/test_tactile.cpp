@@ -77,8 +77,12 @@ TEST(Tactile, PalmAndFingertipsPressedOnABox) {
   for (int i = 0; i < 24; ++i) {
     const TactileCell& c = h.tactileCells()[static_cast<size_t>(i)];
     const Eigen::Vector3d p = h.linkPoses(g.result.state)[0] * c.centre;
-    if (std::abs(p.x()) < 0.024 && std::abs(p.y()) < 0.024) EXPECT_GT(r[static_cast<size_t>(i)], 0.0) << i;
-    if (std::abs(p.x()) > 0.036 || std::abs(p.y()) > 0.036) EXPECT_EQ(r[static_cast<size_t>(i)], 0.0) << i;
+    if (std::abs(p.x()) < 0.024 && std::abs(p.y()) < 0.024) {
+      EXPECT_GT(r[static_cast<size_t>(i)], 0.0) << i;
+    }
+    if (std::abs(p.x()) > 0.036 || std::abs(p.y()) > 0.036) {
+      EXPECT_EQ(r[static_cast<size_t>(i)], 0.0) << i;
+    }
   }
 }
 
