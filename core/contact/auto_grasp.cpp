@@ -208,10 +208,14 @@ std::vector<Contact> findContacts(const GraspWorld& world, const HandState& stat
   std::vector<Contact> contacts;
   for (size_t l = 0; l < poses.size(); ++l) {
     const int link = static_cast<int>(l);
-    if (world.linkDistance(link, poses[l]).distance > params.detectDistance) continue;
     const auto& smp = world.samples(link);
     std::vector<Contact> cand, table;
-    for (size_t i = 0; i < smp.points.size(); ++i) {
+    const bool tableOn = world.options().table;
+    for (const auto& block : smp.blocks) {
+      const Eigen::Vector3d bc = poses[l] * block.centre;
+      const bool nearTable = tableOn && bc.z() - block.radius - world.options().tableZ < params.detectDistance;
+      if (!nearTable && !world.object().closestPoint(bc, block.radius + params.detectDistance)) continue;
+    for (size_t i = block.first; i < block.first + block.count; ++i) {
       const Eigen::Vector3d p = poses[l] * smp.points[i];
       const Eigen::Vector3d hn = poses[l].linear() * smp.normals[i];
       if (world.options().table && p.z() - world.options().tableZ < params.detectDistance) {
@@ -237,6 +241,7 @@ std::vector<Contact> findContacts(const GraspWorld& world, const HandState& stat
       if (mp->distance > 1e-4 && n.dot(hn) < std::cos(M_PI / 4)) continue;
       c.normal = n;
       cand.push_back(c);
+    }
     }
     for (auto* list : {&cand, &table}) {
       for (Contact& k : reduceContacts(*list, params)) {
@@ -266,14 +271,14 @@ double approachToContact(const GraspWorld& world, HandState& state, double maxTr
     return false;
   };
   if (touched) *touched = false;
-  // Far away: jump by the distance (FCL, a lower bound) less a margin. Near: 1 mm steps checked
+  // Far away: jump by a lower bound on the distance less a margin. Near: 1 mm steps checked
   // for collision, then bisection to the first touch, and back off by `gap`.
   double t = 0.0;
   for (int iter = 0; iter < 50 && t < maxTravel; ++iter) {
     const auto poses = hand.linkPoses(at(t));
     double dmin = std::numeric_limits<double>::infinity();
     for (size_t l = 0; l < poses.size(); ++l)
-      dmin = std::min(dmin, world.linkDistance(static_cast<int>(l), poses[l]).distance);
+      dmin = std::min(dmin, world.distanceLowerBound(static_cast<int>(l), poses[l]));
     if (dmin < 0.005) break;
     t = std::min(maxTravel, t + dmin - 0.003);
   }

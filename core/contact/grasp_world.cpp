@@ -58,6 +58,31 @@ GraspWorld::LinkSamples sampleLink(const TriangleMesh& mesh, double spacing) {
         s.normals.push_back(n.normalized());
       }
   }
+  // Regroup the samples by 10 mm block (ordered map: deterministic).
+  std::map<std::array<long, 3>, std::vector<size_t>> byBlock;
+  for (size_t i = 0; i < s.points.size(); ++i) {
+    const Eigen::Vector3d& p = s.points[i];
+    byBlock[{std::lround(std::floor(p.x() / 0.01)), std::lround(std::floor(p.y() / 0.01)),
+             std::lround(std::floor(p.z() / 0.01))}]
+        .push_back(i);
+  }
+  std::vector<Eigen::Vector3d> pts, nrm;
+  for (const auto& [key, idx] : byBlock) {
+    GraspWorld::LinkSamples::Block b;
+    b.first = pts.size();
+    b.count = idx.size();
+    Eigen::AlignedBox3d bb;
+    for (size_t i : idx) bb.extend(s.points[i]);
+    b.centre = bb.center();
+    for (size_t i : idx) {
+      b.radius = std::max(b.radius, (s.points[i] - b.centre).norm());
+      pts.push_back(s.points[i]);
+      nrm.push_back(s.normals[i]);
+    }
+    s.blocks.push_back(b);
+  }
+  s.points = std::move(pts);
+  s.normals = std::move(nrm);
   const Eigen::AlignedBox3d box = mesh.bounds();
   s.centre = box.center();
   for (const auto& p : mesh.vertices) s.radius = std::max(s.radius, (p - s.centre).norm());
@@ -146,6 +171,21 @@ LinkDistance GraspWorld::linkDistance(int link, const Eigen::Isometry3d& pose) c
     }
   }
   return out;
+}
+
+double GraspWorld::distanceLowerBound(int link, const Eigen::Isometry3d& pose) const {
+  // Surface points lie within kCover of some sample (2 mm grid, thinned by 2 mm voxels).
+  constexpr double kCover = 0.004;
+  const auto& s = samples_[static_cast<size_t>(link)];
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& b : s.blocks) {
+    const Eigen::Vector3d c = pose * b.centre;
+    const double reach = b.radius + kCover;
+    const auto mp = objectQuery_->closestPoint(c, std::isfinite(best) ? best + reach : 1e3);
+    if (mp) best = std::min(best, mp->distance - reach);
+    if (options_.table) best = std::min(best, c.z() - options_.tableZ - reach);
+  }
+  return std::max(0.0, best);
 }
 
 bool GraspWorld::linkTouches(int link, const Eigen::Isometry3d& pose) const {

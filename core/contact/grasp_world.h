@@ -44,6 +44,8 @@ class GraspWorld {
   LinkDistance linkDistance(int link, const Eigen::Isometry3d& pose) const;
   // True when the link intersects the object, lies entirely inside it, or goes below the table.
   bool linkCollides(int link, const Eigen::Isometry3d& pose) const;
+  // A cheap lower bound on linkDistance from the sample blocks' spheres (loose by a few mm).
+  double distanceLowerBound(int link, const Eigen::Isometry3d& pose) const;
   // FCL intersection test with the object, or any vertex below the table; no containment test
   // (for stepping a link that started outside).
   bool linkTouches(int link, const Eigen::Isometry3d& pose) const;
@@ -54,7 +56,15 @@ class GraspWorld {
   struct LinkSamples {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     double radius = 0.0;
-    std::vector<Eigen::Vector3d> points, normals;
+    std::vector<Eigen::Vector3d> points, normals;  // sorted by block
+    // Samples grouped in 10 mm blocks, each with a bounding sphere: a block whose sphere is far
+    // from the object is skipped whole.
+    struct Block {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      double radius = 0.0;
+      size_t first = 0, count = 0;
+    };
+    std::vector<Block> blocks;
   };
   const LinkSamples& samples(int link) const { return samples_[static_cast<size_t>(link)]; }
 
