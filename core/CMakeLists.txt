@@ -5,6 +5,8 @@ find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+# Qhull's reentrant C library (grasp wrench space hulls); used only inside core/quality/*.cpp.
+find_package(Qhull CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 # Sources are globbed so that a new file in a stage folder needs no edit here.
@@ -17,7 +19,7 @@ target_compile_definitions(semgrasp_core
   PRIVATE SEMGRASP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(semgrasp_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS})
+  PRIVATE assimp::assimp embree nlohmann_json::nlohmann_json PNG::PNG Qhull::qhull_r ${CMAKE_DL_LIBS})
 semgrasp_warnings(semgrasp_core)
 
 # Hand model (URDF) and collision/distance (FCL), kept private like the others.

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
+#include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
 #include "core/common/bar_chart.h"
 #include "core/common/error.h"
@@ -9,8 +10,34 @@
 namespace semgrasp::cli {
 namespace {
 
+// A grasp file from `semgrasp grasp --json`: redraw the hand on its object in colour.
+int renderGrasp(const Args& args) {
+  args.allowOnly({"grasp", "output", "size", "models", "hand", "mu"});
+  const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
+  const StoredGraspPose stored = readGraspJson(args.required("grasp"), *hand);
+  const ObjectModel object = loadObject(stored.object, modelsDirFrom(args));
+  WorldOptions opts;
+  opts.table = stored.table;
+  const GraspWorld world(hand, object.mesh, opts);
+  const GraspEvalParams params = graspEvalParams(args);
+  GraspOutcome g;
+  g.grasp.state = stored.state;
+  g.grasp.contacts = findContacts(world, stored.state, params.autoGrasp);
+  g.tactile = readTactile(world, stored.state);
+  g.quality = contactQuality(world, g.grasp.contacts, params);
+  int w = 900, h = 700;
+  if (args.has("size") && std::sscanf(args.str("size").c_str(), "%dx%d", &w, &h) != 2)
+    throw InvalidArgument("--size takes WIDTHxHEIGHT, e.g. 900x700");
+  const std::string out = args.required("output");
+  saveGraspImage(world, g, out, w, h);
+  std::printf("%s grasp (%zu contacts, epsilon %.4f) -> %s\n", object.info.name.c_str(), g.grasp.contacts.size(),
+              g.quality.epsilon, out.c_str());
+  return 0;
+}
+
 int run(const Argv& argv) {
   const Args args(argv);
+  if (args.has("grasp")) return renderGrasp(args);
   args.allowOnly({"object", "view", "yaw", "output", "feature-png", "resolution", "fov-x", "fov-y", "renderer", "models"});
   const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
   const auto [lat, lon] = args.pair("view");
@@ -40,9 +67,10 @@ int run(const Argv& argv) {
   return 0;
 }
 
-SEMGRASP_COMMAND(CommandInfo{"render", "render one depth view of an object to PNG (and its feature histogram)",
+SEMGRASP_COMMAND(CommandInfo{"render", "render a depth view of an object, or a grasp in colour, to PNG",
                              "semgrasp render --object OBJECT --view LAT,LON -o PNG [--yaw DEG] [--feature-png PNG]\n"
-                             "                [--resolution 128] [--fov-x 48] [--fov-y 40] [--renderer embree|osmesa]",
+                             "                [--resolution 128] [--fov-x 48] [--fov-y 40] [--renderer embree|osmesa]\n"
+                             "semgrasp render --grasp GRASP.json -o PNG [--size 900x700]   (a file from grasp --json)",
                              run});
 
 }  // namespace

@@ -194,6 +194,11 @@ GraspResult autoGrasp(const GraspWorld& world, const HandState& pregrasp, const 
   GraspResult r;
   r.state = pregrasp;
   r.startCollisions = world.collidingLinks(pregrasp);
+  const auto startPoses = hand.linkPoses(pregrasp);
+  for (const std::string& name : r.startCollisions) {
+    const int l = hand.linkIndex(name);
+    r.startObstacles.push_back(world.linkBelowTable(l, startPoses[static_cast<size_t>(l)]) ? "table" : "object");
+  }
   for (const HandDof& dof : hand.dofs())
     if (dof.closes) r.fingers.push_back(closeDof(world, r.state, dof, params, r.startCollisions));
   r.contacts = findContacts(world, r.state, params, &r.tableContacts);

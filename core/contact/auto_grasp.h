@@ -44,6 +44,7 @@ struct GraspResult {
   std::vector<Contact> contacts;            // object contacts (table contacts listed separately)
   std::vector<Contact> tableContacts;
   std::vector<std::string> startCollisions; // links colliding at the pre-grasp: reported, not fixed
+  std::vector<std::string> startObstacles;  // for each: "object" or "table"
   std::vector<FingerOutcome> fingers;
   double seconds = 0.0;
 };

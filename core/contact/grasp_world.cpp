@@ -188,6 +188,11 @@ double GraspWorld::distanceLowerBound(int link, const Eigen::Isometry3d& pose) c
   return std::max(0.0, best);
 }
 
+bool GraspWorld::linkBelowTable(int link, const Eigen::Isometry3d& pose) const {
+  return options_.table && !hand_->links()[static_cast<size_t>(link)].mesh.empty() &&
+         tableDistance(link, pose, nullptr) < 0.0;
+}
+
 bool GraspWorld::linkTouches(int link, const Eigen::Isometry3d& pose) const {
   const auto& bvh = fcl_->links[static_cast<size_t>(link)];
   if (!bvh) return false;

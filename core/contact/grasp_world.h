@@ -49,6 +49,8 @@ class GraspWorld {
   // FCL intersection test with the object, or any vertex below the table; no containment test
   // (for stepping a link that started outside).
   bool linkTouches(int link, const Eigen::Isometry3d& pose) const;
+  // True when the link goes below the table (false when there is no table).
+  bool linkBelowTable(int link, const Eigen::Isometry3d& pose) const;
   // Names of colliding links for a whole hand state.
   std::vector<std::string> collidingLinks(const HandState& state) const;
 

@@ -1,0 +1,48 @@
+// semgrasp grasp: place the Barrett hand, close it on an object, and report joints, contacts,
+// the 96 tactile readings, epsilon and volume.
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/grasp_io.h"
+#include "app/cli/output.h"
+
+namespace semgrasp::cli {
+namespace {
+
+int run(const Argv& argv) {
+  const Args args(argv, kPregraspFlags);
+  std::set<std::string> known = kPregraspOptions;
+  known.insert(kPregraspFlags.begin(), kPregraspFlags.end());
+  known.insert({"object", "json", "image", "models", "hand"});
+  args.allowOnly(known);
+  const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
+  const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
+  const GraspWorld world(hand, object.mesh, worldOptions(args));
+  const GraspEvalParams params = graspEvalParams(args);
+  const Pregrasp pre = pregraspFromArgs(args, *hand, object);
+  const GraspOutcome g = runGrasp(world, pre, params);
+  std::printf("%s, %s (%s)\n", object.info.name.c_str(), pre.description.c_str(),
+              world.options().table ? "on the table" : "no table");
+  printGrasp(world, g);
+  if (args.has("json")) {
+    writeJson(args.str("json"), graspJson(world, object, g, params));
+    std::printf("grasp -> %s\n", args.str("json").c_str());
+  }
+  if (args.has("image")) {
+    saveGraspImage(world, g, args.str("image"));
+    std::printf("picture -> %s\n", args.str("image").c_str());
+  }
+  return 0;
+}
+
+SEMGRASP_COMMAND(CommandInfo{
+    "grasp", "close the Barrett hand on an object: joints, contacts, 96 tactile readings, epsilon, volume",
+    "semgrasp grasp --object OBJECT (--approach LAT,LON [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz)\n"
+    "               [--spread RAD] [--flex RAD] [--joints s,f1p,f1d,f2p,f2d,f3p,f3d] [--mu 0.5] [--no-table]\n"
+    "               [--json FILE] [--image PNG] [--hand SIDECAR.json]\n"
+    "  --approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
+    "  moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.",
+    run});
+
+}  // namespace
+}  // namespace semgrasp::cli

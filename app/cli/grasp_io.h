@@ -1,0 +1,49 @@
+#pragma once
+// Grasps on the command line: the pre-grasp options shared by `grasp` (and later `author`),
+// the grasp JSON (documented keys, frames and units) and the grasp picture.
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "app/cli/args.h"
+#include "core/grasp/grasp_outcome.h"
+#include "core/mesh/object_model.h"
+
+namespace semgrasp::cli {
+
+// --approach LAT,LON [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz ; --spread RAD
+// [--flex RAD] | --joints 7 values ; --no-table ; --mu MU
+extern const std::set<std::string> kPregraspOptions;
+extern const std::set<std::string> kPregraspFlags;
+
+struct Pregrasp {
+  HandState state;
+  bool moveIn = false;       // approach along +z until touching (from --approach)
+  double maxTravel = 0.0;
+  std::string description;  // "approach lat 20 lon 180, roll 90 deg, from 0.21 m"
+};
+
+WorldOptions worldOptions(const Args& args);
+GraspEvalParams graspEvalParams(const Args& args);
+Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectModel& object);
+
+// Closes the hand from the pre-grasp (moving in first when asked) and evaluates it.
+GraspOutcome runGrasp(const GraspWorld& world, Pregrasp pre, const GraspEvalParams& params);
+
+nlohmann::json graspJson(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g,
+                         const GraspEvalParams& params);
+// Reads back what graspJson wrote (object, wrist pose, joints, table): enough to redraw a grasp.
+struct StoredGraspPose {
+  std::string object;
+  HandState state;
+  bool table = true;
+};
+StoredGraspPose readGraspJson(const std::string& path, const HandModel& hand);
+
+// Draws the grasp (hand, object, contacts, tactile cells) to a PNG with OSMesa, no X server.
+void saveGraspImage(const GraspWorld& world, const GraspOutcome& g, const std::string& path, int width = 900,
+                    int height = 700);
+
+void printGrasp(const GraspWorld& world, const GraspOutcome& g);
+
+}  // namespace semgrasp::cli

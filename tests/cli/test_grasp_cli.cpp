@@ -1,0 +1,88 @@
+// `semgrasp grasp`: the documented keys, repeatability, an unstable grasp with its reason, and
+// bad input refused with the right exit code.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "core/common/atomic_file.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+using cli::runSemgrasp;
+using nlohmann::json;
+
+json graspJson(const std::vector<std::string>& args, const std::string& name) {
+  const std::string out = test::tempDir("grasp-cli-" + name) + "/g.json";
+  std::vector<std::string> a = args;
+  a.insert(a.end(), {"--json", out});
+  EXPECT_EQ(runSemgrasp(a), 0);
+  return json::parse(readFileBytes(out));
+}
+
+const std::vector<std::string> kMugGrasp = {"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--roll", "90"};
+
+}  // namespace
+
+TEST(GraspCli, StableMugGraspHasTheDocumentedKeys) {
+  const json j = graspJson(kMugGrasp, "keys");
+  EXPECT_GT(j.at("epsilon").get<double>(), 0.0);
+  EXPECT_GT(j.at("volume").get<double>(), 0.0);
+  EXPECT_TRUE(j.at("force_closure").get<bool>());
+  ASSERT_EQ(j.at("joints").size(), 7u);
+  for (const char* name : {"bh_j11_joint", "bh_j12_joint", "bh_j13_joint", "bh_j22_joint", "bh_j23_joint", "bh_j32_joint",
+                           "bh_j33_joint"})
+    EXPECT_TRUE(j.at("joints").contains(name)) << name;
+  ASSERT_GE(j.at("contacts").size(), 3u);
+  for (const auto& c : j.at("contacts")) {
+    EXPECT_EQ(c.at("position").size(), 3u);
+    EXPECT_EQ(c.at("normal").size(), 3u);
+    EXPECT_FALSE(c.at("link").get<std::string>().empty());
+  }
+  ASSERT_EQ(j.at("tactile").size(), 96u);
+  double total = 0;
+  for (const auto& f : j.at("tactile")) total += f.get<double>();
+  EXPECT_GT(total, 0.0);
+  EXPECT_GT(j.at("seconds").get<double>(), 0.0);
+}
+
+TEST(GraspCli, SameCommandSameGrasp) {
+  const json a = graspJson(kMugGrasp, "rep-a"), b = graspJson(kMugGrasp, "rep-b");
+  EXPECT_EQ(a.at("joints"), b.at("joints"));
+  EXPECT_EQ(a.at("tactile"), b.at("tactile"));
+  EXPECT_EQ(a.at("contacts"), b.at("contacts"));
+  EXPECT_EQ(a.at("epsilon"), b.at("epsilon"));
+}
+
+TEST(GraspCli, UnstableGraspSaysWhy) {
+  const json j = graspJson({"grasp", "--object", "phone_handset", "--approach", "60,0", "--roll", "90"}, "unstable");
+  EXPECT_EQ(j.at("epsilon").get<double>(), 0.0);
+  EXPECT_FALSE(j.at("reason").get<std::string>().empty());
+}
+
+TEST(GraspCli, PoseAndJointsAreAcceptedAndReproduceTheGrasp) {
+  const json g = graspJson(kMugGrasp, "pose-src");
+  const auto& p = g.at("wrist").at("position");
+  const auto& q = g.at("wrist").at("quaternion_wxyz");
+  std::string pose;
+  for (const auto& v : {p[0], p[1], p[2], q[0], q[1], q[2], q[3]}) pose += (pose.empty() ? "" : ",") + v.dump();
+  // From the final joints the hand is already closed: every finger touches at once.
+  std::string joints;
+  for (const auto& name : g.at("joint_order")) joints += (joints.empty() ? "" : ",") + g.at("joints").at(name.get<std::string>()).dump();
+  const json again = graspJson({"grasp", "--object", "ycb_025_mug", "--pose", pose, "--joints", joints}, "pose");
+  EXPECT_NEAR(again.at("epsilon").get<double>(), g.at("epsilon").get<double>(), 1e-6);
+}
+
+TEST(GraspCli, BadInputIsRefused) {
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "no_such_object", "--approach", "20,180"}), 1);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--pose", "0,0,nan,1,0,0,0"}), 2);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--pose", "0,0,0.3,2,0,0,0"}), 2);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--joints", "0,0,3,0,0,0,0"}), 2);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--spread", "5"}), 2);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--pose", "0,0,0,1,0,0,0"}), 2);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug"}), 2);
+  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--distance", "-1"}), 2);
+}
+
+}  // namespace semgrasp

@@ -1,0 +1,50 @@
+// The headless grasp picture: `grasp --image` and `render --grasp` write a PNG showing the hand
+// (blue) on the object, with red contacts and coloured tactile cells.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/cli/commands.h"
+#include "core/contact/grasp_placement.h"
+#include "core/grasp/grasp_scene.h"
+#include "core/mesh/object_model.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+
+TEST(GraspPicture, GraspImageAndRenderFromJson) {
+  const std::string dir = test::outputDir();
+  std::filesystem::create_directories(dir);
+  const std::string json = test::tempDir("grasp-picture") + "/mug.json";
+  ASSERT_EQ(cli::runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--roll", "90", "--json", json,
+                              "--image", dir + "/grasp_mug.png"}),
+            0);
+  EXPECT_GT(std::filesystem::file_size(dir + "/grasp_mug.png"), 10000u);
+  ASSERT_EQ(cli::runSemgrasp({"render", "--grasp", json, "-o", dir + "/grasp_mug_rendered.png", "--size", "320x240"}), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/grasp_mug_rendered.png"));
+}
+
+TEST(GraspPicture, HandBlueContactsRedTactileYellowToRed) {
+  const auto hand = HandModel::loadDefault();
+  const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  const GraspWorld world(hand, mug.mesh, {true, 0.0});
+  HandState s = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.2, M_PI / 2),
+                                    Eigen::VectorXd::Zero(4));
+  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  const GraspOutcome g = closeAndEvaluate(world, s);
+  const Scene scene = graspScene(world, g.grasp.state, g.grasp.contacts, g.tactile);
+  const SceneImage img = renderScenePixels(scene, frameScene(scene, graspViewDirection(scene), 400, 300));
+  int blue = 0, red = 0, yellowish = 0;
+  for (int v = 0; v < img.height; ++v)
+    for (int u = 0; u < img.width; ++u) {
+      const uint8_t* p = img.at(u, v);
+      if (p[2] > p[0] + 40 && p[2] > p[1] + 20) ++blue;
+      if (p[0] > 180 && p[1] < 80 && p[2] < 80) ++red;
+      if (p[0] > 200 && p[1] > 120 && p[2] < 60) ++yellowish;
+    }
+  EXPECT_GT(blue, 2000);  // the hand
+  EXPECT_GT(red + yellowish, 10);  // contacts and pressed cells
+  img.toRgbImage().savePng(test::outputDir() + "/grasp_mug_scene.png");
+}
+
+}  // namespace semgrasp
