@@ -131,3 +131,26 @@ TEST(AutoGrasp, ApproachStopsWithinTheGap) {
   EXPECT_GT(palmZ - 0.06, 0.0);
   EXPECT_LT(palmZ - 0.06, 2e-3);
 }
+
+// Any URDF hand with a sidecar loads and closes the same way: a two-finger test gripper.
+TEST(AutoGrasp, AnotherHandFromItsOwnUrdfAndSidecar) {
+  const auto gripper = HandModel::load(test::dataDir() + "/hands/gripper/gripper.hand.json");
+  EXPECT_EQ(gripper->links().size(), 3u);
+  EXPECT_EQ(gripper->reportedJoints().size(), 1u);  // right follows left
+  EXPECT_TRUE(gripper->tactileCells().empty());
+  // A 30 mm cube between the fingers, the palm just above it: both fingers swing in to touch.
+  const GraspWorld w(gripper, test::boxMesh({-0.015, -0.015, 0.0}, {0.015, 0.015, 0.03}));
+  Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+  wrist.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // palm down
+  wrist.translation() = Eigen::Vector3d(0, 0, 0.09);
+  const GraspResult r = autoGrasp(w, gripper->stateFromDofs(wrist, Eigen::VectorXd::Zero(1)));
+  ASSERT_EQ(r.fingers.size(), 1u);
+  EXPECT_EQ(r.fingers[0].stoppedBy, "contact");
+  EXPECT_TRUE(w.collidingLinks(r.state).empty());
+  bool left = false, right = false;
+  for (const Contact& c : r.contacts) {
+    left |= c.linkName == "left";
+    right |= c.linkName == "right";
+  }
+  EXPECT_TRUE(left && right);
+}
