@@ -5,6 +5,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
+#include "core/common/error.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -13,7 +14,7 @@ int run(const Argv& argv) {
   const Args args(argv, kPregraspFlags);
   std::set<std::string> known = kPregraspOptions;
   known.insert(kPregraspFlags.begin(), kPregraspFlags.end());
-  known.insert({"object", "json", "image", "models", "hand"});
+  known.insert({"object", "json", "image", "size", "models", "hand"});
   args.allowOnly(known);
   const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
@@ -29,7 +30,10 @@ int run(const Argv& argv) {
     std::printf("grasp -> %s\n", args.str("json").c_str());
   }
   if (args.has("image")) {
-    saveGraspImage(world, g, args.str("image"));
+    int w = 900, h = 700;
+    if (args.has("size") && (std::sscanf(args.str("size").c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16))
+      throw InvalidArgument("--size takes WIDTHxHEIGHT, e.g. 900x700");
+    saveGraspImage(world, g, args.str("image"), w, h);
     std::printf("picture -> %s\n", args.str("image").c_str());
   }
   return 0;
@@ -39,7 +43,7 @@ SEMGRASP_COMMAND(CommandInfo{
     "grasp", "close the Barrett hand on an object: joints, contacts, 96 tactile readings, epsilon, volume",
     "semgrasp grasp --object OBJECT (--approach LAT,LON [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz)\n"
     "               [--spread RAD] [--flex RAD] [--joints s,f1p,f1d,f2p,f2d,f3p,f3d] [--mu 0.5] [--no-table]\n"
-    "               [--json FILE] [--image PNG] [--hand SIDECAR.json]\n"
+    "               [--json FILE] [--image PNG [--size 900x700]] [--hand SIDECAR.json]\n"
     "  --approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
     "  moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.",
     run});

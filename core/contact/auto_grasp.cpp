@@ -238,12 +238,20 @@ std::vector<Contact> findContacts(const GraspWorld& world, const HandState& stat
       c.position = mp->point;
       c.handPoint = p;
       c.gap = mp->distance;
-      // From the hand point to its closest object point is along the surface normal, whatever
-      // the mesh's winding; at zero gap fall back on the face normal, turned to face the hand.
-      Eigen::Vector3d n = mp->distance > 1e-6 ? Eigen::Vector3d((mp->point - p) / mp->distance) : -mp->faceNormal;
-      if (mp->distance <= 1e-6 && n.dot(hn) < 0) n = -n;
-      // A hand point beside an edge, facing past it, is not pressing on anything.
-      if (mp->distance > 1e-4 && n.dot(hn) < std::cos(M_PI / 4)) continue;
+      // On a face the closest point lies straight along the face normal from the hand point, and
+      // that normal is the contact's. At an edge or vertex the object's normal is not defined and
+      // the pressing pad's own normal is used, unless the point faces past the edge.
+      const Eigen::Vector3d toObject = mp->point - p;
+      const bool onFace = mp->distance <= 1e-6 || std::abs(toObject.dot(mp->faceNormal)) >= 0.999 * mp->distance;
+      Eigen::Vector3d n;
+      if (onFace && mp->distance > 1e-6) {
+        n = toObject / mp->distance;
+      } else if (onFace) {
+        n = mp->faceNormal.dot(hn) > 0 ? Eigen::Vector3d(mp->faceNormal) : Eigen::Vector3d(-mp->faceNormal);
+      } else {
+        if (mp->distance > 1e-4 && toObject.dot(hn) < std::cos(M_PI / 3) * mp->distance) continue;
+        n = hn;
+      }
       c.normal = n;
       cand.push_back(c);
     }
