@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 
 #include "core/common/error.h"
 
@@ -91,7 +92,31 @@ GraspWorld::LinkSamples sampleLink(const TriangleMesh& mesh, double spacing) {
 
 }  // namespace
 
+// The hand side (link BVHs and samples) depends on the hand only: built once per HandModel and
+// shared by every world made with it, so that a new object costs only its own BVH.
+struct HandSide {
+  std::vector<std::shared_ptr<Bvh>> links;
+  std::vector<GraspWorld::LinkSamples> samples;
+};
+
+namespace {
+std::shared_ptr<const HandSide> handSide(const HandModel& hand) {
+  static std::mutex mutex;
+  static std::map<const HandModel*, std::weak_ptr<const HandSide>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (auto found = cache[&hand].lock()) return found;
+  auto side = std::make_shared<HandSide>();
+  for (const HandLink& l : hand.links()) {
+    side->links.push_back(l.mesh.empty() ? nullptr : buildBvh(l.mesh));
+    side->samples.push_back(sampleLink(l.mesh, 0.002));
+  }
+  cache[&hand] = side;
+  return side;
+}
+}  // namespace
+
 struct GraspWorld::Fcl {
+  std::shared_ptr<const HandSide> hand;  // keeps the HandModel's entry alive with this world
   std::vector<std::shared_ptr<Bvh>> links;
   std::shared_ptr<Bvh> object;
 };
@@ -122,10 +147,9 @@ GraspWorld::GraspWorld(std::shared_ptr<const HandModel> hand, const TriangleMesh
   if (!std::isfinite(options_.tableZ)) throw InvalidArgument("table height is not finite");
   objectQuery_ = std::make_unique<MeshQuery>(object);
   fcl_->object = buildBvh(object);
-  for (const HandLink& l : hand_->links()) {
-    fcl_->links.push_back(l.mesh.empty() ? nullptr : buildBvh(l.mesh));
-    samples_.push_back(sampleLink(l.mesh, 0.002));
-  }
+  fcl_->hand = handSide(*hand_);
+  fcl_->links = fcl_->hand->links;
+  samples_ = fcl_->hand->samples;
   com_ = meshCentroid(object);
   for (const auto& v : object.vertices) maxRadius_ = std::max(maxRadius_, (v - com_).norm());
 }
