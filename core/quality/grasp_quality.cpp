@@ -83,7 +83,7 @@ GraspQuality wrenchSetQuality(const std::vector<Wrench>& wrenches, bool computeV
     return q;
   }
   const std::vector<double> points(m.data(), m.data() + m.size());
-  const hull::FacetDistance nearest = hull::nearestFacetDistance(points);
+  const hull::FacetDistance nearest = hull::nearestFacetDistance(points, computeVolume);
   if (!nearest.ok) {
     q.reason = "qhull failed: " + nearest.error;
     return q;
@@ -98,11 +98,10 @@ GraspQuality wrenchSetQuality(const std::vector<Wrench>& wrenches, bool computeV
     q.reason = "origin outside the grasp wrench space";
   }
   if (computeVolume) {
-    const hull::Volume v = hull::hullVolume(points);
-    if (v.ok) {
-      q.volume = v.volume;
+    if (nearest.volumeOk) {
+      q.volume = nearest.volume;
     } else if (q.reason.empty()) {
-      q.reason = "qhull failed (volume): " + v.error;
+      q.reason = "qhull failed to compute the volume";
     }
   }
   return q;

@@ -138,10 +138,48 @@ struct LazyContext {
   int count;
   unsigned char* used;  // seeds and added points
   double* scratch;      // 6 * count doubles for planesSupport
+  bool wantVolume;      // then go on to the full hull once epsilon is certified
   bool certified;
   double distance;
   int added;
+  bool volumeOk;
+  double volume;
 };
+
+// Hands every point still outside to qhull, in the outside set of the facet it is farthest
+// beyond (as qh_partitionall would), lets qh_buildhull add them in its own furthest-first order,
+// then takes the volume if all planes support all points.
+void completeHull(qhT* qh, LazyContext* c, double tol) {
+  for (int i = 0; i < c->count; ++i) {
+    if (c->used[i] != 0) continue;
+    double* p = c->points + kDim * i;
+    facetT* best = nullptr;
+    double bestDist = tol;
+    for (facetT* f = qh->facet_list; f != nullptr && f->next != nullptr; f = f->next) {
+      const double* n = f->normal;
+      const double d = f->offset + p[0] * n[0] + p[1] * n[1] + p[2] * n[2] + p[3] * n[3] + p[4] * n[4] + p[5] * n[5];
+      if (d > bestDist) {
+        bestDist = d;
+        best = f;
+      }
+    }
+    if (best == nullptr) continue;  // inside: stays inside as the hull grows
+    if (qh_setsize(qh, best->outsideset) == 0 || bestDist > best->furthestdist) {
+      qh_setappend(qh, &best->outsideset, p);  // the furthest point goes last
+      best->furthestdist = bestDist;
+    } else {
+      qh_setappend2ndlast(qh, &best->outsideset, p);
+    }
+    ++qh->num_outside;
+    c->used[i] = 1;
+  }
+  qh_buildhull(qh);
+  const int m = gatherCoordinateMajor(c->points, nullptr, c->count, c->scratch);
+  if (!planesSupport(qh, c->scratch, m, supportTolerance(qh))) return;
+  qh_getarea(qh, qh->facet_list);
+  c->volume = qh->totvol;
+  c->volumeOk = true;
+}
 
 void lazyBody(qhT* qh, void* context) {
   auto* c = static_cast<LazyContext*>(context);
@@ -160,6 +198,7 @@ void lazyBody(qhT* qh, void* context) {
       const int m = gatherCoordinateMajor(c->points, c->used, c->count, c->scratch);
       c->certified = planesSupport(qh, c->scratch, m, supportTolerance(qh));
       c->distance = -f->offset;
+      if (c->certified && c->wantVolume) completeHull(qh, c, tol);
       return;
     }
     if (c->used[far] != 0) return;  // qhull kept it out (merged as coplanar): caller falls back
@@ -244,9 +283,9 @@ std::vector<int> chooseSeeds(const std::vector<double>& pts, int count) {
 
 }  // namespace
 
-FacetDistance nearestFacetDistance(const std::vector<double>& points) {
+FacetDistance nearestFacetDistance(const std::vector<double>& points, bool withVolume) {
   const int count = static_cast<int>(points.size() / kDim);
-  if (count <= kDim) return {false, 0.0, 0, 0, "fewer than 7 points"};
+  if (count <= kDim) return {false, 0.0, 0, 0, false, 0.0, "fewer than 7 points"};
   const std::vector<int> seeds = chooseSeeds(points, count);
   std::vector<double> seedCoords;
   for (int s : seeds) seedCoords.insert(seedCoords.end(), points.begin() + kDim * s, points.begin() + kDim * (s + 1));
@@ -254,34 +293,45 @@ FacetDistance nearestFacetDistance(const std::vector<double>& points) {
   std::string error;
   // 'Q0' (no merging) first: several times cheaper. Where roundoff defeats it (qhull stops, or
   // a plane fails planesSupport) the default merging options ('Qx' in 6-D) take over.
-  int attempt = 0;
+  FacetDistance out;
   for (const char* options : {"qhull Q0", "qhull"}) {
     std::string command = options;
     std::vector<unsigned char> used(static_cast<size_t>(count), 0);
     for (int s : seeds) used[static_cast<size_t>(s)] = 1;
     LazyContext c{command.data(), seedCoords.data(), static_cast<int>(seeds.size()), coords.data(), count, used.data(),
-                  scratch.data(), false, 0.0, 0};
+                  scratch.data(), withVolume, false, 0.0, 0, false, 0.0};
     Session session;
-    const int code = runGuarded(session.qh(), lazyBody, &c);
-    if (code == 0 && c.certified) return {true, c.distance, static_cast<int>(seeds.size()) + c.added, attempt, ""};
+    const int code = runGuarded(session.qh(), lazyBody, &c);  // may stop while completing the hull
+    if (c.certified) {
+      out = {true, c.distance, static_cast<int>(seeds.size()) + c.added, out.fallbacks, code == 0 && c.volumeOk, c.volume, ""};
+      break;
+    }
     error = code != 0 ? session.firstMessageLine() : "the lazy hull did not converge";
-    ++attempt;
+    ++out.fallbacks;
   }
-  FacetDistance full = nearestFacetDistanceFullHull(points);
-  full.fallbacks = attempt;
-  if (!full.ok) full.error += " (lazy: " + error + ")";
-  return full;
+  if (!out.ok) {
+    const int fallbacks = out.fallbacks;
+    out = nearestFacetDistanceFullHull(points);
+    out.fallbacks = fallbacks;
+    if (!out.ok) out.error += " (lazy: " + error + ")";
+  }
+  if (out.ok && withVolume && !out.volumeOk) {
+    const Volume v = hullVolume(points);
+    out.volumeOk = v.ok;
+    out.volume = v.volume;
+  }
+  return out;
 }
 
 FacetDistance nearestFacetDistanceFullHull(const std::vector<double>& points) {
   const int count = static_cast<int>(points.size() / kDim);
-  if (count <= kDim) return {false, 0.0, 0, 0, "fewer than 7 points"};
+  if (count <= kDim) return {false, 0.0, 0, 0, false, 0.0, "fewer than 7 points"};
   std::string command = "qhull";
   std::vector<double> coords = points;
   FullContext c{command.data(), coords.data(), count, false, false, nullptr, true, 0.0, 0.0};
   Session session;
-  if (runGuarded(session.qh(), fullBody, &c) != 0) return {false, 0.0, count, 0, session.firstMessageLine()};
-  return {true, c.distance, count, 0, ""};
+  if (runGuarded(session.qh(), fullBody, &c) != 0) return {false, 0.0, count, 0, false, 0.0, session.firstMessageLine()};
+  return {true, c.distance, count, 0, false, 0.0, ""};
 }
 
 Volume hullVolume(const std::vector<double>& points) {

@@ -75,6 +75,7 @@ void BM_LazyHullPointsUsed(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(d = hull::nearestFacetDistance(flat));
   state.counters["eps"] = d.distance;
   state.counters["used"] = d.pointsUsed;
+  state.counters["fallbacks"] = d.fallbacks;
 }
 
 // 3, 5, 8, 10 contacts on the mug; 16 means the cube.

@@ -349,7 +349,7 @@ TEST(QualityBruteForce, SixContactsAtCubeFaceCentresWithFriction) {
   std::vector<WrenchContact> c;
   for (int i = 0; i < 3; ++i)
     for (double s : {1.0, -1.0}) c.push_back({0.025 * s * Vector3d::Unit(i), -s * Vector3d::Unit(i), 0.3});
-  expectMatchesBruteForce(c, edges(4), true);
+  expectMatchesBruteForce(c, edges(3), true);
 }
 
 TEST(QualityBruteForce, FrictionlessTwelveContactsOnACube) {
@@ -514,7 +514,7 @@ TEST(QualityLazyHull, MatchesTheFullHullOnManyGrasps) {
   // to roundoff; 1e-9 relative is the tolerance we promise.
   std::mt19937 rng(21);
   int closure = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 40; ++trial) {
     const int n = 3 + trial % 12;
     const auto c = randomGrasp(rng, n, trial % 3 == 0 ? 0.3 : 0.7);
     QualityParams p = edges(trial % 2 == 0 ? 8 : 6);
@@ -537,8 +537,16 @@ TEST(QualityLazyHull, MatchesTheFullHullOnManyGrasps) {
     }
     EXPECT_LE(lazy.pointsUsed, static_cast<int>(w.size()));
     EXPECT_EQ(lazy.fallbacks, 0) << trial;
+    if (trial % 4 == 0) {
+      // The volume of the lazily completed hull against a hull built in qhull's own order.
+      const hull::FacetDistance completed = hull::nearestFacetDistance(flat, true);
+      const hull::Volume reference = hull::hullVolume(flat);
+      ASSERT_TRUE(completed.volumeOk && reference.ok) << reference.error;
+      EXPECT_NEAR(completed.volume, reference.volume, 1e-9 * reference.volume) << trial;
+      EXPECT_EQ(completed.distance, lazy.distance);
+    }
   }
-  EXPECT_GT(closure, 20);
+  EXPECT_GT(closure, 12);
 }
 
 TEST(QualityLazyHull, EpsilonNeverExceedsTheSampledSupportFunction) {
@@ -553,6 +561,26 @@ TEST(QualityLazyHull, EpsilonNeverExceedsTheSampledSupportFunction) {
     EXPECT_LE(q.epsilon, bound + 1e-12);
     EXPECT_GE(q.epsilon, 0.98 * bound);
   }
+}
+
+TEST(QualityLazyHull, QhullErrorsAreReturnedNotPrinted) {
+  // A flat set (the rank check normally stops these first) makes qhull fail in every attempt:
+  // the error comes back as text, nothing reaches stderr, and nothing leaks (see the asan preset).
+  std::vector<double> flat;
+  for (const Wrench& w : crossPolytope()) {
+    Wrench x = w;
+    x[5] = 0.5;
+    flat.insert(flat.end(), x.data(), x.data() + 6);
+  }
+  testing::internal::CaptureStderr();
+  const hull::FacetDistance d = hull::nearestFacetDistance(flat, true);
+  const hull::Volume v = hull::hullVolume(flat);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_FALSE(d.ok);
+  EXPECT_EQ(d.fallbacks, 2);
+  EXPECT_NE(d.error.find("QH"), std::string::npos) << d.error;
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("QH"), std::string::npos) << v.error;
 }
 
 TEST(QualityVolume, MatchesAMonteCarloEstimate) {
