@@ -9,3 +9,8 @@ semgrasp_warnings(semgrasp_micro_bench)
 add_executable(semgrasp_hand_bench hand_bench.cpp)
 target_link_libraries(semgrasp_hand_bench PRIVATE semgrasp_core benchmark::benchmark benchmark::benchmark_main)
 semgrasp_warnings(semgrasp_hand_bench)
+
+# Grasp quality: epsilon with and without volume for 3-16 contacts (semgrasp_quality_bench).
+add_executable(semgrasp_quality_bench quality_bench.cpp)
+target_link_libraries(semgrasp_quality_bench PRIVATE semgrasp_core benchmark::benchmark)
+semgrasp_warnings(semgrasp_quality_bench)
