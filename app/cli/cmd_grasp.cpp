@@ -6,6 +6,7 @@
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
 #include "core/common/error.h"
+#include "core/planning/task_constraints.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -14,7 +15,7 @@ int run(const Argv& argv) {
   const Args args(argv, kPregraspFlags);
   std::set<std::string> known = kPregraspOptions;
   known.insert(kPregraspFlags.begin(), kPregraspFlags.end());
-  known.insert({"object", "json", "image", "size", "models", "hand"});
+  known.insert({"object", "json", "image", "size", "models", "hand", "task"});
   args.allowOnly(known);
   const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
@@ -25,8 +26,16 @@ int run(const Argv& argv) {
   std::printf("%s, %s (%s)\n", object.info.name.c_str(), pre.description.c_str(),
               world.options().table ? "on the table" : "no table");
   printGrasp(world, g);
+  nlohmann::json j = graspJson(world, object, g, params);
+  if (args.has("task")) {
+    const ConstraintCheck c = checkTaskConstraint(args.str("task"), object, *hand, g.grasp.state, g.grasp.contacts);
+    std::printf("task %s: %s (%s)\n", args.str("task").c_str(), c.ok ? "constraint holds" : "constraint FAILS", c.detail.c_str());
+    j["task"] = args.str("task");
+    j["constraint_ok"] = c.ok;
+    j["constraint"] = c.detail;
+  }
   if (args.has("json")) {
-    writeJson(args.str("json"), graspJson(world, object, g, params));
+    writeJson(args.str("json"), j);
     std::printf("grasp -> %s\n", args.str("json").c_str());
   }
   if (args.has("image")) {
@@ -41,11 +50,12 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "grasp", "close the Barrett hand on an object: joints, contacts, 96 tactile readings, epsilon, volume",
-    "semgrasp grasp --object OBJECT (--approach LAT,LON [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz)\n"
+    "semgrasp grasp --object OBJECT (--approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz)\n"
     "               [--spread RAD] [--flex RAD] [--joints s,f1p,f1d,f2p,f2d,f3p,f3d] [--mu 0.5] [--no-table]\n"
-    "               [--json FILE] [--image PNG [--size 900x700]] [--hand SIDECAR.json]\n"
+    "               [--task LABEL] [--json FILE] [--image PNG [--size 900x700]] [--hand SIDECAR.json]\n"
     "  --approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
-    "  moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.",
+    "  moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.\n"
+    "  --task: also check a task's constraint (pour-water, answer-call, pull-push, push-sideways, hold-and-drill).",
     run});
 
 }  // namespace

@@ -14,7 +14,7 @@ namespace semgrasp::cli {
 
 using nlohmann::json;
 
-const std::set<std::string> kPregraspOptions = {"approach", "distance", "roll", "pose", "spread", "flex", "joints", "mu"};
+const std::set<std::string> kPregraspOptions = {"approach", "aim", "distance", "roll", "pose", "spread", "flex", "joints", "mu"};
 const std::set<std::string> kPregraspFlags = {"no-table"};
 
 namespace {
@@ -71,13 +71,20 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
     const auto [lat, lon] = args.pair("approach");
     const Eigen::AlignedBox3d box = object.mesh.bounds();
     const double radius = 0.5 * box.diagonal().norm();
-    const double distance = args.number("distance", radius + 0.12);
+    Eigen::Vector3d aim = box.center();
+    if (args.has("aim")) {
+      const auto v = numbers(args.str("aim"), "--aim");
+      if (v.size() != 3) throw InvalidArgument("--aim takes 3 numbers: x,y,z in metres, object frame");
+      aim = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    const double distance = args.number("distance", radius + 0.12 + (aim - box.center()).norm());
     if (!(distance > 0) || !std::isfinite(distance)) throw InvalidArgument("--distance must be a positive number of metres");
     const double rollDeg = args.number("roll", 0.0);
-    wrist = wristOnViewSphere(hand, box.center(), {lat, lon}, distance, rollDeg * M_PI / 180.0);
+    wrist = wristOnViewSphere(hand, aim, {lat, lon}, distance, rollDeg * M_PI / 180.0);
     pre.moveIn = true;
     pre.maxTravel = distance;
     desc << "approach lat " << lat << " lon " << lon << ", roll " << rollDeg << " deg, palm from " << distance << " m";
+    if (args.has("aim")) desc << " aimed at (" << aim.x() << ", " << aim.y() << ", " << aim.z() << ")";
   }
   if (args.has("joints")) {
     if (args.has("spread") || args.has("flex")) throw InvalidArgument("--joints replaces --spread and --flex");

@@ -11,7 +11,7 @@
 
 namespace semgrasp::cli {
 
-// --approach LAT,LON [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz ; --spread RAD
+// --approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz ; --spread RAD
 // [--flex RAD] | --joints 7 values ; --no-table ; --mu MU
 extern const std::set<std::string> kPregraspOptions;
 extern const std::set<std::string> kPregraspFlags;

@@ -128,9 +128,10 @@ AffordanceMap loadMap(const std::string& path) {
   std::memcpy(&version, bytes.data() + 8, 4);
   std::memcpy(&bom, bytes.data() + 12, 4);
   if (bom != kByteOrderMark) throw FileError(path, "map file was written with another byte order");
-  if (version != kMapFormatVersion) {
-    throw FileError(path, "map format version " + std::to_string(version) + " is not supported (this program reads version " +
-                              std::to_string(kMapFormatVersion) + "); rebuild the map with semgrasp build-map");
+  if (version < kOldestMapFormatVersion || version > kMapFormatVersion) {
+    throw FileError(path, "map format version " + std::to_string(version) + " is not supported (this program reads versions " +
+                              std::to_string(kOldestMapFormatVersion) + " to " + std::to_string(kMapFormatVersion) +
+                              "); rebuild the map with semgrasp build-map");
   }
   if (bytes.size() < 20) throw FileError(path, "map file is truncated");
   const size_t body = bytes.size() - 4;

@@ -11,7 +11,10 @@
 
 namespace semgrasp {
 
-constexpr uint32_t kMapFormatVersion = 1;
+// Version 2: grasp records are semantic grasps ("semgrasp-sg" JSON, core/semantic). Version 1
+// files (bags always empty) are still read.
+constexpr uint32_t kMapFormatVersion = 2;
+constexpr uint32_t kOldestMapFormatVersion = 1;
 
 void saveMap(const AffordanceMap& map, const std::string& path);
 // Throws FileError naming the file: missing, foreign (not a map), other version, truncated,

@@ -1,0 +1,70 @@
+// semgrasp map show | remove-grasp: what a map holds, and taking one semantic grasp out.
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/output.h"
+#include "core/common/error.h"
+#include "core/map/map_io.h"
+#include "core/semantic/semantic_grasp.h"
+
+namespace semgrasp::cli {
+namespace {
+
+int show(const Args& args, const std::string& path) {
+  args.allowOnly({"json"});
+  const AffordanceMap map = loadMap(path);
+  std::printf("%s: %s (%s), %zu entries, built %s by SemGrasp %s\n", path.c_str(), map.meta.objectName.c_str(),
+              map.meta.objectClass.c_str(), map.size(), map.meta.createdUtc.c_str(), map.meta.programVersion.c_str());
+  nlohmann::json grasps = nlohmann::json::array();
+  for (size_t i = 0; i < map.size(); ++i) {
+    const MapEntry& e = map.entries[i];
+    for (size_t k = 0; k < e.grasps.size(); ++k) {
+      const SemanticGrasp sg = fromRecord(e.grasps[k].record, path);
+      std::printf("  entry %5zu (lat %4g, lon %5g) #%zu  %-16s epsilon %.4f  volume %.4g  %zu tactile contacts\n", i,
+                  e.direction.latDeg, e.direction.lonDeg, k, sg.label.c_str(), sg.epsilon, sg.volume,
+                  sg.tactileContacts.size());
+      nlohmann::json joints = nlohmann::json::object();
+      for (size_t j = 0; j < sg.joints.size(); ++j) joints[sg.jointNames[j]] = sg.joints[j];
+      grasps.push_back({{"entry", i}, {"index", k}, {"label", sg.label}, {"lat_deg", e.direction.latDeg},
+                        {"lon_deg", e.direction.lonDeg}, {"epsilon", sg.epsilon}, {"volume", sg.volume}, {"joints", joints}});
+    }
+  }
+  if (grasps.empty()) std::printf("  no semantic grasps yet (semgrasp author adds them)\n");
+  if (args.has("json")) writeJson(args.str("json"), {{"map", path}, {"object", map.meta.objectName}, {"grasps", grasps}});
+  return 0;
+}
+
+int removeGrasp(const Args& args, const std::string& path) {
+  args.allowOnly({"entry", "index"});
+  AffordanceMap map = loadMap(path);
+  const int entry = args.integer("entry", -1);
+  const int index = args.integer("index", 0);
+  if (entry < 0 || static_cast<size_t>(entry) >= map.size())
+    throw InvalidArgument("--entry must name an entry 0.." + std::to_string(map.size() - 1) + " (see semgrasp map show)");
+  auto& bag = map.entries[static_cast<size_t>(entry)].grasps;
+  if (index < 0 || static_cast<size_t>(index) >= bag.size())
+    throw InvalidArgument("entry " + std::to_string(entry) + " holds " + std::to_string(bag.size()) + " grasps; no #" +
+                          std::to_string(index));
+  const std::string label = bag[static_cast<size_t>(index)].label;
+  bag.erase(bag.begin() + index);
+  saveMap(map, path);
+  std::printf("removed '%s' from entry %d of %s\n", label.c_str(), entry, path.c_str());
+  return 0;
+}
+
+int run(const Argv& argv) {
+  const Args args(argv);
+  if (args.positionals().size() != 2) throw InvalidArgument("usage: semgrasp map show MAP | semgrasp map remove-grasp MAP --entry I [--index K]");
+  const std::string& sub = args.positionals()[0];
+  if (sub == "show") return show(args, args.positionals()[1]);
+  if (sub == "remove-grasp") return removeGrasp(args, args.positionals()[1]);
+  throw InvalidArgument("unknown map subcommand '" + sub + "' (show, remove-grasp)");
+}
+
+SEMGRASP_COMMAND(CommandInfo{"map", "list a map's semantic grasps, or remove one",
+                             "semgrasp map show MAP [--json FILE]\n"
+                             "semgrasp map remove-grasp MAP --entry I [--index K]",
+                             run});
+
+}  // namespace
+}  // namespace semgrasp::cli

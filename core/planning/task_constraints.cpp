@@ -1,0 +1,120 @@
+#include "core/planning/task_constraints.h"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+namespace {
+
+constexpr double kSlack = 0.005;  // contacts this close to a part's box count as on it
+
+const PartRegion& needPart(const ObjectModel& o, const std::string& name, const std::string& task) {
+  const PartRegion* p = o.part(name);
+  if (p == nullptr) throw InvalidArgument("task " + task + " needs the part '" + name + "', which " + o.info.name + " lacks");
+  return *p;
+}
+
+bool inBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p, double slack) {
+  return (p.array() >= box.min().array() - slack).all() && (p.array() <= box.max().array() + slack).all();
+}
+
+// Fingers by their link names' DOF: every link driven by a closing DOF belongs to that finger.
+std::set<std::string> fingersTouching(const HandModel& hand, const std::vector<Contact>& contacts, bool* palm) {
+  std::set<std::string> fingers;
+  *palm = false;
+  for (const Contact& c : contacts) {
+    if (c.link == 0) {
+      *palm = true;
+      continue;
+    }
+    for (const HandDof& dof : hand.dofs()) {
+      if (!dof.closes) continue;
+      for (int j : dof.joints)
+        if (hand.joints()[static_cast<size_t>(j)].childLink == c.link) fingers.insert(dof.name);
+    }
+    // Knuckles (spread links) belong to no closing DOF: count them with the palm side.
+  }
+  return fingers;
+}
+
+ConstraintCheck contactsOn(const PartRegion& part, const std::vector<Contact>& contacts) {
+  ConstraintCheck r;
+  if (contacts.empty()) {
+    r.detail = "no contacts";
+    return r;
+  }
+  int off = 0;
+  for (const Contact& c : contacts) off += !inBox(part.box, c.position, kSlack);
+  r.ok = off == 0;
+  std::ostringstream os;
+  os << (contacts.size() - static_cast<size_t>(off)) << " of " << contacts.size() << " contacts on the " << part.name;
+  r.detail = os.str();
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> tasksOfClass(const std::string& objectClass) {
+  if (objectClass == "mug") return {"pour-water"};
+  if (objectClass == "phone") return {"answer-call"};
+  if (objectClass == "handle") return {"pull-push", "push-sideways"};
+  if (objectClass == "drill") return {"hold-and-drill"};
+  return {};
+}
+
+ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& object, const HandModel& hand,
+                                    const HandState& state, const std::vector<Contact>& contacts) {
+  const auto tasks = tasksOfClass(object.info.objectClass);
+  if (std::find(tasks.begin(), tasks.end(), task) == tasks.end()) {
+    std::string known;
+    for (const auto& t : tasks) known += (known.empty() ? "" : ", ") + t;
+    throw InvalidArgument("unknown task '" + task + "' for class '" + object.info.objectClass + "' (it has: " +
+                          (known.empty() ? "none" : known) + ")");
+  }
+  if (task == "pour-water") {
+    const PartRegion& opening = needPart(object, "opening", task);
+    // The opening's footprint, from its bottom upward without limit: nothing of the hand may be there.
+    Eigen::AlignedBox3d column = opening.box;
+    column.max().z() = std::numeric_limits<double>::infinity();
+    const auto poses = hand.linkPoses(state);
+    int inside = 0;
+    std::string first;
+    for (size_t l = 0; l < poses.size(); ++l)
+      for (const auto& v : hand.links()[l].mesh.vertices)
+        if (inBox(column, poses[l] * v, 0.0)) {
+          if (inside++ == 0) first = hand.links()[l].name;
+          break;
+        }
+    ConstraintCheck r;
+    r.ok = inside == 0;
+    r.detail = r.ok ? "no hand link over the opening" : std::to_string(inside) + " links over the opening (" + first + ")";
+    return r;
+  }
+  if (task == "answer-call") return contactsOn(needPart(object, "grip", task), contacts);
+  if (task == "hold-and-drill") return contactsOn(needPart(object, "grip", task), contacts);
+  // Handle tasks: where, then how.
+  const PartRegion& mid = needPart(object, "grip_mid", task);
+  bool palm = false;
+  const auto fingers = fingersTouching(hand, contacts, &palm);
+  std::vector<Contact> objectSide;
+  for (const Contact& c : contacts) objectSide.push_back(c);
+  ConstraintCheck where = contactsOn(mid, objectSide);
+  ConstraintCheck r;
+  if (task == "pull-push") {
+    r.ok = where.ok && palm && fingers.size() == 3;
+    r.detail = where.detail + (palm ? ", palm touches" : ", palm does not touch") + ", " + std::to_string(fingers.size()) +
+               " fingers touch (power grasp needs the palm and 3)";
+  } else {
+    r.ok = where.ok && !palm && !fingers.empty();
+    r.detail = where.detail + (palm ? ", palm touches" : ", palm free") + ", " + std::to_string(fingers.size()) +
+               " fingers touch (hook grasp: fingers, no palm)";
+  }
+  return r;
+}
+
+}  // namespace semgrasp

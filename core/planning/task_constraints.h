@@ -1,0 +1,30 @@
+#pragma once
+// The paper's Table 1 tasks as checks on a closed grasp, made from the object's part regions and
+// independent of the planner: what "the grasp fits the task" means for eval-plan and the tests.
+//   pour-water     (mug)    no hand geometry over the opening (inside its box or above it)
+//   answer-call    (phone)  every object contact on the grip
+//   pull-push      (handle) power grasp: palm and all three fingers touch, contacts at the grip's mid-third
+//   push-sideways  (handle) hook grasp: fingers touch, the palm does not, contacts at the mid-third
+//   hold-and-drill (drill)  every object contact on the grip
+#include <string>
+#include <vector>
+
+#include "core/contact/auto_grasp.h"
+#include "core/mesh/object_model.h"
+
+namespace semgrasp {
+
+struct ConstraintCheck {
+  bool ok = false;
+  std::string detail;  // why it fails, or what was checked
+};
+
+// The tasks known for a class ("mug" -> {"pour-water"}), empty for an unknown class.
+std::vector<std::string> tasksOfClass(const std::string& objectClass);
+
+// Throws InvalidArgument for a task this class does not have (listing the ones it has), or when
+// the object lacks the part the task needs.
+ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& object, const HandModel& hand,
+                                    const HandState& state, const std::vector<Contact>& contacts);
+
+}  // namespace semgrasp

@@ -1,0 +1,142 @@
+#include "core/semantic/semantic_grasp.h"
+
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.h"
+#include "core/contact/grasp_placement.h"
+
+namespace semgrasp {
+
+using nlohmann::json;
+
+namespace {
+
+json toJ(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+Eigen::Vector3d fromJ(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+json pose(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.linear());
+  return {{"position", toJ(p.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+Eigen::Isometry3d pose(const json& j) {
+  const auto& q = j.at("quaternion_wxyz");
+  const Eigen::Quaterniond quat(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>());
+  if (std::abs(quat.norm() - 1.0) > 1e-6) throw std::runtime_error("pose quaternion is not unit length");
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = quat.normalized().toRotationMatrix();
+  p.translation() = fromJ(j.at("position"));
+  if (!p.matrix().allFinite()) throw std::runtime_error("pose is not finite");
+  return p;
+}
+
+}  // namespace
+
+Eigen::Isometry3d viewFrame(const ViewDirection& dir, const Eigen::Vector3d& centre) {
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  f.linear() = viewRotation(dir, 0.0);
+  f.translation() = centre;
+  return f;
+}
+
+size_t nearestEntry(const AffordanceMap& map, const Eigen::Vector3d& unitDir) {
+  size_t best = 0;
+  double bestDot = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < map.size(); ++i) {
+    const double d = map.entries[i].direction.unit().dot(unitDir);
+    if (d > bestDot) {
+      bestDot = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+SemanticGrasp makeSemanticGrasp(const std::string& label, const GraspWorld& world, const GraspOutcome& g,
+                                const std::string& objectHash, const ViewDirection& entryDirection) {
+  const HandModel& hand = world.hand();
+  SemanticGrasp sg;
+  sg.label = label;
+  sg.hand = hand.name();
+  sg.objectHash = objectHash;
+  sg.wrist = g.grasp.state.wrist;
+  for (int ji : hand.reportedJoints()) {
+    const HandJoint& j = hand.joints()[static_cast<size_t>(ji)];
+    sg.jointNames.push_back(j.name);
+    sg.joints.push_back(g.grasp.state.joints[j.stateIndex]);
+  }
+  const Eigen::VectorXd d = hand.dofsOf(g.grasp.state);
+  sg.dofs.assign(d.data(), d.data() + d.size());
+  sg.tactile = g.tactile;
+  sg.tactileContacts = g.tactileContacts;
+  sg.epsilon = g.quality.epsilon;
+  sg.volume = g.quality.volume;
+  sg.direction = entryDirection;
+  sg.palmInView = viewFrame(entryDirection, world.object().mesh().bounds().center()).inverse() * palmPose(hand, g.grasp.state);
+  return sg;
+}
+
+std::string toRecord(const SemanticGrasp& sg) {
+  json j;
+  j["format"] = "semgrasp-sg";
+  j["version"] = 1;
+  j["label"] = sg.label;
+  j["hand"] = sg.hand;
+  j["object_hash"] = sg.objectHash;
+  j["wrist"] = pose(sg.wrist);
+  j["joint_names"] = sg.jointNames;
+  j["joints"] = sg.joints;
+  j["dofs"] = sg.dofs;
+  j["tactile"] = sg.tactile;
+  json tcs = json::array();
+  for (const auto& t : sg.tactileContacts)
+    tcs.push_back({{"pad", t.pad}, {"pad_name", t.padName}, {"position", toJ(t.position)}, {"normal", toJ(t.normal)},
+                   {"force", t.force}, {"cells", t.cells}});
+  j["tactile_contacts"] = tcs;
+  j["epsilon"] = sg.epsilon;
+  j["volume"] = sg.volume;
+  j["direction"] = {{"lat_deg", sg.direction.latDeg}, {"lon_deg", sg.direction.lonDeg}};
+  j["palm_in_view"] = pose(sg.palmInView);
+  return j.dump();
+}
+
+SemanticGrasp fromRecord(const std::string& record, const std::string& context) {
+  try {
+    const json j = json::parse(record);
+    if (j.value("format", "") != "semgrasp-sg") throw std::runtime_error("not a semantic grasp record");
+    if (j.at("version").get<int>() != 1)
+      throw std::runtime_error("semantic grasp record version " + std::to_string(j.at("version").get<int>()) +
+                               " is not supported (this program reads 1)");
+    SemanticGrasp sg;
+    sg.label = j.at("label").get<std::string>();
+    sg.hand = j.at("hand").get<std::string>();
+    sg.objectHash = j.at("object_hash").get<std::string>();
+    sg.wrist = pose(j.at("wrist"));
+    sg.jointNames = j.at("joint_names").get<std::vector<std::string>>();
+    sg.joints = j.at("joints").get<std::vector<double>>();
+    sg.dofs = j.at("dofs").get<std::vector<double>>();
+    sg.tactile = j.at("tactile").get<std::vector<double>>();
+    if (sg.jointNames.size() != sg.joints.size()) throw std::runtime_error("joint names and values differ in number");
+    for (const auto& t : j.at("tactile_contacts")) {
+      TactileContact tc;
+      tc.pad = t.at("pad").get<int>();
+      tc.padName = t.at("pad_name").get<std::string>();
+      tc.position = fromJ(t.at("position"));
+      tc.normal = fromJ(t.at("normal"));
+      tc.force = t.at("force").get<double>();
+      tc.cells = t.at("cells").get<int>();
+      sg.tactileContacts.push_back(tc);
+    }
+    sg.epsilon = j.at("epsilon").get<double>();
+    sg.volume = j.at("volume").get<double>();
+    sg.direction = {j.at("direction").at("lat_deg").get<double>(), j.at("direction").at("lon_deg").get<double>()};
+    sg.palmInView = pose(j.at("palm_in_view"));
+    return sg;
+  } catch (const FileError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw FileError(context, std::string("unreadable semantic grasp: ") + e.what());
+  }
+}
+
+}  // namespace semgrasp

@@ -1,0 +1,125 @@
+// Semantic grasps: the record round trip, maps holding them (format 2, format 1 still read),
+// the eq. 1 distance on hand-made contact sets, and the task constraints.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+#include "core/common/atomic_file.h"
+#include "core/common/checksum.h"
+#include "core/common/error.h"
+#include "core/contact/grasp_placement.h"
+#include "core/map/map_builder.h"
+#include "core/map/map_io.h"
+#include "core/planning/grasp_distance.h"
+#include "core/planning/task_constraints.h"
+#include "core/semantic/semantic_grasp.h"
+#include "tests/support/test_support.h"
+
+using namespace semgrasp;
+
+namespace {
+
+std::shared_ptr<const HandModel> barrett() {
+  static auto h = HandModel::loadDefault();
+  return h;
+}
+
+struct MugGrasp {
+  ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  GraspWorld world{barrett(), mug.mesh, {true, 0.0}};
+  GraspOutcome outcome;
+  explicit MugGrasp(ViewDirection dir, double rollDeg) {
+    HandState s = barrett()->stateFromDofs(
+        wristOnViewSphere(*barrett(), mug.mesh.bounds().center(), dir, 0.25, rollDeg * M_PI / 180), Eigen::VectorXd::Zero(4));
+    approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+    outcome = closeAndEvaluate(world, s);
+  }
+};
+
+}  // namespace
+
+TEST(SemanticGrasp, RecordRoundTrip) {
+  const MugGrasp g({5, 270}, 90);
+  ASSERT_GT(g.outcome.quality.epsilon, 0.0);
+  const SemanticGrasp sg = makeSemanticGrasp("pour-water", g.world, g.outcome, g.mug.mesh.contentHash(), {6, 270});
+  const SemanticGrasp back = fromRecord(toRecord(sg), "test");
+  EXPECT_EQ(back.label, "pour-water");
+  EXPECT_EQ(back.joints, sg.joints);
+  EXPECT_EQ(back.tactile, sg.tactile);
+  EXPECT_EQ(back.tactileContacts.size(), sg.tactileContacts.size());
+  EXPECT_TRUE(back.wrist.isApprox(sg.wrist, 1e-12));
+  EXPECT_TRUE(back.palmInView.isApprox(sg.palmInView, 1e-12));
+  EXPECT_EQ(back.direction.lonDeg, 270);
+  EXPECT_THROW(fromRecord("{\"format\": \"semgrasp-sg\", \"version\": 3}", "ctx"), FileError);
+  EXPECT_THROW(fromRecord("not json", "ctx"), FileError);
+}
+
+TEST(SemanticGrasp, MapsKeepTheirGraspsAndOldMapsStillLoad) {
+  const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  MapBuildParams p;
+  p.sphere.stepDeg = 30;
+  p.camera.width = p.camera.height = 32;
+  AffordanceMap map = buildMap(mug, p);
+  const MugGrasp g({5, 270}, 90);
+  const size_t entry = nearestEntry(map, {0, -1, 0});
+  EXPECT_EQ(map.entries[entry].direction.lonDeg, 270);
+  EXPECT_EQ(map.entries[entry].direction.latDeg, 0);
+  map.entries[entry].grasps.push_back(
+      {"pour-water", toRecord(makeSemanticGrasp("pour-water", g.world, g.outcome, mug.mesh.contentHash(), map.entries[entry].direction))});
+  const std::string path = test::tempDir("sg-map") + "/m.sgmap";
+  saveMap(map, path);
+  const AffordanceMap back = loadMap(path);
+  ASSERT_EQ(back.entries[entry].grasps.size(), 1u);
+  EXPECT_EQ(fromRecord(back.entries[entry].grasps[0].record, path).label, "pour-water");
+  // The same bytes with version 1 in the header (and its checksum redone) still load.
+  std::string bytes = readFileBytes(path);
+  const uint32_t v1 = 1;
+  std::memcpy(bytes.data() + 8, &v1, 4);
+  const uint32_t crc = crc32(std::string_view(bytes.data(), bytes.size() - 4));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  writeFileAtomically(path, bytes);
+  EXPECT_EQ(loadMap(path).size(), map.size());
+}
+
+TEST(GraspDistance, EqOneOnHandMadeContactSets) {
+  const std::vector<Eigen::Vector3d> a{{0, 0, 0}}, b{{0.01, 0, 0}, {0.03, 0, 0}};
+  // 1/2 (0.01) + 1/2 (0.01 + 0.03) = 0.025, plus alpha |js1 - js2| = 2 * 0.5.
+  EXPECT_NEAR(graspDistance(a, {0.0, 0.0}, b, {0.3, 0.4}, 2.0), 0.025 + 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(graspDistance(a, {0.1}, b, {0.1}, 5.0), graspDistance(b, {0.1}, a, {0.1}, 5.0));  // symmetric
+  EXPECT_EQ(graspDistance(b, {0.2}, b, {0.2}, 1.0), 0.0);
+  EXPECT_EQ(graspDistance({}, {0.0}, b, {0.0}, 1.0), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(graspDistance({}, {0.0}, {}, {0.5}, 1.0), 0.5);
+  EXPECT_THROW(graspDistance(a, {0.0}, b, {0.0, 1.0}, 1.0), InvalidArgument);
+  EXPECT_THROW(graspDistance(a, {0.0}, b, {0.0}, -1.0), InvalidArgument);
+}
+
+TEST(TaskConstraint, PourWaterKeepsTheOpeningFree) {
+  const MugGrasp side({5, 270}, 90);
+  const ObjectModel& mug = side.mug;
+  const ConstraintCheck ok = checkTaskConstraint("pour-water", mug, *barrett(), side.outcome.grasp.state, side.outcome.grasp.contacts);
+  EXPECT_TRUE(ok.ok) << ok.detail;
+  const MugGrasp top({88, 0}, 0);  // the palm comes down on the rim: over the opening
+  const ConstraintCheck bad = checkTaskConstraint("pour-water", mug, *barrett(), top.outcome.grasp.state, top.outcome.grasp.contacts);
+  EXPECT_FALSE(bad.ok) << bad.detail;
+}
+
+TEST(TaskConstraint, ContactsOnTheGripAndUnknownTasks) {
+  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
+  const HandState s = barrett()->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(4));
+  const PartRegion* grip = drill.part("grip");
+  ASSERT_NE(grip, nullptr);
+  Contact on, off;
+  on.position = grip->box.center();
+  off.position = drill.part("chuck")->box.center();
+  EXPECT_TRUE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {on, on}).ok);
+  EXPECT_FALSE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {on, off}).ok);
+  EXPECT_FALSE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {}).ok);
+  try {
+    checkTaskConstraint("pour-water", drill, *barrett(), s, {on});
+    FAIL() << "a drill task accepted pour-water";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("hold-and-drill"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(tasksOfClass("handle").size(), 2u);
+}
