@@ -1,0 +1,307 @@
+#include "core/planning/semantic_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "core/common/error.h"
+#include "core/contact/grasp_placement.h"
+#include "core/planning/grasp_distance.h"
+
+namespace semgrasp {
+
+namespace {
+
+constexpr int kDims = 8;  // spread, flexion, roll, pitch, yaw, x, y, z
+using Vec8 = std::array<double, kDims>;
+
+// The virtual contacts the energy pulls onto the surface: the cells that were pressed in the
+// exemplar (the pads that touched there should touch here), thinned to at most 16 spread over
+// the pads; with no pressed cell, a few of every pad.
+std::vector<int> virtualContacts(const HandModel& hand, const std::vector<double>& exemplarTactile) {
+  std::vector<int> pressed;
+  for (size_t c = 0; c < exemplarTactile.size() && c < hand.tactileCells().size(); ++c)
+    if (exemplarTactile[c] > 0.0) pressed.push_back(static_cast<int>(c));
+  if (!pressed.empty()) {
+    std::vector<int> cells;
+    const size_t stride = (pressed.size() + 15) / 16;
+    for (size_t i = 0; i < pressed.size(); i += stride) cells.push_back(pressed[i]);
+    return cells;
+  }
+  std::vector<int> cells;
+  for (const TactilePad& p : hand.tactilePads()) {
+    const std::vector<int> pick = p.link == 0 ? std::vector<int>{2, 9, 14, 21} : std::vector<int>{1, 10, 19};
+    for (int k : pick)
+      if (k < p.cellCount) cells.push_back(p.firstCell + k);
+  }
+  return cells;
+}
+
+struct Search {
+  const GraspWorld& world;
+  const HandModel& hand;
+  const PlannerParams& p;
+  const SemanticGrasp& exemplar;
+  HandState start;
+  Eigen::Isometry3d startPalm;
+  std::vector<int> vcs;
+  std::vector<Eigen::Vector3d> exemplarContacts;
+  Vec8 range;
+
+  // The pre-grasp (fingers at the preshape) and, for the energy, the same wrist with the posture
+  // the exemplar closed to, moved by the amplitudes: where the pads would land.
+  HandState stateOf(const Vec8& x, bool closedPosture = false) const {
+    Eigen::Isometry3d off = Eigen::Isometry3d::Identity();
+    off.translate(Eigen::Vector3d(x[5], x[6], x[7]));
+    off.rotate(Eigen::AngleAxisd(x[4], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(x[3], Eigen::Vector3d::UnitY()) *
+               Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitX()));
+    Eigen::VectorXd dofs(static_cast<Eigen::Index>(hand.dofs().size()));
+    for (size_t d = 0; d < hand.dofs().size(); ++d)
+      dofs[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (closedPosture ? exemplar.dofs[d] : p.preshapeRad) + x[1]
+                                                                 : exemplar.dofs[d] + x[0];
+    return hand.stateFromDofs(startPalm * off * hand.palmFrame().inverse(), dofs);
+  }
+
+  bool collides(const HandState& s) const {
+    const auto poses = hand.linkPoses(s);
+    for (size_t l = 0; l < poses.size(); ++l)
+      if (world.linkTouches(static_cast<int>(l), poses[l])) return true;
+    return false;
+  }
+
+  // Contact energy, at the closed posture: mean over virtual contacts of distance (mm) + 20 (1 - cos) between the pad
+  // normal and the direction to the nearest surface point; plus the posture hold.
+  double energy(const Vec8& x) const {
+    const auto poses = hand.linkPoses(stateOf(x, true));
+    double e = 0.0;
+    for (int c : vcs) {
+      const TactileCell& cell = hand.tactileCells()[static_cast<size_t>(c)];
+      const Eigen::Vector3d pt = poses[static_cast<size_t>(cell.link)] * cell.centre;
+      const Eigen::Vector3d n = poses[static_cast<size_t>(cell.link)].linear() * cell.normal;
+      const auto mp = world.object().closestPoint(pt, 0.1);
+      if (!mp) {
+        e += 100.0 + 40.0;
+        continue;
+      }
+      const Eigen::Vector3d d = mp->point - pt;
+      const double len = d.norm();
+      // Facing only matters at a distance: a pad on (or a hair into) the surface is where it should be.
+      const double facing = len > 2e-3 ? 1.0 - n.dot(d) / len : 0.0;
+      e += len * 1e3 + 20.0 * facing;
+    }
+    e /= static_cast<double>(std::max<size_t>(1, vcs.size()));
+    const double a = x[0] / range[0], b = x[1] / range[1];
+    return e + p.postureWeight * (a * a + b * b);
+  }
+};
+
+struct ChainOutput {
+  std::vector<PlannedGrasp> grasps;
+  PlanStats stats;
+};
+
+void closeState(const Search& S, const HandState& s, double e, int chain, int k, const GraspEvalParams& gp, ChainOutput& out);
+
+void runChain(const Search& S, int chain, std::atomic<long>& done, const std::atomic<bool>& cancel, ChainOutput& out) {
+  std::mt19937_64 rng(S.p.seed + static_cast<uint64_t>(chain) * 0x9E3779B97F4A7C15ull);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Vec8 x{};
+  HandState s = S.stateOf(x);
+  double e = S.energy(x);
+  int lastClose = -S.p.closeEvery;
+  Vec8 best = x;
+  double bestE = e;
+  GraspEvalParams gp = S.p.grasp;
+  gp.quality.computeVolume = false;  // volume only for the kept grasps
+  // The adjusted pose itself is the first candidate: on the source object it is the exemplar.
+  if (chain == 0 && !S.collides(s)) closeState(S, s, e, chain, -1, gp, out);
+  for (int k = 0; k < S.p.iterations && !cancel.load(std::memory_order_relaxed); ++k) {
+    done.fetch_add(1, std::memory_order_relaxed);
+    const double t = S.p.t0 * std::exp(-S.p.cooling * k / S.p.iterations);
+    const double scale = std::max(0.02, std::sqrt(t / S.p.t0));
+    Vec8 y = x;
+    for (int i = 0; i < kDims; ++i) {
+      y[static_cast<size_t>(i)] += gauss(rng) * scale * S.range[static_cast<size_t>(i)];
+      y[static_cast<size_t>(i)] = std::clamp(y[static_cast<size_t>(i)], -S.range[static_cast<size_t>(i)], S.range[static_cast<size_t>(i)]);
+    }
+    const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);  // drawn every step: keeps the stream fixed
+    ++out.stats.states;
+    const HandState sy = S.stateOf(y);
+    if (S.collides(sy)) {
+      ++out.stats.collisions;
+      continue;
+    }
+    const double ey = S.energy(y);
+    if (ey <= e || u < std::exp(-(ey - e) / t)) {
+      x = y;
+      s = sy;
+      e = ey;
+      if (e < bestE) {
+        bestE = e;
+        best = x;
+      }
+    } else {
+      continue;
+    }
+    if (e >= S.p.closeBelowEnergy || k - lastClose < S.p.closeEvery) continue;
+    lastClose = k;
+    closeState(S, s, e, chain, k, gp, out);
+  }
+  // A chain that never got low enough still closes its best state: report what it gives.
+  if (out.stats.closed == (chain == 0 ? 1 : 0) && !cancel.load()) closeState(S, S.stateOf(best), bestE, chain, S.p.iterations, gp, out);
+}
+
+void closeState(const Search& S, const HandState& s, double e, int chain, int k, const GraspEvalParams& gp, ChainOutput& out) {
+  {
+    ++out.stats.closed;
+    GraspOutcome g = closeAndEvaluate(S.world, s, gp);
+    if (!g.grasp.contacts.empty()) ++out.stats.withContacts;
+    if (!(g.quality.epsilon > 0.0)) return;
+    ++out.stats.stable;
+    std::vector<Eigen::Vector3d> tc;
+    for (const auto& c : g.tactileContacts) tc.push_back(c.position);
+    std::vector<double> joints;
+    for (int ji : S.hand.reportedJoints()) joints.push_back(g.grasp.state.joints[S.hand.joints()[static_cast<size_t>(ji)].stateIndex]);
+    PlannedGrasp pg;
+    pg.distance = graspDistance(tc, joints, S.exemplarContacts, S.exemplar.joints, S.p.alpha);
+    pg.energy = e;
+    pg.chain = chain;
+    pg.iteration = k;
+    pg.outcome = std::move(g);
+    out.grasps.push_back(std::move(pg));
+  }
+}
+
+bool nearlySame(const HandModel& hand, const PlannedGrasp& a, const PlannedGrasp& b) {
+  const HandState& s = a.outcome.grasp.state;
+  const HandState& t = b.outcome.grasp.state;
+  if ((s.wrist.translation() - t.wrist.translation()).norm() > 0.003) return false;
+  if (Eigen::AngleAxisd(s.wrist.linear().transpose() * t.wrist.linear()).angle() > 3.0 * M_PI / 180) return false;
+  for (int ji : hand.reportedJoints()) {
+    const int i = hand.joints()[static_cast<size_t>(ji)].stateIndex;
+    if (std::abs(s.joints[i] - t.joints[i]) > 0.02) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::pair<size_t, size_t>> findExemplars(const AffordanceMap& map, const std::string& label) {
+  std::vector<std::pair<size_t, size_t>> found;
+  std::set<std::string> labels;
+  for (size_t i = 0; i < map.size(); ++i)
+    for (size_t k = 0; k < map.entries[i].grasps.size(); ++k) {
+      labels.insert(map.entries[i].grasps[k].label);
+      if (map.entries[i].grasps[k].label == label) found.emplace_back(i, k);
+    }
+  if (found.empty()) {
+    std::string known;
+    for (const auto& l : labels) known += (known.empty() ? "" : ", ") + l;
+    throw InvalidArgument("the map of " + map.meta.objectName + " holds no grasp labelled '" + label + "' (it holds: " +
+                          (known.empty() ? "no grasps at all; add some with semgrasp author" : known) + ")");
+  }
+  return found;
+}
+
+PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> handPtr, const TriangleMesh& posedTarget,
+                             const std::string& task, const PlannerParams& p, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (p.chains < 1 || p.iterations < 1 || p.top < 1) throw InvalidArgument("planner: chains, iterations and top must be positive");
+  const HandModel& hand = *handPtr;
+  PlanResult r;
+  // Step 1: the exemplar (the first of its label, in map order).
+  const auto ex = findExemplars(map, task);
+  r.exemplarEntry = ex.front().first;
+  r.exemplarIndex = ex.front().second;
+  r.exemplar = fromRecord(map.entries[r.exemplarEntry].grasps[r.exemplarIndex].record, map.meta.objectName + " map");
+  if (r.exemplar.hand != hand.name())
+    throw InvalidArgument("the exemplar was authored with the hand '" + r.exemplar.hand + "', not '" + hand.name() + "'");
+  // Step 2: estimate the approach from the initial view, fix the heading, place the hand.
+  auto renderer = makeDepthRenderer(p.estimator.renderer, posedTarget);
+  r.estimate = estimateFromView(map, *renderer, posedTarget, p.initial, p.estimator);
+  r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
+  r.adjusted = {r.exemplar.direction.latDeg, wrapLongitudeDeg(r.exemplar.direction.lonDeg + r.headingDeg)};
+  WorldOptions wo;
+  wo.table = p.table;
+  const GraspWorld world(handPtr, posedTarget, wo);
+  const Eigen::AlignedBox3d box = posedTarget.bounds();
+  const double radius = 0.5 * box.diagonal().norm();
+  Eigen::Isometry3d palm = viewFrame(r.adjusted, box.center()) * r.exemplar.palmInView;
+  const double back = radius + 0.05;
+  palm.translation() -= palm.linear().col(2) * back;
+  Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
+  for (size_t d = 0; d < hand.dofs().size(); ++d) open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? 0.0 : r.exemplar.dofs[d];
+  r.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
+  approachToContact(world, r.start, back + radius, 2e-3, nullptr);
+  // Step 3: annealing chains around the adjusted pose.
+  Search S{world, hand, p, r.exemplar, r.start, palmPose(hand, r.start), virtualContacts(hand, r.exemplar.tactile), {}, {}};
+  for (const auto& c : r.exemplar.tactileContacts) S.exemplarContacts.push_back(c.position);
+  S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
+  std::vector<ChainOutput> outs(static_cast<size_t>(p.chains));
+  std::atomic<long> done{0};
+  std::atomic<bool> cancel{false};
+  std::vector<std::thread> threads;
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  for (int c = 0; c < p.chains; ++c)
+    threads.emplace_back([&, c] {
+      try {
+        runChain(S, c, done, cancel, outs[static_cast<size_t>(c)]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+        cancel = true;
+      }
+    });
+  const long total = static_cast<long>(p.chains) * p.iterations;
+  bool cancelled = false;
+  for (bool running = true; running;) {
+    running = done.load() < total && !cancel.load();
+    if (progress && !progress(static_cast<size_t>(std::min(done.load(), total)), static_cast<size_t>(total))) {
+      cancel = true;
+      cancelled = true;
+    }
+    if (running) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (cancelled) throw Cancelled();
+  // Merge in a fixed order (distance, then chain and iteration), drop near-duplicates, keep the top.
+  std::vector<PlannedGrasp> all;
+  for (auto& o : outs) {
+    r.stats.states += o.stats.states;
+    r.stats.collisions += o.stats.collisions;
+    r.stats.closed += o.stats.closed;
+    r.stats.withContacts += o.stats.withContacts;
+    r.stats.stable += o.stats.stable;
+    for (auto& g : o.grasps) all.push_back(std::move(g));
+  }
+  std::sort(all.begin(), all.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) {
+    if (a.distance != b.distance) return a.distance < b.distance;
+    if (a.chain != b.chain) return a.chain < b.chain;
+    return a.iteration < b.iteration;
+  });
+  for (auto& g : all) {
+    if (static_cast<int>(r.grasps.size()) >= p.top) break;
+    bool dup = false;
+    for (const auto& k : r.grasps) dup = dup || nearlySame(hand, k, g);
+    if (dup) continue;
+    g.outcome.quality = contactQuality(world, g.outcome.grasp.contacts, p.grasp);  // now with the volume
+    r.grasps.push_back(std::move(g));
+  }
+  if (r.grasps.empty()) {
+    std::ostringstream os;
+    os << "no stable grasp: " << r.stats.states << " states tried, " << r.stats.collisions << " collided, "
+       << r.stats.closed << " closed, " << r.stats.withContacts << " with contacts, " << r.stats.stable << " stable (epsilon > 0)";
+    r.reason = os.str();
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace semgrasp
