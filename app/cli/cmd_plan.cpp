@@ -29,7 +29,7 @@ int run(const Argv& argv) {
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   PlannerParams p;
-  p.estimator = approachMethod(args.str("method", "paper"), map.meta.sphere.stepDeg);
+  p.estimator = approachMethod(args.str("method", "multiview+gravity"), map.meta.sphere.stepDeg);
   p.seed = static_cast<uint64_t>(args.integer("seed", 1));
   p.top = args.integer("top", 2);
   p.iterations = args.integer("iterations", p.iterations);
@@ -94,7 +94,7 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 1500] [--chains 2] [--method paper] [--alpha 0.05] [--no-table] [--json FILE] [--image PNG]",
+    "              [--iterations 4000] [--chains 2] [--method multiview+gravity] [--alpha 0.05] [--no-table] [--json FILE] [--image PNG]",
     run});
 
 }  // namespace
