@@ -26,3 +26,7 @@ semgrasp_warnings(semgrasp_core)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
 target_link_libraries(semgrasp_core PRIVATE fcl urdfdom::urdfdom_model)
+
+# The semantic grasp database (SQLite).
+find_package(SQLite3 REQUIRED)
+target_link_libraries(semgrasp_core PRIVATE SQLite::SQLite3)

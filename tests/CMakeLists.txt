@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(SQLite3 REQUIRED)  # the database tests inspect and damage files directly
 include(GoogleTest)
 
 # One executable per label folder; a new test file in a folder needs no edit here.
@@ -14,7 +15,7 @@ function(semgrasp_test_suite folder label)
   endif()
   set(target semgrasp_${folder}_tests)
   add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
-  target_link_libraries(${target} PRIVATE semgrasp_cli GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE semgrasp_cli GTest::gtest GTest::gtest_main SQLite::SQLite3)
   target_compile_definitions(${target} PRIVATE
     SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}")

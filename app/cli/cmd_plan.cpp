@@ -7,6 +7,7 @@
 #include "app/cli/output.h"
 #include "core/common/error.h"
 #include "core/map/approach_methods.h"
+#include "core/database/grasp_database.h"
 #include "core/map/map_io.h"
 #include "core/planning/semantic_planner.h"
 #include "core/planning/task_constraints.h"
@@ -19,7 +20,7 @@ nlohmann::json dirJson(const ViewDirection& d) { return {{"lat_deg", d.latDeg}, 
 int run(const Argv& argv) {
   const Args args(argv, {"no-table"});
   args.allowOnly({"map", "target", "task", "yaw", "top", "seed", "initial", "iterations", "chains", "method", "alpha", "mu",
-                  "json", "image", "models", "hand", "no-table"});
+                  "json", "image", "models", "hand", "no-table", "db"});
   const std::string mapPath = args.required("map");
   const AffordanceMap map = loadMap(mapPath);
   const ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
@@ -55,6 +56,7 @@ int run(const Argv& argv) {
   // Constraint checks are made in the target's own frame: undo the yaw.
   const Eigen::Isometry3d unyaw(Eigen::AngleAxisd(-yaw * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
   nlohmann::json grasps = nlohmann::json::array();
+  std::vector<DbGrasp> rows;  // for --db: in the target's own frame
   const GraspWorld world(hand, posed, WorldOptions{p.table, 0.0});
   for (size_t i = 0; i < r.grasps.size(); ++i) {
     const PlannedGrasp& g = r.grasps[i];
@@ -74,9 +76,37 @@ int run(const Argv& argv) {
     j["constraint"] = c.detail;
     j["pose"] = j["wrist"];
     grasps.push_back(j);
+    GraspOutcome own = g.outcome;  // the same grasp in the target's own (unturned) frame
+    own.grasp.state = local;
+    own.grasp.contacts = localContacts;
+    DbGrasp row;
+    row.object = target.info.name;
+    row.objectHash = target.mesh.contentHash();
+    row.label = task;
+    row.epsilon = g.outcome.quality.epsilon;
+    row.volume = g.outcome.quality.volume;
+    row.distance = g.distance;
+    nlohmann::json ownJson = graspJson(world, target, own, p.grasp);
+    ownJson["constraint_ok"] = c.ok;
+    row.grasp = ownJson.dump();
+    rows.push_back(std::move(row));
     if (i == 0 && args.has("image")) saveGraspImage(world, g.outcome, args.str("image"));
   }
   if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());
+  if (args.has("db") && !rows.empty()) {
+    const nlohmann::json source{{"map", mapPath}, {"source_object", map.meta.objectName}, {"source_hash", map.meta.objectHash},
+                                {"exemplar_entry", r.exemplarEntry}, {"exemplar_index", r.exemplarIndex}};
+    const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
+                                {"method", args.str("method", "multiview+gravity")}, {"yaw_deg", yaw}, {"table", p.table},
+                                {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction}};
+    for (auto& row : rows) {
+      row.source = source.dump();
+      row.params = params.dump();
+    }
+    GraspDatabase db(args.str("db"));
+    const int64_t plan = db.insertPlan(rows);
+    std::printf("  stored %zu grasps as plan %lld in %s\n", rows.size(), static_cast<long long>(plan), args.str("db").c_str());
+  }
   if (args.has("json")) {
     nlohmann::json out{{"target", target.info.name}, {"task", task}, {"yaw_deg", yaw}, {"seed", p.seed}, {"map", mapPath},
                        {"exemplar", {{"entry", r.exemplarEntry}, {"index", r.exemplarIndex}, {"direction", dirJson(r.exemplar.direction)}}},
@@ -94,7 +124,8 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 4000] [--chains 2] [--method multiview+gravity] [--alpha 0.05] [--no-table] [--json FILE] [--image PNG]",
+    "              [--iterations 4000] [--chains 2] [--method multiview+gravity] [--alpha 0.05] [--no-table] [--db DB]\n"
+    "              [--json FILE] [--image PNG]",
     run});
 
 }  // namespace

@@ -1,0 +1,64 @@
+// semgrasp db list | show | export: the semantic grasp database, as a robot would query it.
+#include <cstdio>
+#include <filesystem>
+
+#include "app/cli/commands.h"
+#include "app/cli/output.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/database/grasp_database.h"
+
+namespace semgrasp::cli {
+namespace {
+
+void printRow(const DbGrasp& g) {
+  std::printf("  id %-5lld %-22s %-15s rank %d  epsilon %.4f  volume %.4g  distance %.4f  plan %lld  %s\n",
+              static_cast<long long>(g.id), g.object.c_str(), g.label.c_str(), g.rank, g.epsilon, g.volume, g.distance,
+              static_cast<long long>(g.planId), g.createdUtc.c_str());
+}
+
+int run(const Argv& argv) {
+  const Args args(argv);
+  if (args.positionals().size() != 2)
+    throw InvalidArgument("usage: semgrasp db list DB | db show DB (--object O --label L | --id N) | db export DB --id N -o FILE");
+  const std::string& sub = args.positionals()[0];
+  const std::string& path = args.positionals()[1];
+  if (sub != "list" && sub != "show" && sub != "export") throw InvalidArgument("unknown db subcommand '" + sub + "' (list, show, export)");
+  if (!std::filesystem::exists(path)) throw FileError(path, "no such grasp database");
+  const GraspDatabase db(path);
+  if (sub == "list") {
+    args.allowOnly({});
+    const auto rows = db.all();
+    std::printf("%s: %zu grasps\n", path.c_str(), rows.size());
+    for (const auto& g : rows) printRow(g);
+    return 0;
+  }
+  if (sub == "show") {
+    args.allowOnly({"object", "label", "id"});
+    if (args.has("id")) {
+      const DbGrasp g = db.get(args.integer("id", 0));
+      printRow(g);
+      std::printf("%s\n", nlohmann::json::parse(g.grasp).dump(2).c_str());
+      return 0;
+    }
+    const auto rows = db.find(args.required("object"), args.required("label"));
+    std::printf("%zu grasps for %s / %s, best first\n", rows.size(), args.str("object").c_str(), args.str("label").c_str());
+    for (const auto& g : rows) printRow(g);
+    return 0;
+  }
+  args.allowOnly({"id", "output"});
+  const DbGrasp g = db.get(args.integer("id", 0));
+  writeFileAtomically(args.required("output"), exportMoveItGrasp(g) + "\n");
+  std::printf("grasp %lld (%s, %s) -> %s (moveit_msgs/Grasp fields)\n", static_cast<long long>(g.id), g.object.c_str(),
+              g.label.c_str(), args.str("output").c_str());
+  return 0;
+}
+
+SEMGRASP_COMMAND(CommandInfo{"db", "the semantic grasp database: list, show by object and task, export for MoveIt",
+                             "semgrasp db list DB\n"
+                             "semgrasp db show DB (--object OBJECT --label TASK | --id N)\n"
+                             "semgrasp db export DB --id N -o FILE.json   (fields of moveit_msgs/Grasp)",
+                             run});
+
+}  // namespace
+}  // namespace semgrasp::cli

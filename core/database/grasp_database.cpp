@@ -1,0 +1,211 @@
+#include "core/database/grasp_database.h"
+
+#include <sqlite3.h>
+
+#include <ctime>
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.h"
+
+namespace semgrasp {
+
+namespace {
+
+const char* kSchema =
+    "CREATE TABLE IF NOT EXISTS plans (id INTEGER PRIMARY KEY, created_utc TEXT NOT NULL);"
+    "CREATE TABLE IF NOT EXISTS grasps ("
+    " id INTEGER PRIMARY KEY, plan_id INTEGER NOT NULL REFERENCES plans(id), object TEXT NOT NULL,"
+    " object_hash TEXT NOT NULL, label TEXT NOT NULL, rank INTEGER NOT NULL, epsilon REAL NOT NULL,"
+    " volume REAL NOT NULL, distance REAL NOT NULL, grasp TEXT NOT NULL, source TEXT NOT NULL,"
+    " params TEXT NOT NULL, created_utc TEXT NOT NULL);"
+    "CREATE INDEX IF NOT EXISTS grasps_by_task ON grasps(object, label, rank);";
+
+const char* kColumns =
+    "id, plan_id, object, object_hash, label, rank, epsilon, volume, distance, grasp, source, params, created_utc";
+
+std::string nowUtc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+struct GraspDatabase::Impl {
+  sqlite3* db = nullptr;
+  std::string path;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw FileError(path, what + ": " + (db ? sqlite3_errmsg(db) : "cannot open"));
+  }
+  void exec(const char* sql, const char* what) const {
+    char* err = nullptr;
+    if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string msg = err ? err : "unknown error";
+      sqlite3_free(err);
+      throw FileError(path, std::string(what) + ": " + msg);
+    }
+  }
+  struct Stmt {
+    sqlite3_stmt* s = nullptr;
+    ~Stmt() { sqlite3_finalize(s); }
+  };
+  void prepare(Stmt& st, const char* sql) const {
+    if (sqlite3_prepare_v2(db, sql, -1, &st.s, nullptr) != SQLITE_OK) fail("cannot prepare a query");
+  }
+  std::vector<DbGrasp> rows(const std::string& where, const std::vector<std::string>& binds) const {
+    Stmt st;
+    const std::string sql = std::string("SELECT ") + kColumns + " FROM grasps " + where;
+    prepare(st, sql.c_str());
+    for (size_t i = 0; i < binds.size(); ++i)
+      sqlite3_bind_text(st.s, static_cast<int>(i + 1), binds[i].c_str(), -1, SQLITE_TRANSIENT);
+    std::vector<DbGrasp> out;
+    auto text = [&](int c) { return std::string(reinterpret_cast<const char*>(sqlite3_column_text(st.s, c))); };
+    for (int rc; (rc = sqlite3_step(st.s)) != SQLITE_DONE;) {
+      if (rc != SQLITE_ROW) fail("cannot read the grasps");
+      DbGrasp g;
+      g.id = sqlite3_column_int64(st.s, 0);
+      g.planId = sqlite3_column_int64(st.s, 1);
+      g.object = text(2);
+      g.objectHash = text(3);
+      g.label = text(4);
+      g.rank = sqlite3_column_int(st.s, 5);
+      g.epsilon = sqlite3_column_double(st.s, 6);
+      g.volume = sqlite3_column_double(st.s, 7);
+      g.distance = sqlite3_column_double(st.s, 8);
+      g.grasp = text(9);
+      g.source = text(10);
+      g.params = text(11);
+      g.createdUtc = text(12);
+      out.push_back(std::move(g));
+    }
+    return out;
+  }
+};
+
+GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<Impl>()), path_(path) {
+  impl_->path = path;
+  if (sqlite3_open_v2(path.c_str(), &impl_->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr) !=
+      SQLITE_OK)
+    impl_->fail("cannot open the grasp database");
+  sqlite3_busy_timeout(impl_->db, 30000);  // concurrent writers wait for each other
+  // The first read tells a foreign or corrupt file apart.
+  int version = 0;
+  {
+    Impl::Stmt st;  // finalised at the end of this block: no read transaction left open
+    if (sqlite3_prepare_v2(impl_->db, "PRAGMA user_version", -1, &st.s, nullptr) != SQLITE_OK ||
+        sqlite3_step(st.s) != SQLITE_ROW)
+      throw FileError(path, "not a SemGrasp grasp database (not an SQLite file, or corrupt)");
+    version = sqlite3_column_int(st.s, 0);
+  }
+  if (version > kDatabaseSchemaVersion)
+    throw FileError(path, "grasp database schema " + std::to_string(version) + " is newer than this program's (" +
+                              std::to_string(kDatabaseSchemaVersion) + ")");
+  impl_->exec("PRAGMA journal_mode=WAL", "cannot set the journal mode");
+  impl_->exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
+  if (version == 0) {
+    impl_->exec("BEGIN IMMEDIATE", "cannot lock the database");
+    impl_->exec(kSchema, "cannot create the schema");
+    impl_->exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
+    impl_->exec("COMMIT", "cannot create the schema");
+  }
+  // A file that has our version number must have our tables.
+  {
+    Impl::Stmt check;
+    if (sqlite3_prepare_v2(impl_->db, "SELECT count(*) FROM grasps", -1, &check.s, nullptr) != SQLITE_OK)
+      throw FileError(path, "not a SemGrasp grasp database (no grasps table)");
+  }
+}
+
+GraspDatabase::~GraspDatabase() { sqlite3_close_v2(impl_->db); }
+
+int64_t GraspDatabase::insertPlan(std::vector<DbGrasp> grasps) {
+  const std::string now = nowUtc();
+  impl_->exec("BEGIN IMMEDIATE", "cannot lock the database for writing");
+  try {
+    Impl::Stmt plan;
+    impl_->prepare(plan, "INSERT INTO plans(created_utc) VALUES (?)");
+    sqlite3_bind_text(plan.s, 1, now.c_str(), -1, SQLITE_TRANSIENT);
+    if (sqlite3_step(plan.s) != SQLITE_DONE) impl_->fail("cannot store the plan");
+    const int64_t planId = sqlite3_last_insert_rowid(impl_->db);
+    Impl::Stmt ins;
+    impl_->prepare(ins,
+                   "INSERT INTO grasps(plan_id, object, object_hash, label, rank, epsilon, volume, distance, grasp, source,"
+                   " params, created_utc) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
+    for (size_t i = 0; i < grasps.size(); ++i) {
+      const DbGrasp& g = grasps[i];
+      sqlite3_reset(ins.s);
+      sqlite3_bind_int64(ins.s, 1, planId);
+      sqlite3_bind_text(ins.s, 2, g.object.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(ins.s, 3, g.objectHash.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(ins.s, 4, g.label.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_int(ins.s, 5, static_cast<int>(i + 1));
+      sqlite3_bind_double(ins.s, 6, g.epsilon);
+      sqlite3_bind_double(ins.s, 7, g.volume);
+      sqlite3_bind_double(ins.s, 8, g.distance);
+      sqlite3_bind_text(ins.s, 9, g.grasp.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(ins.s, 10, g.source.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(ins.s, 11, g.params.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(ins.s, 12, now.c_str(), -1, SQLITE_TRANSIENT);
+      if (sqlite3_step(ins.s) != SQLITE_DONE) impl_->fail("cannot store a grasp");
+    }
+    impl_->exec("COMMIT", "cannot commit the plan");
+    return planId;
+  } catch (...) {
+    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::vector<DbGrasp> GraspDatabase::find(const std::string& object, const std::string& label) const {
+  return impl_->rows("WHERE object = ?1 AND label = ?2 ORDER BY rank, epsilon DESC, id", {object, label});
+}
+
+std::vector<DbGrasp> GraspDatabase::all() const { return impl_->rows("ORDER BY object, label, rank, id", {}); }
+
+DbGrasp GraspDatabase::get(int64_t id) const {
+  const auto r = impl_->rows("WHERE id = ?1", {std::to_string(id)});
+  if (r.empty()) throw InvalidArgument("the grasp database " + path_ + " has no grasp with id " + std::to_string(id));
+  return r.front();
+}
+
+std::string exportMoveItGrasp(const DbGrasp& g) {
+  using nlohmann::json;
+  const json grasp = json::parse(g.grasp);
+  const auto& p = grasp.at("wrist").at("position");
+  const auto& q = grasp.at("wrist").at("quaternion_wxyz");
+  json names = json::array(), closed = json::array(), open = json::array();
+  for (const auto& n : grasp.at("joint_order")) {
+    names.push_back(n);
+    closed.push_back(grasp.at("joints").at(n.get<std::string>()));
+    // Pre-grasp: the same spread, fingers open (flexion 0).
+    open.push_back(n.get<std::string>() == grasp.at("joint_order")[0].get<std::string>() ? closed.back() : json(0.0));
+  }
+  const auto& a = grasp.at("approach_axis");
+  json out = {
+      {"format", "semgrasp-moveit-grasp"},
+      {"version", 1},
+      {"units", "metres, radians; quaternion x, y, z, w as in geometry_msgs"},
+      {"frames",
+       "grasp_pose: the hand root link (bh_base_link) in the object frame named in header.frame_id; approach direction in "
+       "that object frame"},
+      {"id", std::to_string(g.id)},
+      {"grasp_pose",
+       {{"header", {{"frame_id", g.object}}},
+        {"pose", {{"position", {{"x", p.at(0)}, {"y", p.at(1)}, {"z", p.at(2)}}},
+                  {"orientation", {{"x", q.at(1)}, {"y", q.at(2)}, {"z", q.at(3)}, {"w", q.at(0)}}}}}}},
+      {"pre_grasp_posture", {{"joint_names", names}, {"points", json::array({{{"positions", open}}})}}},
+      {"grasp_posture", {{"joint_names", names}, {"points", json::array({{{"positions", closed}}})}}},
+      {"grasp_quality", g.epsilon},
+      {"pre_grasp_approach",
+       {{"direction", {{"header", {{"frame_id", g.object}}}, {"vector", {{"x", a.at(0)}, {"y", a.at(1)}, {"z", a.at(2)}}}}},
+        {"desired_distance", 0.10},
+        {"min_distance", 0.05}}},
+      {"semgrasp", {{"label", g.label}, {"rank", g.rank}, {"volume", g.volume}, {"distance", g.distance}}}};
+  return out.dump(2);
+}
+
+}  // namespace semgrasp

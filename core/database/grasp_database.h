@@ -1,0 +1,60 @@
+#pragma once
+// The semantic grasp database: planned grasps per (target object, task label), best first, the
+// execution-time query of the paper. One SQLite file, created on first use, schema version in
+// PRAGMA user_version (readers refuse a newer one). Writers take the write lock up front
+// (BEGIN IMMEDIATE) and wait for each other (busy timeout), so concurrent `semgrasp plan`
+// processes on one file are safe; every plan is one transaction, so a crash mid-write loses
+// nothing already committed. WAL journal.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace semgrasp {
+
+constexpr int kDatabaseSchemaVersion = 1;
+
+struct DbGrasp {
+  int64_t id = 0;
+  std::string object;      // target object name
+  std::string objectHash;  // its content hash
+  std::string label;       // task
+  int rank = 0;            // 1 = best of its plan
+  double epsilon = 0.0;
+  double volume = 0.0;
+  double distance = 0.0;   // eq. 1 to the exemplar
+  std::string grasp;       // JSON: pose, joints, contacts, tactile (as semgrasp plan writes it)
+  std::string source;      // JSON: map path, source object and hash, exemplar entry/index
+  std::string params;      // JSON: planner parameters and seed
+  std::string createdUtc;
+  int64_t planId = 0;      // grasps of one plan share it
+};
+
+class GraspDatabase {
+ public:
+  // Opens or creates. Throws FileError naming the file for a file that is not a SemGrasp
+  // database, is corrupt, or has a newer schema.
+  explicit GraspDatabase(const std::string& path);
+  ~GraspDatabase();
+  GraspDatabase(const GraspDatabase&) = delete;
+  GraspDatabase& operator=(const GraspDatabase&) = delete;
+
+  // Stores one plan's grasps atomically; returns the plan id. `grasps[i].rank` is set to i + 1.
+  int64_t insertPlan(std::vector<DbGrasp> grasps);
+  // Grasps for an object and label, best first (by plan order of rank, then epsilon).
+  std::vector<DbGrasp> find(const std::string& object, const std::string& label) const;
+  std::vector<DbGrasp> all() const;
+  DbGrasp get(int64_t id) const;  // throws InvalidArgument for an unknown id
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string path_;
+};
+
+// A grasp as JSON whose fields map onto moveit_msgs/Grasp (grasp_pose, pre_grasp_posture,
+// grasp_posture, grasp_quality, pre_grasp_approach), with frames and units named.
+std::string exportMoveItGrasp(const DbGrasp& g);
+
+}  // namespace semgrasp
