@@ -1,0 +1,100 @@
+#include "app/cli/plan_io.h"
+
+#include <cstdio>
+
+#include "app/cli/grasp_io.h"
+#include "core/map/approach_eval.h"
+#include "core/planning/task_constraints.h"
+
+namespace semgrasp::cli {
+
+namespace {
+nlohmann::json dirJson(const ViewDirection& d) { return {{"lat_deg", d.latDeg}, {"lon_deg", d.lonDeg}}; }
+}  // namespace
+
+PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
+                         const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& p,
+                         const std::string& method, const Progress& progress, const std::string& imagePath) {
+  PlanReport rep;
+  const TriangleMesh posed = yawedMesh(target.mesh, yawDeg);
+  rep.result = planSemanticGrasp(map, hand, posed, task, p, progress);
+  const PlanResult& r = rep.result;
+  // Constraint checks and stored grasps are in the target's own frame: undo the yaw.
+  const Eigen::Isometry3d unyaw(Eigen::AngleAxisd(-yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  const GraspWorld world(hand, posed, WorldOptions{p.table, 0.0});
+  nlohmann::json grasps = nlohmann::json::array();
+  for (size_t i = 0; i < r.grasps.size(); ++i) {
+    const PlannedGrasp& g = r.grasps[i];
+    GraspOutcome own = g.outcome;
+    own.grasp.state.wrist = unyaw * own.grasp.state.wrist;
+    for (auto& c : own.grasp.contacts) {
+      c.position = unyaw * c.position;
+      c.normal = unyaw.linear() * c.normal;
+    }
+    const ConstraintCheck c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
+    rep.constraintOk.push_back(c.ok);
+    nlohmann::json j = graspJson(world, target, g.outcome, p.grasp);
+    j["distance"] = g.distance;
+    j["constraint_ok"] = c.ok;
+    j["constraint"] = c.detail;
+    j["pose"] = j["wrist"];
+    grasps.push_back(j);
+    DbGrasp row;
+    row.object = target.info.name;
+    row.objectHash = target.mesh.contentHash();
+    row.label = task;
+    row.epsilon = g.outcome.quality.epsilon;
+    row.volume = g.outcome.quality.volume;
+    row.distance = g.distance;
+    nlohmann::json ownJson = graspJson(world, target, own, p.grasp);
+    ownJson["constraint_ok"] = c.ok;
+    row.grasp = ownJson.dump();
+    rep.rows.push_back(std::move(row));
+    if (i == 0 && !imagePath.empty()) saveGraspImage(world, g.outcome, imagePath);
+  }
+  rep.json = {{"target", target.info.name},
+              {"task", task},
+              {"yaw_deg", yawDeg},
+              {"seed", p.seed},
+              {"map", mapPath},
+              {"exemplar", {{"entry", r.exemplarEntry}, {"index", r.exemplarIndex}, {"direction", dirJson(r.exemplar.direction)}}},
+              {"estimate",
+               {{"initial", dirJson(p.initial)}, {"estimated", dirJson(r.estimate.direction)}, {"heading_deg", r.headingDeg},
+                {"adjusted", dirJson(r.adjusted)}}},
+              {"stats",
+               {{"states", r.stats.states}, {"collisions", r.stats.collisions}, {"closed", r.stats.closed},
+                {"with_contacts", r.stats.withContacts}, {"stable", r.stats.stable}}},
+              {"grasps", grasps},
+              {"seconds", r.seconds}};
+  if (r.grasps.empty()) rep.json["reason"] = r.reason;
+  const nlohmann::json source{{"map", mapPath}, {"source_object", map.meta.objectName}, {"source_hash", map.meta.objectHash},
+                              {"exemplar_entry", r.exemplarEntry}, {"exemplar_index", r.exemplarIndex}};
+  const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
+                              {"method", method}, {"yaw_deg", yawDeg}, {"table", p.table},
+                              {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction}};
+  for (auto& row : rep.rows) {
+    row.source = source.dump();
+    row.params = params.dump();
+  }
+  return rep;
+}
+
+void printPlan(const PlanReport& rep, const ObjectModel& target, const std::string& task, double yaw, const PlannerParams& p) {
+  const PlanResult& r = rep.result;
+  std::printf("%s on %s (yaw %g): exemplar at entry %zu (lat %g, lon %g), epsilon %.4f\n", task.c_str(), target.info.name.c_str(),
+              yaw, r.exemplarEntry, r.exemplar.direction.latDeg, r.exemplar.direction.lonDeg, r.exemplar.epsilon);
+  std::printf("  from lat %g lon %g the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %g\n",
+              p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
+              wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);
+  std::printf("  %ld states, %ld collided, %ld closed, %ld with contacts, %ld stable; %.1f s\n", r.stats.states, r.stats.collisions,
+              r.stats.closed, r.stats.withContacts, r.stats.stable, r.seconds);
+  for (size_t i = 0; i < r.grasps.size(); ++i) {
+    const auto& j = rep.json.at("grasps")[i];
+    std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  task %s (%s)\n", i + 1, r.grasps[i].outcome.quality.epsilon,
+                r.grasps[i].outcome.quality.volume, r.grasps[i].distance, rep.constraintOk[i] ? "holds" : "FAILS",
+                j.at("constraint").get<std::string>().c_str());
+  }
+  if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());
+}
+
+}  // namespace semgrasp::cli
