@@ -106,7 +106,7 @@ int run(const Argv& argv) {
 }
 
 SEMGRASP_COMMAND(CommandInfo{"eval-plan", "the paper's Table 1: plan every task on every bundled target at a few yaws",
-                             "semgrasp eval-plan [--maps build/maps] [--yaws 0,90,200] [--iterations 4000] [--seed 1]\n"
+                             "semgrasp eval-plan [--maps build/maps] [--yaws 0,90,200] [--iterations 12000] [--seed 1]\n"
                              "                   [--method multiview+gravity] [--json FILE]\n"
                              "  --maps: a folder of source maps with exemplars (scripts/make-maps.sh makes it)",
                              run});

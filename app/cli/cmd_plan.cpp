@@ -58,7 +58,7 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 4000] [--chains 2] [--method multiview+gravity] [--alpha 0.05] [--no-table] [--db DB]\n"
+    "              [--iterations 12000] [--chains 2] [--method multiview+gravity] [--alpha 0.05] [--no-table] [--db DB]\n"
     "              [--json FILE] [--image PNG]",
     run});
 

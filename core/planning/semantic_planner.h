@@ -32,7 +32,7 @@ struct PlannerParams {
   ApproachEvalParams estimator;       // method for step 2 (default: the paper's)
   uint64_t seed = 1;
   int chains = 2;
-  int iterations = 4000;              // per chain
+  int iterations = 12000;             // per chain
   double t0 = 8.0;                    // energy units (mm-like)
   double cooling = 6.0;
   double maxShiftM = 0.03;            // wrist offset range, each axis
@@ -42,7 +42,7 @@ struct PlannerParams {
   double flexRangeRad = 0.3;
   double postureWeight = 4.0;         // energy per (amplitude / range)^2: holds the posture near the exemplar's
   double closeBelowEnergy = 12.0;     // states under this are auto-grasped
-  int closeEvery = 8;                 // at most one auto-grasp per this many iterations per chain
+  int closeEvery = 4;                 // at most one auto-grasp per this many iterations per chain
   double alpha = 0.05;                // eq. 1 joint weight, metres per radian
   int top = 2;
   GraspEvalParams grasp;

@@ -12,6 +12,7 @@
 #include "core/map/map_builder.h"
 #include "core/map/map_io.h"
 #include "core/planning/grasp_distance.h"
+#include "core/planning/semantic_planner.h"
 #include "core/planning/task_constraints.h"
 #include "core/semantic/semantic_grasp.h"
 #include "tests/support/test_support.h"
@@ -122,4 +123,24 @@ TEST(TaskConstraint, ContactsOnTheGripAndUnknownTasks) {
     EXPECT_NE(std::string(e.what()).find("hold-and-drill"), std::string::npos) << e.what();
   }
   EXPECT_EQ(tasksOfClass("handle").size(), 2u);
+}
+
+TEST(Planner, UnknownLabelListsTheMapsLabels) {
+  AffordanceMap map;
+  map.meta.objectName = "ycb_025_mug";
+  map.entries.resize(3);
+  map.entries[1].grasps.push_back({"pour-water", "{}"});
+  map.entries[2].grasps.push_back({"rim-hook", "{}"});
+  EXPECT_EQ(findExemplars(map, "pour-water").size(), 1u);
+  try {
+    findExemplars(map, "answer-call");
+    FAIL() << "found an exemplar that is not there";
+  } catch (const InvalidArgument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("pour-water"), std::string::npos) << what;
+    EXPECT_NE(what.find("rim-hook"), std::string::npos) << what;
+  }
+  map.entries[1].grasps.clear();
+  map.entries[2].grasps.clear();
+  EXPECT_THROW(findExemplars(map, "pour-water"), InvalidArgument);
 }
