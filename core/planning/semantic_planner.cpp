@@ -42,6 +42,19 @@ std::vector<int> virtualContacts(const HandModel& hand, const std::vector<double
   return cells;
 }
 
+// Pads the exemplar did not press (a finger that closed on air): their middle cell should stay
+// clear of the surface here too, so that the contact pattern, not only the contacts, is kept.
+std::vector<int> freePadCells(const HandModel& hand, const std::vector<double>& exemplarTactile) {
+  std::vector<int> cells;
+  if (exemplarTactile.size() != hand.tactileCells().size()) return cells;
+  for (const TactilePad& p : hand.tactilePads()) {
+    bool pressed = false;
+    for (int i = 0; i < p.cellCount; ++i) pressed = pressed || exemplarTactile[static_cast<size_t>(p.firstCell + i)] > 0.0;
+    if (!pressed) cells.push_back(p.firstCell + p.cellCount / 2);
+  }
+  return cells;
+}
+
 struct Search {
   const GraspWorld& world;
   const HandModel& hand;
@@ -51,6 +64,7 @@ struct Search {
   Eigen::Isometry3d startPalm;
   std::vector<int> vcs;
   std::vector<Eigen::Vector3d> exemplarContacts;
+  std::vector<int> freeCells;
   Vec8 range;
 
   // The pre-grasp (fingers at the preshape) and, for the energy, the same wrist with the posture
@@ -95,6 +109,11 @@ struct Search {
       e += len * 1e3 + 20.0 * facing;
     }
     e /= static_cast<double>(std::max<size_t>(1, vcs.size()));
+    for (int c : freeCells) {  // 2 per mm closer than 10 mm
+      const TactileCell& cell = hand.tactileCells()[static_cast<size_t>(c)];
+      const auto mp = world.object().closestPoint(poses[static_cast<size_t>(cell.link)] * cell.centre, 0.01);
+      if (mp) e += 2.0 * (10.0 - mp->distance * 1e3);
+    }
     const double a = x[0] / range[0], b = x[1] / range[1];
     return e + p.postureWeight * (a * a + b * b);
   }
@@ -239,8 +258,9 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   r.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
   approachToContact(world, r.start, back + radius, 2e-3, nullptr);
   // Step 3: annealing chains around the adjusted pose.
-  Search S{world, hand, p, r.exemplar, r.start, palmPose(hand, r.start), virtualContacts(hand, r.exemplar.tactile), {}, {}};
+  Search S{world, hand, p, r.exemplar, r.start, palmPose(hand, r.start), virtualContacts(hand, r.exemplar.tactile), {}, {}, {}};
   for (const auto& c : r.exemplar.tactileContacts) S.exemplarContacts.push_back(c.position);
+  S.freeCells = freePadCells(hand, r.exemplar.tactile);
   S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
   std::vector<ChainOutput> outs(static_cast<size_t>(p.chains));
   std::atomic<long> done{0};
