@@ -19,6 +19,7 @@ author ycb_025_mug pour-water --approach 5,270 --roll 90            # a side wra
 map ycb_035_power_drill
 author ycb_035_power_drill hold-and-drill --approach 10,270 --roll 90 --aim -0.027,-0.002,0.08  # around the grip
 map phone_handset
+author phone_handset answer-call --approach 88,0 --roll 90 --aim -0.002,0,0.018 --flex 1.0  # a pinch on the grip from above
 map gazebo_door_handle
-# Not yet found (see the README): answer-call on the handset lying on the table, and pull-push /
-# push-sideways on the door handle, whose lever stands only 44 mm off the door.
+# Not yet found (see the README): pull-push and push-sideways on the door handle, whose lever
+# stands only 44 mm off the door.

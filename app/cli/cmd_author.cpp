@@ -56,7 +56,9 @@ int run(const Argv& argv) {
   const Eigen::Vector3d towardPalm = -palmPose(*hand, g.grasp.state).linear().col(2);
   const size_t entry = nearestEntry(map, towardPalm);
   const ViewDirection dir = map.entries[entry].direction;
-  const SemanticGrasp sg = makeSemanticGrasp(label, world, g, map.meta.objectHash, dir);
+  SemanticGrasp sg = makeSemanticGrasp(label, world, g, map.meta.objectHash, dir);
+  const Eigen::VectorXd pre0 = hand->dofsOf(pre.state);
+  sg.preDofs.assign(pre0.data(), pre0.data() + pre0.size());  // the planner closes from the same preshape
   map.entries[entry].grasps.push_back({label, toRecord(sg)});
   saveMap(map, mapPath);
   size_t total = 0;

@@ -67,6 +67,9 @@ struct Search {
   std::vector<int> freeCells;
   Vec8 range;
 
+  // Flexion before closing: the exemplar's own pre-grasp when it recorded one.
+  double preshape(size_t d) const { return exemplar.preDofs.empty() ? p.preshapeRad : exemplar.preDofs[d]; }
+
   // The pre-grasp (fingers at the preshape) and, for the energy, the same wrist with the posture
   // the exemplar closed to, moved by the amplitudes: where the pads would land.
   HandState stateOf(const Vec8& x, bool closedPosture = false) const {
@@ -76,7 +79,7 @@ struct Search {
                Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitX()));
     Eigen::VectorXd dofs(static_cast<Eigen::Index>(hand.dofs().size()));
     for (size_t d = 0; d < hand.dofs().size(); ++d)
-      dofs[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (closedPosture ? exemplar.dofs[d] : p.preshapeRad) + x[1]
+      dofs[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (closedPosture ? exemplar.dofs[d] : preshape(d)) + x[1]
                                                                  : exemplar.dofs[d] + x[0];
     return hand.stateFromDofs(startPalm * off * hand.palmFrame().inverse(), dofs);
   }
@@ -254,7 +257,9 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   const double back = radius + 0.05;
   palm.translation() -= palm.linear().col(2) * back;
   Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
-  for (size_t d = 0; d < hand.dofs().size(); ++d) open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? 0.0 : r.exemplar.dofs[d];
+  for (size_t d = 0; d < hand.dofs().size(); ++d)
+    open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (r.exemplar.preDofs.empty() ? 0.0 : r.exemplar.preDofs[d])
+                                                               : r.exemplar.dofs[d];
   r.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
   approachToContact(world, r.start, back + radius, 2e-3, nullptr);
   // Step 3: annealing chains around the adjusted pose.

@@ -38,7 +38,7 @@ struct PlannerParams {
   double maxShiftM = 0.03;            // wrist offset range, each axis
   double maxTurnRad = 0.35;           // roll/pitch/yaw offset range
   double spreadRangeRad = 0.5;        // around the exemplar's spread
-  double preshapeRad = 0.0;           // flexion before closing (as when authoring), plus the amplitude
+  double preshapeRad = 0.0;           // flexion before closing when the exemplar recorded no pre-grasp
   double flexRangeRad = 0.3;
   double postureWeight = 4.0;         // energy per (amplitude / range)^2: holds the posture near the exemplar's
   double closeBelowEnergy = 12.0;     // states under this are auto-grasped

@@ -87,6 +87,7 @@ std::string toRecord(const SemanticGrasp& sg) {
   j["joint_names"] = sg.jointNames;
   j["joints"] = sg.joints;
   j["dofs"] = sg.dofs;
+  j["pre_dofs"] = sg.preDofs;
   j["tactile"] = sg.tactile;
   json tcs = json::array();
   for (const auto& t : sg.tactileContacts)
@@ -115,6 +116,8 @@ SemanticGrasp fromRecord(const std::string& record, const std::string& context) 
     sg.jointNames = j.at("joint_names").get<std::vector<std::string>>();
     sg.joints = j.at("joints").get<std::vector<double>>();
     sg.dofs = j.at("dofs").get<std::vector<double>>();
+    if (j.contains("pre_dofs")) sg.preDofs = j.at("pre_dofs").get<std::vector<double>>();
+    if (!sg.preDofs.empty() && sg.preDofs.size() != sg.dofs.size()) throw std::runtime_error("pre_dofs and dofs differ in number");
     sg.tactile = j.at("tactile").get<std::vector<double>>();
     if (sg.jointNames.size() != sg.joints.size()) throw std::runtime_error("joint names and values differ in number");
     for (const auto& t : j.at("tactile_contacts")) {

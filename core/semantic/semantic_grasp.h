@@ -20,6 +20,7 @@ struct SemanticGrasp {
   std::vector<std::string> jointNames;                      // the hand's reported joints
   std::vector<double> joints;                               // radians, same order
   std::vector<double> dofs;                                 // DOF values (spread, flexions)
+  std::vector<double> preDofs;                              // the pre-grasp it closed from (may be empty)
   std::vector<double> tactile;                              // newtons, the hand's cell order
   std::vector<TactileContact> tactileContacts;              // hand frame
   double epsilon = 0.0;
