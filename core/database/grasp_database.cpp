@@ -2,10 +2,10 @@
 
 #include <sqlite3.h>
 
-#include <ctime>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/map/affordance_map.h"  // utcTimestamp
 
 namespace semgrasp {
 
@@ -22,15 +22,6 @@ const char* kSchema =
 
 const char* kColumns =
     "id, plan_id, object, object_hash, label, rank, epsilon, volume, distance, grasp, source, params, created_utc";
-
-std::string nowUtc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 }  // namespace
 
@@ -123,7 +114,7 @@ GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<I
 GraspDatabase::~GraspDatabase() { sqlite3_close_v2(impl_->db); }
 
 int64_t GraspDatabase::insertPlan(std::vector<DbGrasp> grasps) {
-  const std::string now = nowUtc();
+  const std::string now = utcTimestamp();
   impl_->exec("BEGIN IMMEDIATE", "cannot lock the database for writing");
   try {
     Impl::Stmt plan;

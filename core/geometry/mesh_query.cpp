@@ -5,20 +5,11 @@
 #include <limits>
 
 #include "core/common/error.h"
+#include "core/geometry/embree_device.h"
 
 namespace semgrasp {
 
 namespace {
-
-RTCDevice queryDevice() {
-  // One device for the process; devices are heavy and thread-safe, scenes are per mesh.
-  static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice("verbose=0");
-    if (d == nullptr) throw Error("Embree unavailable: rtcNewDevice failed");
-    return d;
-  }();
-  return device;
-}
 
 struct PointQueryState {
   const TriangleMesh* mesh;
@@ -54,7 +45,7 @@ struct MeshQuery::Impl {
 MeshQuery::MeshQuery(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   if (mesh.empty()) throw InvalidArgument("cannot build geometric queries on an empty mesh");
   impl_->mesh = mesh;
-  RTCDevice device = queryDevice();
+  RTCDevice device = embreeDevice();
   RTCScene scene = rtcNewScene(device);
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);

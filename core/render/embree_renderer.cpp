@@ -7,26 +7,17 @@
 #include <mutex>
 
 #include "core/common/error.h"
+#include "core/geometry/embree_device.h"
 #include "core/render/depth_renderer.h"
 
 namespace semgrasp {
 namespace {
 
-RTCDevice sharedDevice() {
-  // One device for the process: devices are heavy and thread-safe; scenes are per renderer.
-  static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice("verbose=0");
-    if (d == nullptr) throw Error("Embree backend unavailable: rtcNewDevice failed");
-    return d;
-  }();
-  return device;
-}
-
 class EmbreeRenderer final : public DepthRenderer {
  public:
   explicit EmbreeRenderer(const TriangleMesh& mesh) {
     if (mesh.empty()) throw InvalidArgument("cannot render an empty mesh");
-    RTCDevice device = sharedDevice();
+    RTCDevice device = embreeDevice();
     scene_ = rtcNewScene(device);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
