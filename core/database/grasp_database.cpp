@@ -28,6 +28,8 @@ const char* kColumns =
 struct GraspDatabase::Impl {
   sqlite3* db = nullptr;
   std::string path;
+  // Closing here, not in ~GraspDatabase, also closes a connection whose opening threw.
+  ~Impl() { sqlite3_close_v2(db); }
 
   [[noreturn]] void fail(const std::string& what) const {
     throw FileError(path, what + ": " + (db ? sqlite3_errmsg(db) : "cannot open"));
@@ -111,7 +113,7 @@ GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<I
   }
 }
 
-GraspDatabase::~GraspDatabase() { sqlite3_close_v2(impl_->db); }
+GraspDatabase::~GraspDatabase() = default;
 
 int64_t GraspDatabase::insertPlan(std::vector<DbGrasp> grasps) {
   const std::string now = utcTimestamp();
