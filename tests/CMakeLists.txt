@@ -18,7 +18,9 @@ function(semgrasp_test_suite folder label)
   target_link_libraries(${target} PRIVATE semgrasp_cli GTest::gtest GTest::gtest_main SQLite::SQLite3)
   target_compile_definitions(${target} PRIVATE
     SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}")
+    SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}"
+    SEMGRASP_BIN="$<TARGET_FILE:semgrasp>")  # for tests that need separate processes
+  add_dependencies(${target} semgrasp)
   semgrasp_warnings(${target})
   gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -18,7 +18,7 @@ namespace {
 
 int run(const Argv& argv) {
   const Args args(argv, {"no-table"});
-  args.allowOnly({"map", "target", "task", "yaw", "top", "seed", "initial", "iterations", "chains", "method", "alpha", "mu",
+  args.allowOnly({"map", "target", "task", "yaw", "top", "seed", "initial", "iterations", "chains", "method", "alpha", "offset-weight", "mu",
                   "json", "image", "models", "hand", "no-table", "db"});
   const std::string mapPath = args.required("map");
   const AffordanceMap map = loadMap(mapPath);
@@ -29,12 +29,13 @@ int run(const Argv& argv) {
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   PlannerParams p;
-  p.estimator = approachMethod(args.str("method", "multiview+gravity"), map.meta.sphere.stepDeg);
+  p.estimator = approachMethod(args.str("method", kDefaultPlanMethod), map.meta.sphere.stepDeg);
   p.seed = static_cast<uint64_t>(args.integer("seed", 1));
   p.top = args.integer("top", 2);
   p.iterations = args.integer("iterations", p.iterations);
   p.chains = args.integer("chains", p.chains);
   p.alpha = args.number("alpha", p.alpha);
+  p.offsetWeight = args.number("offset-weight", p.offsetWeight);
   p.table = !args.flag("no-table");
   p.grasp = graspEvalParams(args);
   if (args.has("initial")) {
@@ -42,9 +43,10 @@ int run(const Argv& argv) {
     p.initial = {lat, lon};
   }
   const double yaw = args.number("yaw", 0.0);
-  const std::string method = args.str("method", "multiview+gravity");
+  const std::string method = args.str("method", kDefaultPlanMethod);
   ProgressBar bar("plan " + target.info.name + " " + task);
-  const PlanReport rep = planAndReport(map, mapPath, hand, target, task, yaw, p, method, bar.callback(), args.str("image"));
+  const PlanReport rep = planAndReport(map, mapPath, hand, target, task, yaw, p, method, bar.callback(),
+                                       {args.str("image")});
   printPlan(rep, target, task, yaw, p);
   if (args.has("db") && !rep.rows.empty()) {
     GraspDatabase db(args.str("db"));
@@ -58,7 +60,8 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 12000] [--chains 2] [--method multiview+gravity] [--alpha 0.05] [--no-table] [--db DB]\n"
+    "              [--iterations 12000] [--chains 2] [--method orbit] [--alpha 0.05] [--offset-weight 2]\n"
+    "              [--no-table] [--db DB]\n"
     "              [--json FILE] [--image PNG]",
     run});
 

@@ -14,7 +14,7 @@ nlohmann::json dirJson(const ViewDirection& d) { return {{"lat_deg", d.latDeg}, 
 
 PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
                          const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& p,
-                         const std::string& method, const Progress& progress, const std::string& imagePath) {
+                         const std::string& method, const Progress& progress, const std::vector<std::string>& imagePaths) {
   PlanReport rep;
   const TriangleMesh posed = yawedMesh(target.mesh, yawDeg);
   rep.result = planSemanticGrasp(map, hand, posed, task, p, progress);
@@ -50,7 +50,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
     ownJson["constraint_ok"] = c.ok;
     row.grasp = ownJson.dump();
     rep.rows.push_back(std::move(row));
-    if (i == 0 && !imagePath.empty()) saveGraspImage(world, g.outcome, imagePath);
+    if (i < imagePaths.size() && !imagePaths[i].empty()) saveGraspImage(world, g.outcome, imagePaths[i]);
   }
   rep.json = {{"target", target.info.name},
               {"task", task},

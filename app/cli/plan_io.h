@@ -11,6 +11,11 @@
 
 namespace semgrasp::cli {
 
+// Step 2's estimator for plan, eval-plan and demo: twelve views 30 degrees apart with the gravity
+// prior. Its extra renders cost about 30 ms; with it the heading is within 7 degrees on every
+// bundled target (multiview+gravity is off by 45-179 degrees on some).
+inline constexpr const char* kDefaultPlanMethod = "orbit";
+
 struct PlanReport {
   PlanResult result;
   nlohmann::json json;             // the keys `semgrasp plan --json` documents
@@ -20,7 +25,8 @@ struct PlanReport {
 
 PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
                          const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& params,
-                         const std::string& method, const Progress& progress = {}, const std::string& imagePath = "");
+                         const std::string& method, const Progress& progress = {},
+                         const std::vector<std::string>& imagePaths = {});  // picture of grasp #i+1 per path
 
 void printPlan(const PlanReport& report, const ObjectModel& target, const std::string& task, double yawDeg,
                const PlannerParams& params);

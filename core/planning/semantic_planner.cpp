@@ -118,7 +118,9 @@ struct Search {
       if (mp) e += 2.0 * (10.0 - mp->distance * 1e3);
     }
     const double a = x[0] / range[0], b = x[1] / range[1];
-    return e + p.postureWeight * (a * a + b * b);
+    double off = 0.0;  // the wrist offset, each axis as a fraction of its range
+    for (size_t i = 2; i < 8; ++i) off += (x[i] / range[i]) * (x[i] / range[i]);
+    return e + p.postureWeight * (a * a + b * b) + p.offsetWeight * off;
   }
 };
 

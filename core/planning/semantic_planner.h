@@ -10,7 +10,8 @@
 //     epsilon; the stable ones are ranked by the paper's eq. 1 distance to the exemplar. The
 //     energy is a contact energy: with the wrist at the state and the fingers at the exemplar's
 //     closed posture (moved by the amplitudes), how far the pads' virtual contacts are from the
-//     surface and how well they face it; plus a term holding the amplitudes near zero.
+//     surface and how well they face it; plus terms holding the amplitudes and the wrist offset
+//     near zero (the search is local, around the adjusted pose).
 // Annealing: T(k) = T0 exp(-cooling k / K) over K iterations per chain; a neighbour moves every
 // variable by a Gaussian step of (T / T0)^(1/2) of its range (at least 2 %); a state is accepted
 // with probability min(1, exp(-(E' - E) / T)); colliding states are rejected. One chain per core,
@@ -41,6 +42,7 @@ struct PlannerParams {
   double preshapeRad = 0.0;           // flexion before closing when the exemplar recorded no pre-grasp
   double flexRangeRad = 0.3;
   double postureWeight = 4.0;         // energy per (amplitude / range)^2: holds the posture near the exemplar's
+  double offsetWeight = 2.0;          // energy per (wrist offset / range)^2, summed over the 6 axes: stays near the adjusted pose
   double closeBelowEnergy = 12.0;     // states under this are auto-grasped
   int closeEvery = 4;                 // at most one auto-grasp per this many iterations per chain
   double alpha = 0.05;                // eq. 1 joint weight, metres per radian

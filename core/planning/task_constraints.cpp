@@ -1,6 +1,7 @@
 #include "core/planning/task_constraints.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -97,13 +98,25 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
   }
   if (task == "answer-call") return contactsOn(needPart(object, "grip", task), contacts);
   if (task == "hold-and-drill") return contactsOn(needPart(object, "grip", task), contacts);
-  // Handle tasks: where, then how.
+  // Handle tasks: where, then how. "At the mid-point": every contact on the grip and the grasp's
+  // centre (the mean contact) in the grip's middle third. All contacts inside the middle third
+  // would be unreachable: the Barrett's fingers 1 and 2 alone span 75 mm along a bar.
+  const PartRegion& grip = needPart(object, "grip", task);
   const PartRegion& mid = needPart(object, "grip_mid", task);
   bool palm = false;
   const auto fingers = fingersTouching(hand, contacts, &palm);
-  std::vector<Contact> objectSide;
-  for (const Contact& c : contacts) objectSide.push_back(c);
-  ConstraintCheck where = contactsOn(mid, objectSide);
+  ConstraintCheck where = contactsOn(grip, contacts);
+  if (!contacts.empty()) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Contact& c : contacts) centre += c.position;
+    centre /= static_cast<double>(contacts.size());
+    const bool centred = inBox(mid.box, centre, kSlack);
+    where.ok = where.ok && centred;
+    std::ostringstream os;
+    os << ", centre (" << std::fixed << std::setprecision(3) << centre.x() << ", " << centre.y() << ", " << centre.z() << ") "
+       << (centred ? "in" : "outside") << " the " << mid.name;
+    where.detail += os.str();
+  }
   ConstraintCheck r;
   if (task == "pull-push") {
     r.ok = where.ok && palm && fingers.size() == 3;

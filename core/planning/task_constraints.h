@@ -3,8 +3,9 @@
 // independent of the planner: what "the grasp fits the task" means for eval-plan and the tests.
 //   pour-water     (mug)    no hand geometry over the opening (inside its box or above it)
 //   answer-call    (phone)  every object contact on the grip
-//   pull-push      (handle) power grasp: palm and all three fingers touch, contacts at the grip's mid-third
-//   push-sideways  (handle) hook grasp: fingers touch, the palm does not, contacts at the mid-third
+//   pull-push      (handle) power grasp: palm and all three fingers touch, at the grip's mid-third
+//   push-sideways  (handle) hook grasp: fingers touch, the palm does not, at the mid-third
+//   ("at the mid-third": every contact on the grip, the mean contact in the grip_mid box)
 //   hold-and-drill (drill)  every object contact on the grip
 #include <string>
 #include <vector>

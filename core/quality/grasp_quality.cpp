@@ -101,7 +101,7 @@ GraspQuality wrenchSetQuality(const std::vector<Wrench>& wrenches, bool computeV
     if (nearest.volumeOk) {
       q.volume = nearest.volume;
     } else if (q.reason.empty()) {
-      q.reason = "qhull failed to compute the volume";
+      q.reason = "qhull failed to compute the volume: " + nearest.error;
     }
   }
   return q;

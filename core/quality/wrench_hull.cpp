@@ -319,6 +319,7 @@ FacetDistance nearestFacetDistance(const std::vector<double>& points, bool withV
     const Volume v = hullVolume(points);
     out.volumeOk = v.ok;
     out.volume = v.volume;
+    if (!v.ok) out.error = v.error;  // epsilon stands; say why the volume does not
   }
   return out;
 }
@@ -339,7 +340,10 @@ Volume hullVolume(const std::vector<double>& points) {
   if (count <= kDim) return {false, 0.0, "fewer than 7 points"};
   std::vector<double> coords = points, scratch(points.size());
   std::string error;
-  for (const char* options : {"qhull Q0", "qhull"}) {
+  // Dense contact sets (20+ contacts, 8 edges each) can hit qhull's dupridge topology error
+  // (QH6271) under merging: 'Q12' accepts the wide merge. (Not joggling: 'QJ' would give a flat
+  // set a volume.)
+  for (const char* options : {"qhull Q0", "qhull", "qhull Q12"}) {
     std::string command = options;
     const bool q0 = command.find("Q0") != std::string::npos;
     FullContext c{command.data(), coords.data(), count, true, q0, scratch.data(), true, 0.0, 0.0};

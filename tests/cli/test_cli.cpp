@@ -103,7 +103,10 @@ TEST_F(Cli, BadInputFailsWithAClearMessageAndNonZeroExit) {
 
 TEST_F(Cli, DemoBuildsCachesAndReportsEveryTarget) {
   const std::string cache = dir_ + "/cache", out = dir_ + "/demo.json";
-  ASSERT_EQ(runSemgrasp(with({"demo", "--cache", cache, "--trials", "20", "--methods", "paper", "--json", out}, kCoarse)), 0);
+  ASSERT_EQ(runSemgrasp(with({"demo", "--stages", "approach", "--out", dir_ + "/report_a", "--cache", cache, "--trials", "20",
+                              "--methods", "paper", "--json", out},
+                             kCoarse)),
+            0);
   const json j = readJson(out);
   // Every bundled target of every class, once per method.
   int targets = 0;
@@ -114,8 +117,51 @@ TEST_F(Cli, DemoBuildsCachesAndReportsEveryTarget) {
   EXPECT_EQ(maps, 4u) << "one cached map per source object";
   // A second run reuses the cache: the maps are not rewritten.
   const auto before = std::filesystem::last_write_time(std::filesystem::directory_iterator(cache)->path());
-  ASSERT_EQ(runSemgrasp(with({"demo", "--cache", cache, "--trials", "5", "--methods", "paper"}, kCoarse)), 0);
+  ASSERT_EQ(runSemgrasp(with({"demo", "--stages", "approach", "--out", dir_ + "/report_b", "--cache", cache, "--trials", "5",
+                              "--methods", "paper"},
+                             kCoarse)),
+            0);
   EXPECT_EQ(std::filesystem::last_write_time(std::filesystem::directory_iterator(cache)->path()), before);
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/report_b/report.md"));
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(runSemgrasp({"demo", "--stages", "approach,dance"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("unknown stage 'dance'"), std::string::npos);
+}
+
+// The whole pipeline: exemplars authored from each source's exemplars.txt, every task planned on
+// every target, and a report with pictures of the grasps it lists.
+TEST_F(Cli, DemoPlansEveryTaskAndReportsWithPictures) {
+  const std::string report = dir_ + "/report_plan";
+  ASSERT_EQ(runSemgrasp(with({"demo", "--stages", "plan", "--out", report, "--cache", dir_ + "/cache", "--yaws", "0",
+                              "--iterations", "800"},
+                             kCoarse)),
+            0);
+  const json j = readJson(report + "/report.json");
+  size_t recipes = 0, rows = 0;
+  for (const auto& name : listObjects(test::modelsDir())) {
+    const ObjectModel o = loadObject(name, test::modelsDir());
+    if (o.info.role == "target") rows += o.info.objectClass == "handle" ? 2 : 1;  // one row per task at one yaw
+    std::ifstream in(test::modelsDir() + "/objects/" + name + "/exemplars.txt");
+    for (std::string line; std::getline(in, line);) recipes += !line.empty() && line[0] != '#';
+  }
+  ASSERT_EQ(j.at("exemplars").size(), recipes);
+  for (const auto& e : j.at("exemplars")) {
+    EXPECT_TRUE(e.at("ok").get<bool>()) << e.dump();
+    EXPECT_GT(e.at("epsilon").get<double>(), 0.0);
+    EXPECT_TRUE(std::filesystem::exists(report + "/" + e.at("image").get<std::string>()));
+  }
+  ASSERT_EQ(j.at("plan").size(), rows);
+  int pictured = 0;
+  for (const auto& r : j.at("plan"))
+    for (const auto& g : r.at("grasps")) {
+      ASSERT_TRUE(g.contains("image"));
+      EXPECT_TRUE(std::filesystem::exists(report + "/" + g.at("image").get<std::string>()));
+      ++pictured;
+    }
+  EXPECT_GT(pictured, 0) << "some grasp was planned";
+  const std::string md = readFileBytes(report + "/report.md");
+  EXPECT_NE(md.find("| mujoco_mug | pour-water | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("<img src=\"images/"), std::string::npos);
 }
 
 }  // namespace

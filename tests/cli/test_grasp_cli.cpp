@@ -86,3 +86,19 @@ TEST(GraspCli, BadInputIsRefused) {
 }
 
 }  // namespace semgrasp
+
+namespace semgrasp {
+
+// A power grasp on the door handle's lever closes with 24 contacts (192 wrenches). Under merging,
+// qhull stops on a dupridge topology error (QH6271) for that set; the volume must still come out.
+TEST(GraspCli, DenseContactSetsStillGetAVolume) {
+  const json j = graspJson({"grasp", "--object", "gazebo_door_handle", "--approach", "0,270", "--roll", "180", "--aim",
+                            "0.03,0,0.09", "--flex", "1.3"},
+                           "dense");
+  EXPECT_GE(j.at("contacts").size(), 20u);
+  EXPECT_GT(j.at("epsilon").get<double>(), 0.0);
+  EXPECT_GT(j.at("volume").get<double>(), 0.0) << j.at("reason");
+  EXPECT_EQ(j.at("reason"), "");
+}
+
+}  // namespace semgrasp

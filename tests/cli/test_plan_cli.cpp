@@ -1,12 +1,17 @@
-// `semgrasp plan`: the documented keys, same seed same grasps, and refusals (unknown task, a map
-// of another class, a map with no grasps).
+// `semgrasp plan`: the documented keys, step 2 on a turned target, same seed same grasps, two
+// processes on one database, and refusals (unknown task, a map of another class, no grasps).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
+#include "core/database/grasp_database.h"
+#include "core/render/view_sphere.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -54,6 +59,41 @@ TEST_F(PlanCli, PlansStableGraspsWithTheDocumentedKeys) {
   EXPECT_LT(j.at("grasps")[0].at("distance").get<double>(), 0.01);
   EXPECT_TRUE(j.at("grasps")[0].at("constraint_ok").get<bool>());
   EXPECT_GT(j.at("seconds").get<double>(), 0.0);
+}
+
+// Step 2: the target is the source turned by 90 degrees about +z. The estimate recovers the turn
+// and the hand is sent to the exemplar's direction turned with it.
+TEST_F(PlanCli, StepTwoRecoversTheHeadingOfATurnedTarget) {
+  const json j = plan("yaw90", {"--yaw", "90"});
+  const json& est = j.at("estimate");
+  const double heading = est.at("heading_deg").get<double>();
+  EXPECT_LT(std::abs(std::remainder(heading - 90.0, 360.0)), 15.0) << est.dump();
+  const json& ex = j.at("exemplar").at("direction");
+  EXPECT_DOUBLE_EQ(est.at("adjusted").at("lat_deg").get<double>(), ex.at("lat_deg").get<double>());
+  EXPECT_NEAR(est.at("adjusted").at("lon_deg").get<double>(), wrapLongitudeDeg(ex.at("lon_deg").get<double>() + heading), 1e-9);
+  ASSERT_GE(j.at("grasps").size(), 1u);
+  EXPECT_GT(j.at("grasps")[0].at("epsilon").get<double>(), 0.0);
+}
+
+// Two `semgrasp plan` processes write one database file at the same time: both plans are kept
+// whole (each is one transaction; the second writer waits for the first).
+TEST_F(PlanCli, TwoPlanProcessesShareOneDatabase) {
+  const std::string db = dir_ + "/shared.db";
+  auto cmd = [&](int seed) {
+    return std::string(SEMGRASP_BIN) + " plan --map " + map_ + " --target ycb_025_mug --task pour-water --iterations 300 --seed " +
+           std::to_string(seed) + " --db " + db + " --json " + dir_ + "/proc" + std::to_string(seed) + ".json > /dev/null";
+  };
+  const std::string both = cmd(5) + " & a=$!; " + cmd(6) + "; b=$?; wait $a; exit $(( $? | b ))";
+  ASSERT_EQ(std::system(both.c_str()), 0) << both;
+  size_t planned = 0;
+  for (int seed : {5, 6}) planned += json::parse(readFileBytes(dir_ + "/proc" + std::to_string(seed) + ".json")).at("grasps").size();
+  ASSERT_GT(planned, 0u);
+  const GraspDatabase d(db);
+  const auto rows = d.find("ycb_025_mug", "pour-water");
+  EXPECT_EQ(rows.size(), planned);
+  std::set<int64_t> plans;
+  for (const auto& r : rows) plans.insert(r.planId);
+  EXPECT_EQ(plans.size(), 2u) << "one plan per process";
 }
 
 TEST_F(PlanCli, SameSeedSameGrasps) {

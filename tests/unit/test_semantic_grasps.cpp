@@ -125,6 +125,38 @@ TEST(TaskConstraint, ContactsOnTheGripAndUnknownTasks) {
   EXPECT_EQ(tasksOfClass("handle").size(), 2u);
 }
 
+// Handle tasks on hand-made contact sets: where (on the grip, centred in its middle third) and how
+// (power: palm and three fingers; hook: fingers without the palm).
+TEST(TaskConstraint, HandleGraspsByPartAndHandSide) {
+  const ObjectModel handle = loadObject("gazebo_door_handle", test::modelsDir());
+  const HandModel& hand = *barrett();
+  const HandState s = hand.stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(4));
+  const Eigen::Vector3d mid = handle.part("grip_mid")->box.center();
+  auto at = [&](const char* link, const Eigen::Vector3d& p) {
+    Contact c;
+    c.link = hand.linkIndex(link);
+    c.position = p;
+    return c;
+  };
+  const Eigen::Vector3d dx(0.03, 0, 0);  // fingers 1 and 2 straddle the middle third
+  const std::vector<Contact> power = {at("bh_base_link", mid), at("bh_finger_13_link", mid - dx),
+                                      at("bh_finger_23_link", mid + dx), at("bh_finger_33_link", mid)};
+  const std::vector<Contact> hook(power.begin() + 1, power.end());
+  EXPECT_TRUE(checkTaskConstraint("pull-push", handle, hand, s, power).ok) << checkTaskConstraint("pull-push", handle, hand, s, power).detail;
+  EXPECT_FALSE(checkTaskConstraint("push-sideways", handle, hand, s, power).ok) << "a hook does not touch the palm";
+  EXPECT_TRUE(checkTaskConstraint("push-sideways", handle, hand, s, hook).ok) << checkTaskConstraint("push-sideways", handle, hand, s, hook).detail;
+  EXPECT_FALSE(checkTaskConstraint("pull-push", handle, hand, s, hook).ok) << "a power grasp needs the palm";
+  // The same grasp slid to the grip's end: on the grip, but not at its middle.
+  std::vector<Contact> end = hook;
+  const double shift = handle.part("grip")->box.max().x() - 0.01 - mid.x();
+  for (auto& c : end) c.position.x() += shift - 0.03;
+  EXPECT_FALSE(checkTaskConstraint("push-sideways", handle, hand, s, end).ok);
+  // One contact on the rose (base) spoils it even when the centre is in the middle.
+  std::vector<Contact> rose = hook;
+  rose.push_back(at("bh_finger_33_link", handle.part("base")->box.center()));
+  EXPECT_FALSE(checkTaskConstraint("push-sideways", handle, hand, s, rose).ok);
+}
+
 TEST(Planner, UnknownLabelListsTheMapsLabels) {
   AffordanceMap map;
   map.meta.objectName = "ycb_025_mug";
