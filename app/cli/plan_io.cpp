@@ -10,6 +10,12 @@ namespace semgrasp::cli {
 
 namespace {
 nlohmann::json dirJson(const ViewDirection& d) { return {{"lat_deg", d.latDeg}, {"lon_deg", d.lonDeg}}; }
+
+nlohmann::json exemplarsJson(const PlanResult& r) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const ExemplarUse& e : r.exemplars) a.push_back({{"entry", e.entry}, {"index", e.index}, {"adjusted", dirJson(e.adjusted)}});
+  return a;
+}
 }  // namespace
 
 PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
@@ -35,6 +41,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
     rep.constraintOk.push_back(c.ok);
     nlohmann::json j = graspJson(world, target, g.outcome, p.grasp);
     j["distance"] = g.distance;
+    j["exemplar"] = {{"entry", r.exemplars[g.exemplar].entry}, {"index", r.exemplars[g.exemplar].index}};
     j["constraint_ok"] = c.ok;
     j["constraint"] = c.detail;
     j["pose"] = j["wrist"];
@@ -58,6 +65,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
               {"seed", p.seed},
               {"map", mapPath},
               {"exemplar", {{"entry", r.exemplarEntry}, {"index", r.exemplarIndex}, {"direction", dirJson(r.exemplar.direction)}}},
+              {"exemplars", exemplarsJson(r)},
               {"estimate",
                {{"initial", dirJson(p.initial)}, {"estimated", dirJson(r.estimate.direction)}, {"heading_deg", r.headingDeg},
                 {"adjusted", dirJson(r.adjusted)}}},
@@ -67,22 +75,25 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
               {"grasps", grasps},
               {"seconds", r.seconds}};
   if (r.grasps.empty()) rep.json["reason"] = r.reason;
-  const nlohmann::json source{{"map", mapPath}, {"source_object", map.meta.objectName}, {"source_hash", map.meta.objectHash},
-                              {"exemplar_entry", r.exemplarEntry}, {"exemplar_index", r.exemplarIndex}};
   const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
+                              {"offset_weight", p.offsetWeight}, {"max_exemplars", p.maxExemplars},
                               {"method", method}, {"yaw_deg", yawDeg}, {"table", p.table},
                               {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction}};
-  for (auto& row : rep.rows) {
-    row.source = source.dump();
-    row.params = params.dump();
+  for (size_t i = 0; i < rep.rows.size(); ++i) {
+    const ExemplarUse& e = r.exemplars[r.grasps[i].exemplar];
+    const nlohmann::json source{{"map", mapPath}, {"source_object", map.meta.objectName}, {"source_hash", map.meta.objectHash},
+                                {"exemplar_entry", e.entry}, {"exemplar_index", e.index}};
+    rep.rows[i].source = source.dump();
+    rep.rows[i].params = params.dump();
   }
   return rep;
 }
 
 void printPlan(const PlanReport& rep, const ObjectModel& target, const std::string& task, double yaw, const PlannerParams& p) {
   const PlanResult& r = rep.result;
-  std::printf("%s on %s (yaw %g): exemplar at entry %zu (lat %g, lon %g), epsilon %.4f\n", task.c_str(), target.info.name.c_str(),
-              yaw, r.exemplarEntry, r.exemplar.direction.latDeg, r.exemplar.direction.lonDeg, r.exemplar.epsilon);
+  std::printf("%s on %s (yaw %g): %zu exemplar(s); the best grasp's is at entry %zu (lat %g, lon %g), epsilon %.4f\n",
+              task.c_str(), target.info.name.c_str(), yaw, r.exemplars.size(), r.exemplarEntry, r.exemplar.direction.latDeg,
+              r.exemplar.direction.lonDeg, r.exemplar.epsilon);
   std::printf("  from lat %g lon %g the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %g\n",
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);

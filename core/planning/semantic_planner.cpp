@@ -232,46 +232,39 @@ std::vector<std::pair<size_t, size_t>> findExemplars(const AffordanceMap& map, c
   return found;
 }
 
-PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> handPtr, const TriangleMesh& posedTarget,
-                             const std::string& task, const PlannerParams& p, const Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (p.chains < 1 || p.iterations < 1 || p.top < 1) throw InvalidArgument("planner: chains, iterations and top must be positive");
-  const HandModel& hand = *handPtr;
-  PlanResult r;
-  // Step 1: the exemplar (the first of its label, in map order).
-  const auto ex = findExemplars(map, task);
-  r.exemplarEntry = ex.front().first;
-  r.exemplarIndex = ex.front().second;
-  r.exemplar = fromRecord(map.entries[r.exemplarEntry].grasps[r.exemplarIndex].record, map.meta.objectName + " map");
-  if (r.exemplar.hand != hand.name())
-    throw InvalidArgument("the exemplar was authored with the hand '" + r.exemplar.hand + "', not '" + hand.name() + "'");
-  // Step 2: estimate the approach from the initial view, fix the heading, place the hand.
-  auto renderer = makeDepthRenderer(p.estimator.renderer, posedTarget);
-  r.estimate = estimateFromView(map, *renderer, posedTarget, p.initial, p.estimator);
-  r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
-  r.adjusted = {r.exemplar.direction.latDeg, wrapLongitudeDeg(r.exemplar.direction.lonDeg + r.headingDeg)};
-  WorldOptions wo;
-  wo.table = p.table;
-  const GraspWorld world(handPtr, posedTarget, wo);
+namespace {
+
+// Step 3 around one exemplar: place the hand at the exemplar's direction on the target (the
+// adjusted pose), move in to contact, and run the chains in parallel. Grasps carry the exemplar.
+struct ExemplarSearch {
+  ExemplarUse use;
+  std::vector<PlannedGrasp> grasps;
+  PlanStats stats;
+};
+
+ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
+                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg, const PlannerParams& p,
+                                    int iterations, std::atomic<long>& done, std::atomic<bool>& cancel) {
+  ExemplarSearch out;
+  use.adjusted = {exemplar.direction.latDeg, wrapLongitudeDeg(exemplar.direction.lonDeg + headingDeg)};
   const Eigen::AlignedBox3d box = posedTarget.bounds();
   const double radius = 0.5 * box.diagonal().norm();
-  Eigen::Isometry3d palm = viewFrame(r.adjusted, box.center()) * r.exemplar.palmInView;
+  Eigen::Isometry3d palm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
   const double back = radius + 0.05;
   palm.translation() -= palm.linear().col(2) * back;
   Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
   for (size_t d = 0; d < hand.dofs().size(); ++d)
-    open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (r.exemplar.preDofs.empty() ? 0.0 : r.exemplar.preDofs[d])
-                                                               : r.exemplar.dofs[d];
-  r.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
-  approachToContact(world, r.start, back + radius, 2e-3, nullptr);
-  // Step 3: annealing chains around the adjusted pose.
-  Search S{world, hand, p, r.exemplar, r.start, palmPose(hand, r.start), virtualContacts(hand, r.exemplar.tactile), {}, {}, {}};
-  for (const auto& c : r.exemplar.tactileContacts) S.exemplarContacts.push_back(c.position);
-  S.freeCells = freePadCells(hand, r.exemplar.tactile);
+    open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (exemplar.preDofs.empty() ? 0.0 : exemplar.preDofs[d])
+                                                               : exemplar.dofs[d];
+  use.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
+  approachToContact(world, use.start, back + radius, 2e-3, nullptr);
+  PlannerParams q = p;
+  q.iterations = iterations;
+  Search S{world, hand, q, exemplar, use.start, palmPose(hand, use.start), virtualContacts(hand, exemplar.tactile), {}, {}, {}};
+  for (const auto& c : exemplar.tactileContacts) S.exemplarContacts.push_back(c.position);
+  S.freeCells = freePadCells(hand, exemplar.tactile);
   S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
   std::vector<ChainOutput> outs(static_cast<size_t>(p.chains));
-  std::atomic<long> done{0};
-  std::atomic<bool> cancel{false};
   std::vector<std::thread> threads;
   std::exception_ptr failure;
   std::mutex failureMutex;
@@ -285,31 +278,91 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
         cancel = true;
       }
     });
-  const long total = static_cast<long>(p.chains) * p.iterations;
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (auto& o : outs) {
+    out.stats.states += o.stats.states;
+    out.stats.collisions += o.stats.collisions;
+    out.stats.closed += o.stats.closed;
+    out.stats.withContacts += o.stats.withContacts;
+    out.stats.stable += o.stats.stable;
+    for (auto& g : o.grasps) out.grasps.push_back(std::move(g));
+  }
+  out.use = use;
+  return out;
+}
+
+}  // namespace
+
+PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> handPtr, const TriangleMesh& posedTarget,
+                             const std::string& task, const PlannerParams& p, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1)
+    throw InvalidArgument("planner: chains, iterations, top and max exemplars must be positive");
+  const HandModel& hand = *handPtr;
+  PlanResult r;
+  // Step 1: the exemplars of the label, in map order (at most maxExemplars).
+  auto ex = findExemplars(map, task);
+  if (ex.size() > static_cast<size_t>(p.maxExemplars)) ex.resize(static_cast<size_t>(p.maxExemplars));
+  std::vector<SemanticGrasp> exemplars;
+  for (const auto& [entry, index] : ex) {
+    exemplars.push_back(fromRecord(map.entries[entry].grasps[index].record, map.meta.objectName + " map"));
+    if (exemplars.back().hand != hand.name())
+      throw InvalidArgument("the exemplar was authored with the hand '" + exemplars.back().hand + "', not '" + hand.name() + "'");
+  }
+  // Step 2: estimate the approach from the initial view, which fixes the heading.
+  auto renderer = makeDepthRenderer(p.estimator.renderer, posedTarget);
+  r.estimate = estimateFromView(map, *renderer, posedTarget, p.initial, p.estimator);
+  r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
+  WorldOptions wo;
+  wo.table = p.table;
+  const GraspWorld world(handPtr, posedTarget, wo);
+  // Step 3 around each exemplar in turn; the annealing budget is shared between them.
+  const int perExemplar = std::max(1, p.iterations / static_cast<int>(exemplars.size()));
+  const long total = static_cast<long>(p.chains) * perExemplar * static_cast<long>(exemplars.size());
+  std::atomic<long> done{0};
+  std::atomic<bool> cancel{false}, finished{false};
   bool cancelled = false;
-  for (bool running = true; running;) {
-    running = done.load() < total && !cancel.load();
+  std::vector<ExemplarSearch> searches;
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      for (size_t e = 0; e < exemplars.size() && !cancel.load(); ++e)
+        searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], {ex[e].first, ex[e].second, {}, {}},
+                                                r.headingDeg, p, perExemplar, done, cancel));
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    finished = true;
+  });
+  while (!finished.load()) {
     if (progress && !progress(static_cast<size_t>(std::min(done.load(), total)), static_cast<size_t>(total))) {
       cancel = true;
       cancelled = true;
     }
-    if (running) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  for (auto& t : threads) t.join();
+  worker.join();
   if (failure) std::rethrow_exception(failure);
   if (cancelled) throw Cancelled();
-  // Merge in a fixed order (distance, then chain and iteration), drop near-duplicates, keep the top.
+  // Merge in a fixed order (distance, then exemplar, chain and iteration), drop near-duplicates.
   std::vector<PlannedGrasp> all;
-  for (auto& o : outs) {
-    r.stats.states += o.stats.states;
-    r.stats.collisions += o.stats.collisions;
-    r.stats.closed += o.stats.closed;
-    r.stats.withContacts += o.stats.withContacts;
-    r.stats.stable += o.stats.stable;
-    for (auto& g : o.grasps) all.push_back(std::move(g));
+  for (size_t e = 0; e < searches.size(); ++e) {
+    const PlanStats& st = searches[e].stats;
+    r.stats.states += st.states;
+    r.stats.collisions += st.collisions;
+    r.stats.closed += st.closed;
+    r.stats.withContacts += st.withContacts;
+    r.stats.stable += st.stable;
+    r.exemplars.push_back(searches[e].use);
+    for (auto& g : searches[e].grasps) {
+      g.exemplar = e;
+      all.push_back(std::move(g));
+    }
   }
   std::sort(all.begin(), all.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) {
     if (a.distance != b.distance) return a.distance < b.distance;
+    if (a.exemplar != b.exemplar) return a.exemplar < b.exemplar;
     if (a.chain != b.chain) return a.chain < b.chain;
     return a.iteration < b.iteration;
   });
@@ -321,10 +374,18 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     g.outcome.quality = contactQuality(world, g.outcome.grasp.contacts, p.grasp);  // now with the volume
     r.grasps.push_back(std::move(g));
   }
+  // The exemplar reported on its own is the one behind the best grasp (the first when none).
+  const size_t lead = r.grasps.empty() ? 0 : r.grasps.front().exemplar;
+  r.exemplar = exemplars[lead];
+  r.exemplarEntry = r.exemplars[lead].entry;
+  r.exemplarIndex = r.exemplars[lead].index;
+  r.adjusted = r.exemplars[lead].adjusted;
+  r.start = r.exemplars[lead].start;
   if (r.grasps.empty()) {
     std::ostringstream os;
-    os << "no stable grasp: " << r.stats.states << " states tried, " << r.stats.collisions << " collided, "
-       << r.stats.closed << " closed, " << r.stats.withContacts << " with contacts, " << r.stats.stable << " stable (epsilon > 0)";
+    os << "no stable grasp from " << exemplars.size() << (exemplars.size() == 1 ? " exemplar: " : " exemplars: ")
+       << r.stats.states << " states tried, " << r.stats.collisions << " collided, " << r.stats.closed << " closed, "
+       << r.stats.withContacts << " with contacts, " << r.stats.stable << " stable (epsilon > 0)";
     r.reason = os.str();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,6 +1,7 @@
 #pragma once
 // Planning a semantic grasp on a target (SPEC step 4, the paper's three steps):
-//  1. retrieve the exemplar grasps with the task's label from the source map;
+//  1. retrieve the exemplar grasps with the task's label from the source map (all of them, up to
+//     maxExemplars; steps 2-3 place and search around each in turn, sharing the iterations);
 //  2. from an initial hand pose, render the target, estimate the approach direction (k-NN +
 //     Algorithm 1, or another estimator method), and compute the wrist pose that puts the hand at
 //     the exemplar's ideal direction on the target: objects stand upright, so the estimate fixes
@@ -47,6 +48,7 @@ struct PlannerParams {
   int closeEvery = 4;                 // at most one auto-grasp per this many iterations per chain
   double alpha = 0.05;                // eq. 1 joint weight, metres per radian
   int top = 2;
+  int maxExemplars = 4;               // exemplars of the label searched around, in map order; they share `iterations`
   GraspEvalParams grasp;
   bool table = true;  // the target stands on the plane z = 0; the hand may not go through it
 };
@@ -57,6 +59,13 @@ struct PlannedGrasp {
   double energy = 0.0;
   int chain = 0;
   int iteration = 0;
+  size_t exemplar = 0;    // index into PlanResult::exemplars
+};
+
+struct ExemplarUse {
+  size_t entry = 0, index = 0;  // where the exemplar sits in the map
+  ViewDirection adjusted;       // its direction on the target, world frame
+  HandState start;              // the adjusted pose, moved in to contact
 };
 
 struct PlanStats {
@@ -64,7 +73,8 @@ struct PlanStats {
 };
 
 struct PlanResult {
-  size_t exemplarEntry = 0;       // map entry of the exemplar used
+  std::vector<ExemplarUse> exemplars;  // every exemplar searched around, in map order
+  size_t exemplarEntry = 0;       // the exemplar of the best grasp (the first one when none): map entry
   size_t exemplarIndex = 0;       // its index in the bag
   SemanticGrasp exemplar;
   ApproachEstimate estimate;      // step 2, in the map frame

@@ -14,3 +14,9 @@ semgrasp_warnings(semgrasp_hand_bench)
 add_executable(semgrasp_quality_bench quality_bench.cpp)
 target_link_libraries(semgrasp_quality_bench PRIVATE semgrasp_core benchmark::benchmark)
 semgrasp_warnings(semgrasp_quality_bench)
+
+# Planning time per target and planner throughput, on the maps of scripts/make-maps.sh
+# (semgrasp_planner_bench [--maps build/maps]).
+add_executable(semgrasp_planner_bench planner_bench.cpp)
+target_link_libraries(semgrasp_planner_bench PRIVATE semgrasp_core benchmark::benchmark)
+semgrasp_warnings(semgrasp_planner_bench)
