@@ -30,6 +30,26 @@ semgrasp_test_suite(render render)
 semgrasp_test_suite(cli unit)
 semgrasp_test_suite(slow slow)
 
+# gui/: the Qt6 + VTK widgets and the main window, driven like a person. Tests with a 3-D view
+# need an X server (run CTest under xvfb-run, one server for the run; see scripts/run-tests.sh);
+# the others pick Qt's offscreen platform themselves.
+if(SEMGRASP_BUILD_GUI)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  if(gui_sources)
+    add_executable(semgrasp_gui_tests ${gui_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+    set_target_properties(semgrasp_gui_tests PROPERTIES AUTOMOC ON)
+    target_link_libraries(semgrasp_gui_tests PRIVATE semgrasp_gui semgrasp_cli Qt6::Test GTest::gtest SQLite::SQLite3)
+    target_compile_definitions(semgrasp_gui_tests PRIVATE
+      SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}"
+      SEMGRASP_APP_BIN="$<TARGET_FILE:semgrasp-app>")
+    add_dependencies(semgrasp_gui_tests semgrasp-app)
+    semgrasp_warnings(semgrasp_gui_tests)
+    gtest_discover_tests(semgrasp_gui_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+  endif()
+endif()
+
 if(SEMGRASP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -41,4 +41,28 @@ GraspOutcome closeAndEvaluate(const GraspWorld& world, const HandState& pregrasp
   return o;
 }
 
+GraspOutcome evaluateState(const GraspWorld& world, const HandState& state, const GraspEvalParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GraspOutcome o;
+  o.grasp.state = state;
+  o.grasp.startCollisions = world.collidingLinks(state);
+  o.grasp.contacts = findContacts(world, state, params.autoGrasp, &o.grasp.tableContacts);
+  o.grasp.seconds = since(t0);
+  o.graspSeconds = o.grasp.seconds;
+  auto t = std::chrono::steady_clock::now();
+  o.tactile = readTactile(world, state);
+  o.tactileContacts = tactileContacts(world.hand(), state, o.tactile);
+  o.tactileSeconds = since(t);
+  t = std::chrono::steady_clock::now();
+  o.quality = contactQuality(world, o.grasp.contacts, params);
+  o.qualitySeconds = since(t);
+  if (!o.grasp.startCollisions.empty()) {
+    o.quality.epsilon = 0.0;
+    o.quality.forceClosure = false;
+    o.quality.reason = "the hand penetrates the object or the table (" + o.grasp.startCollisions.front() + ")";
+  }
+  o.seconds = since(t0);
+  return o;
+}
+
 }  // namespace semgrasp

@@ -27,6 +27,10 @@ struct GraspOutcome {
 
 GraspOutcome closeAndEvaluate(const GraspWorld& world, const HandState& pregrasp, const GraspEvalParams& params = {});
 
+// The hand judged as it stands, without closing (what the app shows while a person moves it):
+// contacts, tactile readings and quality at `state`. A penetrating hand gets epsilon 0 and a reason.
+GraspOutcome evaluateState(const GraspWorld& world, const HandState& state, const GraspEvalParams& params = {});
+
 // Quality of a closed grasp's object contacts (table contacts do not hold the object).
 GraspQuality contactQuality(const GraspWorld& world, const std::vector<Contact>& contacts,
                             const GraspEvalParams& params);

@@ -20,3 +20,10 @@ semgrasp_warnings(semgrasp_quality_bench)
 add_executable(semgrasp_planner_bench planner_bench.cpp)
 target_link_libraries(semgrasp_planner_bench PRIVATE semgrasp_core benchmark::benchmark)
 semgrasp_warnings(semgrasp_planner_bench)
+
+# The app's slider-to-frame time (semgrasp_gui_bench, under xvfb-run).
+if(SEMGRASP_BUILD_GUI)
+  add_executable(semgrasp_gui_bench gui_bench.cpp)
+  target_link_libraries(semgrasp_gui_bench PRIVATE semgrasp_gui benchmark::benchmark Qt6::Test)
+  semgrasp_warnings(semgrasp_gui_bench)
+endif()

@@ -1,0 +1,47 @@
+// semgrasp-app: the desktop application. A thin shell: parses the command line, builds the main
+// window, opens the files given, and with --screenshot PNG saves the window once everything is
+// loaded and drawn, then quits (so scripts and tests can look at it).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/gui/main_window.h"
+#include "core/common/error.h"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("SemGrasp");
+  QApplication::setOrganizationName("SemGrasp");
+  QCommandLineParser cli;
+  cli.setApplicationDescription("SemGrasp: author, plan and review semantic grasps on a Barrett hand");
+  cli.addHelpOption();
+  cli.addPositionalArgument("files", "bundled object names or mesh files to open");
+  QCommandLineOption screenshot("screenshot", "save the main window to PNG once loaded, then quit", "PNG");
+  cli.addOption(screenshot);
+  cli.process(app);
+  std::shared_ptr<const semgrasp::HandModel> hand;
+  try {
+    hand = semgrasp::HandModel::loadDefault();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "semgrasp-app: %s\n", e.what());
+    return 1;
+  }
+  semgrasp::app::MainWindow window(hand);
+  const bool headless = cli.isSet(screenshot);
+  for (const QString& f : cli.positionalArguments())
+    if (!window.openObject(f, headless)) {
+      std::fprintf(stderr, "semgrasp-app: %s\n", window.lastError().toLocal8Bit().constData());
+      if (headless) return 1;
+    }
+  window.show();
+  if (headless) {
+    // After the first frames are on screen.
+    QTimer::singleShot(500, &window, [&] {
+      const bool ok = window.saveScreenshot(cli.value(screenshot));
+      if (!ok) std::fprintf(stderr, "semgrasp-app: %s\n", window.lastError().toLocal8Bit().constData());
+      QApplication::exit(ok ? 0 : 1);
+    });
+  }
+  return QApplication::exec();
+}

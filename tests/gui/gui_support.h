@@ -1,0 +1,24 @@
+#pragma once
+// Helpers for the GUI tests: the platform check for tests with a 3-D view, and image measures.
+#include <QGuiApplication>
+#include <QImage>
+#include <gtest/gtest.h>
+
+// QOpenGLWidget needs a real GL platform; under Qt's offscreen platform it would crash.
+#define SEMGRASP_NEED_GL_PLATFORM()                                                                          \
+  do {                                                                                                       \
+    if (QGuiApplication::platformName() != "xcb")                                                           \
+      FAIL() << "this test draws a 3-D view and needs an X display: run it under xvfb-run (the platform is " \
+             << QGuiApplication::platformName().toStdString() << ")";                                       \
+  } while (false)
+
+namespace semgrasp::test {
+
+// Fraction of pixels whose colour differs by more than `tol` (0-255, any channel) between two
+// images of the same size (1 if the sizes differ).
+double changedFraction(const QImage& a, const QImage& b, int tol = 24);
+
+// Fraction of pixels that are the hand's blue (b well above r and g).
+double bluishFraction(const QImage& image);
+
+}  // namespace semgrasp::test
