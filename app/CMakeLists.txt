@@ -15,7 +15,7 @@ semgrasp_warnings(semgrasp)
 
 # The desktop app (Qt6 + VTK): app/gui/main_window.* composes the widgets; main.cpp is the shell.
 if(SEMGRASP_BUILD_GUI)
-  add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h)
+  add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/map_commands.cpp gui/map_commands.h)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)
   target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets)
   semgrasp_warnings(semgrasp_gui)

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   QCommandLineParser cli;
   cli.setApplicationDescription("SemGrasp: author, plan and review semantic grasps on a Barrett hand");
   cli.addHelpOption();
-  cli.addPositionalArgument("files", "bundled object names or mesh files to open");
+  cli.addPositionalArgument("files", "maps (.sgmap, with their source object), bundled object names or mesh files to open");
   QCommandLineOption screenshot("screenshot", "save the main window to PNG once loaded, then quit", "PNG");
   cli.addOption(screenshot);
   cli.process(app);
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   semgrasp::app::MainWindow window(hand);
   const bool headless = cli.isSet(screenshot);
   for (const QString& f : cli.positionalArguments())
-    if (!window.openObject(f, headless)) {
+    if (!(f.endsWith(".sgmap") ? window.openMap(f, headless) : window.openObject(f, headless))) {
       std::fprintf(stderr, "semgrasp-app: %s\n", window.lastError().toLocal8Bit().constData());
       if (headless) return 1;
     }

@@ -1,6 +1,9 @@
 #include "app/gui/main_window.h"
 
 #include <QAction>
+#include <QCloseEvent>
+#include <QFileInfo>
+#include <QUndoStack>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFile>
@@ -13,6 +16,12 @@
 
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
+#include "app/gui/map_commands.h"
+#include "core/map/map_io.h"
+#include "core/planning/task_constraints.h"
+#include "core/semantic/grasp_authoring.h"
+#include "core/semantic/semantic_grasp.h"
+#include "widgets/grasp_list_panel.h"
 #include "widgets/hand_panel.h"
 #include "widgets/scene_view.h"
 #include "widgets/tactile_panel.h"
@@ -36,11 +45,50 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   tactileDock->setWidget(tactile_);
   addDockWidget(Qt::BottomDockWidgetArea, tactileDock);
 
+  grasps_ = new widgets::GraspListPanel(this);
+  auto* graspDock = new QDockWidget("Semantic grasps", this);
+  graspDock->setObjectName("grasps");
+  graspDock->setWidget(grasps_);
+  addDockWidget(Qt::RightDockWidgetArea, graspDock);
+  undo_ = new QUndoStack(this);
+  connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+  autosave_ = new QTimer(this);
+  autosave_->setSingleShot(true);
+  autosave_->setInterval(3000);  // a few seconds after the last edit
+  connect(autosave_, &QTimer::timeout, this, &MainWindow::writeAutosave);
+  connect(grasps_, &widgets::GraspListPanel::addRequested, this, [this](const QString& label) {
+    if (!authorCurrentGrasp(label)) QMessageBox::information(this, "Grasp not saved", lastError_);
+  });
+  connect(grasps_, &widgets::GraspListPanel::deleteRequested, this, [this](int row) {
+    const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
+    undo_->push(new DeleteGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), [this] { mapChanged(); }));
+  });
+  connect(grasps_, &widgets::GraspListPanel::renameRequested, this, [this](int row, const QString& label) {
+    try {
+      checkGraspLabel(label.toStdString());
+    } catch (const Error& e) {
+      QMessageBox::information(this, "Rename", QString::fromStdString(e.what()));
+      return;
+    }
+    const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
+    undo_->push(new RenameGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), label.toStdString(),
+                                       [this] { mapChanged(); }));
+  });
+
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open object…", QKeySequence::Open, this, &MainWindow::chooseObject);
+  file->addAction("Open &map…", QKeySequence("Ctrl+M"), this, &MainWindow::chooseMap);
+  file->addAction("&Save map", QKeySequence::Save, this, [this] {
+    if (!saveMapFile()) QMessageBox::warning(this, "Save map", lastError_);
+  });
   file->addAction("Save &screenshot…", QKeySequence("Ctrl+Shift+S"), this, &MainWindow::chooseScreenshot);
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  edit->addAction(undo_->createUndoAction(this, "&Undo"));
+  edit->actions().back()->setShortcut(QKeySequence::Undo);
+  edit->addAction(undo_->createRedoAction(this, "&Redo"));
+  edit->actions().back()->setShortcut(QKeySequence::Redo);
   QMenu* view = menuBar()->addMenu("&View");
   QAction* parts = view->addAction("Part regions");
   parts->setCheckable(true);
@@ -49,6 +97,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   view->addAction("Reset camera", scene_, &widgets::SceneView::resetCamera);
   view->addAction(handDock->toggleViewAction());
   view->addAction(tactileDock->toggleViewAction());
+  view->addAction(graspDock->toggleViewAction());
 
   connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
     setHandState(hand_->stateFromDofs(state_.wrist, dofs));
@@ -65,7 +114,12 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   resize(1280, 860);
 }
 
-MainWindow::~MainWindow() { pool_.waitForDone(); }
+MainWindow::~MainWindow() {
+  pool_.waitForDone();
+  // The undo stack (a child) dies after our members and signals cleanChanged as it goes.
+  undo_->disconnect(this);
+  autosave_->stop();
+}
 
 bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
   try {
@@ -80,7 +134,10 @@ bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
     return false;
   }
   scene_->setObject(*object_);
-  setWindowTitle(QString("SemGrasp — %1").arg(QString::fromStdString(object_->info.name)));
+  QStringList tasks;
+  for (const auto& t : tasksOfClass(object_->info.objectClass)) tasks << QString::fromStdString(t);
+  grasps_->setTasks(tasks);
+  updateTitle();
   placeHandAtStart();
   statusBar()->showMessage(QString("%1: %2 triangles, class %3")
                                .arg(QString::fromStdString(object_->info.name))
@@ -102,6 +159,7 @@ void MainWindow::placeHandAtStart() {
 
 void MainWindow::setHandState(const HandState& state) {
   state_ = state;
+  closed_ = false;
   evaluate();
 }
 
@@ -150,6 +208,7 @@ void MainWindow::closeHand() {
   state_ = outcome_.grasp.state;
   ++generation_;  // the close computed the volume itself
   volumePending_ = false;
+  closed_ = true;
   showOutcome();
   statusBar()->showMessage(QString("closed: %1 contacts, epsilon %2").arg(outcome_.grasp.contacts.size()).arg(outcome_.quality.epsilon, 0, 'f', 4));
 }
@@ -166,6 +225,141 @@ bool MainWindow::saveScreenshot(const QString& path) {
     return false;
   }
   return true;
+}
+
+bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
+  if (mapModified() && !quiet) {
+    if (QMessageBox::question(this, "Open map", "The current map has unsaved changes. Discard them?") != QMessageBox::Yes) return false;
+  }
+  try {
+    QString source = path;
+    const QString autosave = autosavePath(path);
+    if (QFileInfo::exists(autosave) && QFileInfo(autosave).lastModified() > QFileInfo(path).lastModified()) {
+      const bool use = quiet ? recover
+                             : QMessageBox::question(this, "Recover", QString("%1 has an autosave newer than the map. Recover the "
+                                                                              "unsaved changes?").arg(path)) == QMessageBox::Yes;
+      if (use) source = autosave;
+    }
+    auto map = std::make_shared<AffordanceMap>(loadMap(source.toStdString()));
+    const ObjectModel object = loadObject(map->meta.objectName, defaultModelsDir());
+    if (object.mesh.contentHash() != map->meta.objectHash)
+      throw FileError(path.toStdString(), "was built on another mesh of " + map->meta.objectName + " (hash " + map->meta.objectHash +
+                                              ", the bundled one is " + object.mesh.contentHash() + ")");
+    if (!openObject(QString::fromStdString(map->meta.objectName), quiet)) return false;
+    map_ = std::move(map);
+    mapPath_ = path;
+    undo_->clear();
+    mapModifiedByRecovery_ = source != path;  // recovered changes are not in the file yet
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    if (!quiet) QMessageBox::warning(this, "Cannot open the map", lastError_);
+    return false;
+  }
+  mapChanged();
+  autosave_->stop();
+  return true;
+}
+
+bool MainWindow::mapModified() const { return map_ && (!undo_->isClean() || mapModifiedByRecovery_); }
+
+bool MainWindow::saveMapFile() {
+  if (!map_) {
+    lastError_ = "no map is open";
+    return false;
+  }
+  try {
+    saveMap(*map_, mapPath_.toStdString());
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    return false;
+  }
+  undo_->setClean();
+  mapModifiedByRecovery_ = false;
+  QFile::remove(autosavePath(mapPath_));
+  autosave_->stop();
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::authorCurrentGrasp(const QString& label) {
+  if (!map_) {
+    lastError_ = "open a map first (File > Open map)";
+    return false;
+  }
+  if (!closed_) {
+    lastError_ = "close the hand first: only a closed grasp can be saved";
+    return false;
+  }
+  try {
+    AffordanceMap trial = *map_;  // authorGrasp adds to a copy; the undo stack makes the real change
+    const AuthoredGrasp a = authorGrasp(trial, *object_, *world_, outcome_, beforeClose_, label.toStdString());
+    if (!a.ok) {
+      lastError_ = QString::fromStdString("not saved: " + a.reason);
+      return false;
+    }
+    undo_->push(new AddGraspCommand(map_, a.entry, trial.entries[a.entry].grasps[a.index], [this] { mapChanged(); }));
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+void MainWindow::mapChanged() {
+  std::vector<widgets::GraspRow> rows;
+  if (map_)
+    for (size_t e = 0; e < map_->entries.size(); ++e)
+      for (size_t k = 0; k < map_->entries[e].grasps.size(); ++k) {
+        widgets::GraspRow r;
+        r.entry = static_cast<long>(e);
+        r.index = static_cast<int>(k);
+        r.latDeg = map_->entries[e].direction.latDeg;
+        r.lonDeg = map_->entries[e].direction.lonDeg;
+        r.label = QString::fromStdString(map_->entries[e].grasps[k].label);
+        try {
+          r.epsilon = fromRecord(map_->entries[e].grasps[k].record, "map").epsilon;
+        } catch (const Error&) {
+          r.epsilon = 0.0;
+        }
+        rows.push_back(r);
+      }
+  grasps_->setGrasps(rows);
+  updateTitle();
+  if (mapModified()) autosave_->start();
+}
+
+void MainWindow::writeAutosave() {
+  if (!mapModified()) return;
+  try {
+    saveMap(*map_, autosavePath(mapPath_).toStdString());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage("autosave failed: " + QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::updateTitle() {
+  QString t = "SemGrasp";
+  if (object_) t += " — " + QString::fromStdString(object_->info.name);
+  if (map_) t += " — " + QFileInfo(mapPath_).fileName() + (mapModified() ? " *" : "");
+  setWindowTitle(t);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (mapModified()) {
+    const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to " + QFileInfo(mapPath_).fileName() + "?",
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveMapFile())) {
+      event->ignore();
+      return;
+    }
+    // Discard keeps the autosave, so a regretted discard can still be recovered.
+  }
+  event->accept();
+}
+
+void MainWindow::chooseMap() {
+  const QString file = QFileDialog::getOpenFileName(this, "Open a map", {}, "SemGrasp maps (*.sgmap);;All files (*)");
+  if (!file.isEmpty()) openMap(file);
 }
 
 void MainWindow::chooseObject() {

@@ -5,14 +5,19 @@
 // once; the wrench-space volume (a full convex hull, about 0.1 s) follows from a worker thread.
 #include <QMainWindow>
 #include <QThreadPool>
+#include <QTimer>
 #include <memory>
 
 #include "core/contact/grasp_world.h"
 #include "core/grasp/grasp_outcome.h"
 #include "core/hand/hand_model.h"
+#include "core/map/affordance_map.h"
 #include "core/mesh/object_model.h"
 
+class QUndoStack;
+
 namespace semgrasp::widgets {
+class GraspListPanel;
 class HandPanel;
 class SceneView;
 class TactilePanel;
@@ -31,6 +36,20 @@ class MainWindow : public QMainWindow {
   // (then the message is in lastError()), and the session as it was.
   bool openObject(const QString& nameOrPath, bool quiet = false);
   bool saveScreenshot(const QString& path);  // the whole window, as a person sees it
+
+  // A map (.sgmap) and its source object. If an autosave newer than the map exists, it is loaded
+  // instead when `recover` (a person is asked unless quiet). Same error rules as openObject.
+  bool openMap(const QString& path, bool quiet = false, bool recover = false);
+  bool saveMapFile();  // atomically over the map's file; clears the modified state and the autosave
+  bool mapModified() const;
+  QString mapPath() const { return mapPath_; }
+  const AffordanceMap* map() const { return map_.get(); }
+  QUndoStack* undoStack() const { return undo_; }
+  // Authors the closed grasp under `label`. False (with lastError) if there is no closed grasp,
+  // no map, or the grasp fails its checks; the map is then unchanged.
+  bool authorCurrentGrasp(const QString& label);
+  static QString autosavePath(const QString& mapPath) { return mapPath + ".autosave"; }
+  void writeAutosave();  // now (it also runs a few seconds after each edit)
   QString lastError() const { return lastError_; }
 
   // The session, for the views and the tests.
@@ -44,6 +63,10 @@ class MainWindow : public QMainWindow {
   widgets::SceneView* sceneView() const { return scene_; }
   widgets::HandPanel* handPanel() const { return handPanel_; }
   widgets::TactilePanel* tactilePanel() const { return tactile_; }
+  widgets::GraspListPanel* graspList() const { return grasps_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void evaluate();       // outcome_ from state_ (epsilon, no volume), then every view
@@ -52,6 +75,9 @@ class MainWindow : public QMainWindow {
   void placeHandAtStart();
   void chooseObject();
   void chooseScreenshot();
+  void chooseMap();
+  void mapChanged();     // after any edit: list, title, autosave timer
+  void updateTitle();
 
   std::shared_ptr<const HandModel> hand_;
   std::unique_ptr<ObjectModel> object_;
@@ -62,6 +88,13 @@ class MainWindow : public QMainWindow {
   widgets::SceneView* scene_ = nullptr;
   widgets::HandPanel* handPanel_ = nullptr;
   widgets::TactilePanel* tactile_ = nullptr;
+  widgets::GraspListPanel* grasps_ = nullptr;
+  std::shared_ptr<AffordanceMap> map_;
+  QString mapPath_;
+  QUndoStack* undo_ = nullptr;
+  QTimer* autosave_ = nullptr;
+  bool closed_ = false;
+  bool mapModifiedByRecovery_ = false;  // recovered from an autosave: differs from the file  // outcome_ is a closed grasp (Close pressed, hand not moved since)
   QString lastError_;
   QThreadPool pool_;       // volume jobs; waited for on destruction
   unsigned generation_ = 0;  // a volume result is shown only for the state it was asked for
