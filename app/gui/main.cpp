@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   cli.addPositionalArgument("files", "maps (.sgmap, with their source object), bundled object names or mesh files to open");
   QCommandLineOption screenshot("screenshot", "save the main window to PNG once loaded, then quit", "PNG");
   cli.addOption(screenshot);
+  QCommandLineOption closeHand("close", "close the hand (auto-grasp) once the object is loaded");
+  cli.addOption(closeHand);
   cli.process(app);
   std::shared_ptr<const semgrasp::HandModel> hand;
   try {
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
       if (headless) return 1;
     }
   window.show();
+  if (cli.isSet(closeHand)) window.closeHand();
   if (headless) {
     // After the first frames are on screen.
     QTimer::singleShot(500, &window, [&] {
