@@ -15,9 +15,11 @@ semgrasp_warnings(semgrasp)
 
 # The desktop app (Qt6 + VTK): app/gui/main_window.* composes the widgets; main.cpp is the shell.
 if(SEMGRASP_BUILD_GUI)
-  add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/map_commands.cpp gui/map_commands.h)
+  add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/main_window_planning.cpp
+              gui/map_commands.cpp gui/map_commands.h)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)
-  target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets)
+  # semgrasp_cli for plan_io: one planning run checked and turned into database rows, as `plan` does.
+  target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets semgrasp_cli)
   semgrasp_warnings(semgrasp_gui)
   add_executable(semgrasp-app gui/main.cpp)
   target_link_libraries(semgrasp-app PRIVATE semgrasp_gui)

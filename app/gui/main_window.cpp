@@ -3,7 +3,10 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QFileInfo>
+#include <QPushButton>
+#include <QStandardPaths>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFile>
@@ -16,6 +19,7 @@
 
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
+#include "app/cli/plan_io.h"
 #include "app/gui/map_commands.h"
 #include "core/map/map_io.h"
 #include "core/planning/task_constraints.h"
@@ -23,6 +27,9 @@
 #include "core/semantic/semantic_grasp.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/hand_panel.h"
+#include "widgets/planning_panel.h"
+#include "widgets/view_detail.h"
+#include "widgets/view_sphere_browser.h"
 #include "widgets/scene_view.h"
 #include "widgets/tactile_panel.h"
 
@@ -50,6 +57,38 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   graspDock->setObjectName("grasps");
   graspDock->setWidget(grasps_);
   addDockWidget(Qt::RightDockWidgetArea, graspDock);
+  auto* sphereBox = new QWidget(this);
+  sphere_ = new widgets::ViewSphereBrowser(sphereBox);
+  detail_ = new widgets::ViewDetail(sphereBox);
+  auto* snap = new QPushButton("Put the hand on this direction", sphereBox);
+  snap->setObjectName("snapHand");
+  auto* sphereLayout = new QVBoxLayout(sphereBox);
+  sphereLayout->addWidget(sphere_, 1);
+  sphereLayout->addWidget(detail_);
+  sphereLayout->addWidget(snap);
+  auto* sphereDock = new QDockWidget("View sphere", this);
+  sphereDock->setObjectName("viewSphere");
+  sphereDock->setWidget(sphereBox);
+  addDockWidget(Qt::LeftDockWidgetArea, sphereDock);
+  connect(sphere_, &widgets::ViewSphereBrowser::entryClicked, this, &MainWindow::selectEntry);
+  connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
+  planning_ = new widgets::PlanningPanel(this);
+  auto* planDock = new QDockWidget("Planning", this);
+  planDock->setObjectName("planning");
+  planDock->setWidget(planning_);
+  addDockWidget(Qt::LeftDockWidgetArea, planDock);
+  tabifyDockWidget(sphereDock, planDock);
+  sphereDock->raise();
+  connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
+  connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
+  connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });
+  connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {
+    if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);
+  });
+  planPoll_ = new QTimer(this);
+  planPoll_->setInterval(50);
+  connect(planPoll_, &QTimer::timeout, this, &MainWindow::pollPlanning);
+  databasePath_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/grasps.db";
   undo_ = new QUndoStack(this);
   connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
   autosave_ = new QTimer(this);
@@ -98,6 +137,8 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   view->addAction(handDock->toggleViewAction());
   view->addAction(tactileDock->toggleViewAction());
   view->addAction(graspDock->toggleViewAction());
+  view->addAction(sphereDock->toggleViewAction());
+  view->addAction(planDock->toggleViewAction());
 
   connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
     setHandState(hand_->stateFromDofs(state_.wrist, dofs));
@@ -115,6 +156,8 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
 }
 
 MainWindow::~MainWindow() {
+  cancelPlanning();
+  waitForPlanning(60000);
   pool_.waitForDone();
   // The undo stack (a child) dies after our members and signals cleanChanged as it goes.
   undo_->disconnect(this);
@@ -247,6 +290,7 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
                                               ", the bundled one is " + object.mesh.contentHash() + ")");
     if (!openObject(QString::fromStdString(map->meta.objectName), quiet)) return false;
     map_ = std::move(map);
+    source_ = std::make_shared<const ObjectModel>(*object_);
     mapPath_ = path;
     undo_->clear();
     mapModifiedByRecovery_ = source != path;  // recovered changes are not in the file yet
@@ -257,7 +301,48 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
   }
   mapChanged();
   autosave_->stop();
+  detail_->setSource(map_, source_);
   return true;
+}
+
+void MainWindow::refreshMapViews() {
+  sphere_->setMap(map_);
+  QStringList tasks;
+  if (map_ && planTargetsClass_ != map_->meta.objectClass) {  // loading every bundled object: once per class
+    planTargets_.clear();
+    planTargetsClass_ = map_->meta.objectClass;
+    for (const auto& name : listObjects(defaultModelsDir())) {
+      try {
+        const ObjectModel o = loadObject(name, defaultModelsDir());
+        if (o.info.role == "target" && o.info.objectClass == map_->meta.objectClass) planTargets_ << QString::fromStdString(name);
+      } catch (const Error&) {
+        continue;  // a broken bundled object is not a target
+      }
+    }
+  }
+  if (map_) {
+    for (const auto& e : map_->entries)
+      for (const auto& g : e.grasps)
+        if (!tasks.contains(QString::fromStdString(g.label))) tasks << QString::fromStdString(g.label);
+  }
+  planning_->setChoices(planTargets_, tasks);
+}
+
+void MainWindow::selectEntry(long entry) {
+  sphere_->setSelected(entry);
+  if (!detail_->showEntry(entry)) statusBar()->showMessage(detail_->errorText());
+}
+
+void MainWindow::snapHandToEntry(long entry) {
+  if (!map_ || !world_ || entry < 0 || entry >= static_cast<long>(map_->entries.size())) return;
+  const Eigen::AlignedBox3d box = object_->mesh.bounds();
+  const double radius = 0.5 * box.diagonal().norm();
+  HandState s = hand_->stateFromDofs(wristOnViewSphere(*hand_, box.center(), map_->entries[static_cast<size_t>(entry)].direction,
+                                                       radius + 0.12, M_PI / 2),
+                                     Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
+  approachToContact(*world_, s, radius + 0.12, 0.5e-3, nullptr);
+  beforeClose_ = s;
+  setHandState(s);
 }
 
 bool MainWindow::mapModified() const { return map_ && (!undo_->isClean() || mapModifiedByRecovery_); }
@@ -324,6 +409,7 @@ void MainWindow::mapChanged() {
         rows.push_back(r);
       }
   grasps_->setGrasps(rows);
+  refreshMapViews();
   updateTitle();
   if (mapModified()) autosave_->start();
 }

@@ -16,8 +16,15 @@
 
 class QUndoStack;
 
+namespace semgrasp::cli {
+struct PlanReport;
+}
+
 namespace semgrasp::widgets {
 class GraspListPanel;
+class PlanningPanel;
+class ViewDetail;
+class ViewSphereBrowser;
 class HandPanel;
 class SceneView;
 class TactilePanel;
@@ -64,6 +71,26 @@ class MainWindow : public QMainWindow {
   widgets::HandPanel* handPanel() const { return handPanel_; }
   widgets::TactilePanel* tactilePanel() const { return tactile_; }
   widgets::GraspListPanel* graspList() const { return grasps_; }
+  widgets::ViewSphereBrowser* viewSphere() const { return sphere_; }
+  widgets::ViewDetail* viewDetail() const { return detail_; }
+  widgets::PlanningPanel* planningPanel() const { return planning_; }
+
+  // The view sphere: show an entry's depth view and feature; put the hand on its direction.
+  void selectEntry(long entry);
+  void snapHandToEntry(long entry);
+
+  // Planning (main_window_planning.cpp): runs on a worker thread; the panel shows progress and
+  // the ranked results. showResult puts the target and the grasp in the 3-D view; acceptResult
+  // stores it in the grasp database (databasePath()).
+  void startPlanning(const QString& target, const QString& task);
+  void cancelPlanning();
+  bool planning() const;
+  bool waitForPlanning(int timeoutMs);  // for scripts and tests: processes events meanwhile
+  const cli::PlanReport* planReport() const { return report_.get(); }
+  bool showResult(int rank);
+  bool acceptResult(int rank);
+  void setDatabasePath(const QString& path) { databasePath_ = path; }
+  QString databasePath() const { return databasePath_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -89,7 +116,22 @@ class MainWindow : public QMainWindow {
   widgets::HandPanel* handPanel_ = nullptr;
   widgets::TactilePanel* tactile_ = nullptr;
   widgets::GraspListPanel* grasps_ = nullptr;
+  void refreshMapViews();  // view sphere, detail and planning choices after a map change
+  void finishPlanning();
+  void pollPlanning();  // progress bar, and the results once the worker is done
   std::shared_ptr<AffordanceMap> map_;
+  std::shared_ptr<const ObjectModel> source_;  // the map's source object (the session object may be a target)
+  widgets::ViewSphereBrowser* sphere_ = nullptr;
+  widgets::ViewDetail* detail_ = nullptr;
+  widgets::PlanningPanel* planning_ = nullptr;
+  std::unique_ptr<cli::PlanReport> report_;
+  std::unique_ptr<ObjectModel> planTarget_;
+  struct PlanJob;
+  std::shared_ptr<PlanJob> job_;
+  QTimer* planPoll_ = nullptr;
+  QString databasePath_;
+  QStringList planTargets_;
+  std::string planTargetsClass_;
   QString mapPath_;
   QUndoStack* undo_ = nullptr;
   QTimer* autosave_ = nullptr;

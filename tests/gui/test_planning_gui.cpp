@@ -1,0 +1,111 @@
+// The view sphere and planning in the main window: pick an entry (depth view and feature shown,
+// checked against the map), put the hand on it, plan on a target in the background, cancel,
+// show a result on the target, and accept it into the grasp database.
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTest>
+
+#include "app/cli/plan_io.h"
+#include "app/gui/main_window.h"
+#include "core/contact/grasp_placement.h"
+#include "core/database/grasp_database.h"
+#include "core/map/map_builder.h"
+#include "core/map/map_io.h"
+#include "tests/gui/gui_support.h"
+#include "tests/support/test_support.h"
+#include "widgets/planning_panel.h"
+#include "widgets/view_detail.h"
+#include "widgets/view_sphere_browser.h"
+
+namespace semgrasp {
+namespace {
+
+std::shared_ptr<const HandModel> barrett() {
+  static auto h = HandModel::loadDefault();
+  return h;
+}
+
+// A coarse map of the source mug holding the bundled pour-water exemplar, authored in the window.
+std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name) {
+  MapBuildParams p;
+  p.sphere.stepDeg = 10.0;
+  p.camera.width = p.camera.height = 64;
+  const std::string path = test::tempDir("gui-plan-" + name) + "/mug.sgmap";
+  saveMap(buildMap(loadObject("ycb_025_mug", test::modelsDir()), p), path);
+  EXPECT_TRUE(w.openMap(QString::fromStdString(path), true)) << w.lastError().toStdString();
+  const GraspWorld world(barrett(), w.object()->mesh, {true, 0.0});
+  HandState s = barrett()->stateFromDofs(
+      wristOnViewSphere(*barrett(), w.object()->mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
+  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  w.setHandState(s);
+  w.closeHand();
+  EXPECT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();
+  EXPECT_TRUE(w.saveMapFile());
+  return path;
+}
+
+TEST(PlanningGui, ViewSphereEntryShowsItsViewAndTakesTheHand) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  mugMapWithExemplar(w, "sphere");
+  EXPECT_EQ(w.viewSphere()->entriesWithGrasps(), 1);
+  long entry = -1;
+  for (size_t e = 0; e < w.map()->entries.size(); ++e)
+    if (!w.map()->entries[e].grasps.empty()) entry = static_cast<long>(e);
+  ASSERT_GE(entry, 0);
+  QTest::mouseClick(w.viewSphere(), Qt::LeftButton, {}, w.viewSphere()->entryPosition(entry).toPoint());
+  EXPECT_EQ(w.viewSphere()->selected(), entry);
+  EXPECT_EQ(w.viewDetail()->entry(), entry);
+  EXPECT_TRUE(w.viewDetail()->featureMatches()) << w.viewDetail()->caption().toStdString();
+  const Eigen::Vector3d before = w.handState().wrist.translation();
+  w.snapHandToEntry(entry);
+  EXPECT_GT((w.handState().wrist.translation() - before).norm(), 0.01) << "the hand moved to the entry's direction";
+}
+
+TEST(PlanningGui, PlanShowAcceptAndCancel) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  mugMapWithExemplar(w, "plan");
+  widgets::PlanningPanel* panel = w.planningPanel();
+  ASSERT_GE(panel->targetBox()->findText("mujoco_mug"), 0) << "the class's targets are offered";
+  ASSERT_EQ(panel->taskBox()->findText("pour-water"), 0) << "and the map's labels";
+  // Cancel stops a run and leaves no result.
+  w.startPlanning("mujoco_mug", "pour-water");
+  EXPECT_TRUE(w.planning());
+  EXPECT_FALSE(panel->planButton()->isEnabled());
+  w.cancelPlanning();
+  ASSERT_TRUE(w.waitForPlanning(60000));
+  EXPECT_EQ(w.planReport(), nullptr);
+  EXPECT_EQ(panel->summary()->text(), "cancelled");
+  // A whole run: ranked results in the table, each stable.
+  panel->targetBox()->setCurrentText("mujoco_mug");
+  QTest::mouseClick(panel->planButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
+  const size_t n = w.planReport()->result.grasps.size();
+  ASSERT_GE(n, 1u) << panel->summary()->text().toStdString();
+  EXPECT_EQ(panel->results()->rowCount(), static_cast<int>(n));
+  for (const auto& g : w.planReport()->result.grasps) EXPECT_GT(g.outcome.quality.epsilon, 0.0);
+  // Selecting a result shows it on the target.
+  panel->selectResult(0);
+  ASSERT_NE(w.object(), nullptr);
+  EXPECT_EQ(w.object()->info.name, "mujoco_mug");
+  EXPECT_GT(w.outcome().grasp.contacts.size(), 0u);
+  // Accept stores it in the database, in the target's frame, found by object and label.
+  const std::string db = test::tempDir("gui-plan-db") + "/grasps.db";
+  w.setDatabasePath(QString::fromStdString(db));
+  QTest::mouseClick(panel->acceptButton(), Qt::LeftButton);
+  const GraspDatabase d(db);
+  const auto rows = d.find("mujoco_mug", "pour-water");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planReport()->result.grasps[0].outcome.quality.epsilon);
+}
+
+}  // namespace
+}  // namespace semgrasp

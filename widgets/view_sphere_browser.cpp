@@ -1,0 +1,200 @@
+#include "widgets/view_sphere_browser.h"
+
+#include <QFontMetricsF>
+#include <QHelpEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QStringList>
+#include <QToolTip>
+#include <algorithm>
+#include <cmath>
+
+namespace semgrasp::widgets {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kEmptyDot = 2.5;   // px radius of an entry with an empty bag
+constexpr double kGraspDot = 5.0;   // px radius of an entry holding grasps
+constexpr double kRing = 8.0;       // px radius of the selection ring
+constexpr double kPickRadius = 6.0; // px: a press this close to a dot hits it
+const QColor kEmpty(160, 160, 160);
+const QColor kGrasp(255, 140, 0);
+const QColor kSelected(0, 120, 215);
+
+QString degrees(double d) { return QString::number(d, 'g', 6); }
+
+}  // namespace
+
+ViewSphereBrowser::ViewSphereBrowser(QWidget* parent) : QWidget(parent) {
+  setObjectName("viewSphereBrowser");
+  QSizePolicy policy(QSizePolicy::Preferred, QSizePolicy::Preferred);
+  policy.setHeightForWidth(true);
+  setSizePolicy(policy);
+}
+
+void ViewSphereBrowser::setMap(std::shared_ptr<const AffordanceMap> map) {
+  map_ = std::move(map);
+  if (!valid(selected_)) selected_ = -1;
+  refresh();
+}
+
+void ViewSphereBrowser::refresh() {
+  withGrasps_ = 0;
+  if (map_)
+    for (const MapEntry& e : map_->entries) withGrasps_ += e.grasps.empty() ? 0 : 1;
+  if (!valid(selected_)) selected_ = -1;  // the map may have shrunk under us
+  update();
+}
+
+void ViewSphereBrowser::setSelected(long entry) {
+  selected_ = valid(entry) ? entry : -1;
+  update();
+}
+
+bool ViewSphereBrowser::valid(long entry) const {
+  return map_ && entry >= 0 && static_cast<size_t>(entry) < map_->size();
+}
+
+QPointF ViewSphereBrowser::centre() const { return QRectF(rect()).center(); }
+
+double ViewSphereBrowser::horizonRadius() const {
+  // Room outside the horizon for the longitude labels, the widest of which is "315°".
+  const double margin = QFontMetricsF(font()).horizontalAdvance("315°") + 8;
+  return std::max(10.0, std::min(width(), height()) / 2.0 - margin);
+}
+
+QPointF ViewSphereBrowser::project(double latDeg, double lonDeg) const {
+  // Equidistant: the distance from the centre grows linearly with the angle from the zenith.
+  // Directions below the horizon (lat < 0) land outside the outer circle.
+  const double rho = horizonRadius() * (90.0 - latDeg) / 90.0;
+  const QPointF c = centre();
+  return {c.x() + rho * std::cos(lonDeg * kDeg), c.y() - rho * std::sin(lonDeg * kDeg)};
+}
+
+QPointF ViewSphereBrowser::entryPosition(long entry) const {
+  if (!valid(entry)) return {};
+  const ViewDirection& d = map_->entries[static_cast<size_t>(entry)].direction;
+  return project(d.latDeg, d.lonDeg);
+}
+
+long ViewSphereBrowser::entryAt(const QPointF& p) const {
+  if (!map_) return -1;
+  long best = -1;
+  double bestD2 = kPickRadius * kPickRadius;
+  for (size_t i = 0; i < map_->size(); ++i) {
+    const QPointF d = entryPosition(static_cast<long>(i)) - p;
+    const double d2 = QPointF::dotProduct(d, d);
+    if (best < 0 ? d2 <= bestD2 : d2 < bestD2) {  // ties (the pole's entries): the first
+      best = static_cast<long>(i);
+      bestD2 = d2;
+    }
+  }
+  return best;
+}
+
+QString ViewSphereBrowser::entryText(long entry) const {
+  if (!valid(entry)) return {};
+  const MapEntry& e = map_->entries[static_cast<size_t>(entry)];
+  QString text = QString("entry %1: lat %2, lon %3, ")
+                     .arg(entry)
+                     .arg(degrees(e.direction.latDeg), degrees(e.direction.lonDeg));
+  if (e.grasps.empty()) return text + "no grasps";
+  QStringList labels;  // distinct, in bag order
+  for (const StoredGrasp& g : e.grasps)
+    if (!labels.contains(QString::fromStdString(g.label))) labels << QString::fromStdString(g.label);
+  return text + QString("%1 grasp%2 (%3)")
+                    .arg(e.grasps.size())
+                    .arg(QString(e.grasps.size() == 1 ? "" : "s"), labels.join(", "));
+}
+
+bool ViewSphereBrowser::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    const auto* help = static_cast<QHelpEvent*>(event);
+    const long e = entryAt(help->pos());
+    if (e >= 0) {
+      QToolTip::showText(help->globalPos(), entryText(e), this);
+    } else {
+      QToolTip::hideText();
+      event->ignore();
+    }
+    return true;
+  }
+  return QWidget::event(event);
+}
+
+void ViewSphereBrowser::mousePressEvent(QMouseEvent* event) {
+  const long e = event->button() == Qt::LeftButton ? entryAt(event->position()) : -1;
+  if (e < 0) {
+    QWidget::mousePressEvent(event);
+    return;
+  }
+  if (e != selected_) {
+    setSelected(e);
+    emit selectionChanged(e);
+  }
+  emit entryClicked(e);
+}
+
+void ViewSphereBrowser::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.fillRect(rect(), palette().base());
+  const QPointF c = centre();
+  const double r = horizonRadius();
+  QColor grid = palette().color(QPalette::Text);
+  grid.setAlpha(60);
+  QColor label = palette().color(QPalette::Text);
+  label.setAlpha(150);
+  const QFontMetricsF fm(font());
+
+  // Latitude rings every 30 degrees (lat 0 is the outer circle), labelled between two spokes.
+  for (int lat = 0; lat < 90; lat += 30) {
+    const double rho = r * (90 - lat) / 90.0;
+    painter.setPen(QPen(grid, 1));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawEllipse(c, rho, rho);
+    painter.setPen(label);
+    painter.drawText(project(lat, 22.5) + QPointF(2, -2), QString("lat %1").arg(lat));
+  }
+  // Longitude spokes every 45 degrees, labelled outside the horizon.
+  for (int lon = 0; lon < 360; lon += 45) {
+    painter.setPen(QPen(grid, 1));
+    painter.drawLine(c, project(0, lon));
+    const QString text = QString("%1°").arg(lon);
+    const double w = fm.horizontalAdvance(text), h = fm.height(), a = lon * kDeg;
+    // Just outside the horizon, moved out by the label's half-extent along the spoke.
+    const double out = r + 3 + 0.5 * (w * std::abs(std::cos(a)) + h * std::abs(std::sin(a)));
+    const QRectF box(c.x() + out * std::cos(a) - w / 2, c.y() - out * std::sin(a) - h / 2, w, h);
+    painter.setPen(label);
+    painter.drawText(box, Qt::AlignCenter, text);
+  }
+
+  if (!map_) {
+    painter.setPen(label);
+    painter.drawText(rect(), Qt::AlignCenter, "no map");
+    return;
+  }
+  // The bottom-left corner is clear of the circle and its labels.
+  painter.setPen(label);
+  painter.drawText(QRectF(4, height() - 2 * fm.height() - 4, width() / 2.0, 2 * fm.height()),
+                   Qt::AlignLeft | Qt::AlignBottom,
+                   QString("%1 directions\n%2 with grasps").arg(map_->size()).arg(withGrasps_));
+  // Empty bags first so that the entries holding grasps are drawn on top.
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(kEmpty);
+  for (size_t i = 0; i < map_->size(); ++i)
+    if (map_->entries[i].grasps.empty())
+      painter.drawEllipse(entryPosition(static_cast<long>(i)), kEmptyDot, kEmptyDot);
+  painter.setPen(QPen(kGrasp.darker(150), 1));
+  painter.setBrush(kGrasp);
+  for (size_t i = 0; i < map_->size(); ++i)
+    if (!map_->entries[i].grasps.empty())
+      painter.drawEllipse(entryPosition(static_cast<long>(i)), kGraspDot, kGraspDot);
+  if (selected_ >= 0) {
+    painter.setPen(QPen(kSelected, 2));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawEllipse(entryPosition(selected_), kRing, kRing);
+  }
+}
+
+}  // namespace semgrasp::widgets
