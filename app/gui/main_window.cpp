@@ -153,6 +153,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   state_ = hand_->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
   statusBar()->showMessage("Open an object (File > Open) to begin");
   resize(1280, 860);
+  resizeDocks({sphereDock, handDock}, {300, 430}, Qt::Horizontal);  // the 3-D view keeps the most room
 }
 
 MainWindow::~MainWindow() {
@@ -302,6 +303,11 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
   mapChanged();
   autosave_->stop();
   detail_->setSource(map_, source_);
+  for (size_t e = 0; e < map_->entries.size(); ++e)  // show where the first grasp is
+    if (!map_->entries[e].grasps.empty()) {
+      selectEntry(static_cast<long>(e));
+      break;
+    }
   return true;
 }
 
