@@ -18,11 +18,11 @@ GraspQuality contactQuality(const GraspWorld& world, const std::vector<Contact>&
   return evaluateGraspQuality(wc, world.centerOfMass(), world.maxRadius(), params.quality);
 }
 
-GraspOutcome closeAndEvaluate(const GraspWorld& world, const HandState& pregrasp, const GraspEvalParams& params) {
-  const auto t0 = std::chrono::steady_clock::now();
-  GraspOutcome o;
-  o.grasp = autoGrasp(world, pregrasp, params.autoGrasp);
-  o.graspSeconds = o.grasp.seconds;
+namespace {
+
+// The tactile readings and the quality of o.grasp (its state and contacts); a hand that collides
+// at the start gets epsilon 0 and `collisionReason`, whatever its contacts say.
+void judge(const GraspWorld& world, const GraspEvalParams& params, const std::string& collisionReason, GraspOutcome& o) {
   auto t = std::chrono::steady_clock::now();
   o.tactile = readTactile(world, o.grasp.state);
   o.tactileContacts = tactileContacts(world.hand(), o.grasp.state, o.tactile);
@@ -31,12 +31,24 @@ GraspOutcome closeAndEvaluate(const GraspWorld& world, const HandState& pregrasp
   o.quality = contactQuality(world, o.grasp.contacts, params);
   o.qualitySeconds = since(t);
   if (!o.grasp.startCollisions.empty()) {
-    // A grasp that starts inside the object is not a grasp, whatever its contacts say.
     o.quality.epsilon = 0.0;
     o.quality.forceClosure = false;
-    o.quality.reason = "the hand collides with the " + o.grasp.startObstacles.front() + " at the start pose (" +
-                       o.grasp.startCollisions.front() + ")";
+    o.quality.reason = collisionReason;
   }
+}
+
+}  // namespace
+
+GraspOutcome closeAndEvaluate(const GraspWorld& world, const HandState& pregrasp, const GraspEvalParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GraspOutcome o;
+  o.grasp = autoGrasp(world, pregrasp, params.autoGrasp);
+  o.graspSeconds = o.grasp.seconds;
+  judge(world, params,
+        o.grasp.startCollisions.empty() ? std::string()
+                                        : "the hand collides with the " + o.grasp.startObstacles.front() + " at the start pose (" +
+                                              o.grasp.startCollisions.front() + ")",
+        o);
   o.seconds = since(t0);
   return o;
 }
@@ -49,18 +61,10 @@ GraspOutcome evaluateState(const GraspWorld& world, const HandState& state, cons
   o.grasp.contacts = findContacts(world, state, params.autoGrasp, &o.grasp.tableContacts);
   o.grasp.seconds = since(t0);
   o.graspSeconds = o.grasp.seconds;
-  auto t = std::chrono::steady_clock::now();
-  o.tactile = readTactile(world, state);
-  o.tactileContacts = tactileContacts(world.hand(), state, o.tactile);
-  o.tactileSeconds = since(t);
-  t = std::chrono::steady_clock::now();
-  o.quality = contactQuality(world, o.grasp.contacts, params);
-  o.qualitySeconds = since(t);
-  if (!o.grasp.startCollisions.empty()) {
-    o.quality.epsilon = 0.0;
-    o.quality.forceClosure = false;
-    o.quality.reason = "the hand penetrates the object or the table (" + o.grasp.startCollisions.front() + ")";
-  }
+  judge(world, params,
+        o.grasp.startCollisions.empty() ? std::string()
+                                        : "the hand penetrates the object or the table (" + o.grasp.startCollisions.front() + ")",
+        o);
   o.seconds = since(t0);
   return o;
 }

@@ -22,10 +22,7 @@
 namespace semgrasp {
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 // A coarse map of the source mug, written fresh for each test.
 std::string freshMap(const std::string& name) {

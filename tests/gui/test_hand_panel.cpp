@@ -12,15 +12,13 @@
 #include <numbers>
 
 #include "core/hand/hand_model.h"
+#include "tests/support/test_support.h"
 #include "widgets/hand_panel.h"
 
 namespace semgrasp::widgets {
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static const auto hand = HandModel::loadDefault();
-  return hand;
-}
+using test::barrett;
 
 // DOF values the eigengrasp amplitudes a give: origin + sum a_k axis_k, clamped to the limits.
 Eigen::VectorXd fromAmplitudes(const Eigen::VectorXd& a) {

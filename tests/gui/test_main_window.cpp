@@ -20,10 +20,7 @@
 namespace semgrasp {
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 TEST(MainWindow, OpenCloseAndSeeTheGrasp) {
   SEMGRASP_NEED_GL_PLATFORM();

@@ -24,10 +24,7 @@
 namespace semgrasp {
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 // A coarse map of the source mug holding the bundled pour-water exemplar, authored in the window.
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name) {

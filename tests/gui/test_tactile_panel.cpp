@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/hand/hand_model.h"
+#include "tests/support/test_support.h"
 #include "widgets/tactile_panel.h"
 
 namespace semgrasp::widgets {
@@ -20,10 +21,7 @@ void countWarnings(QtMsgType type, const QMessageLogContext&, const QString&) {
   if (type == QtWarningMsg) ++gWarnings;
 }
 
-std::shared_ptr<const HandModel> barrett() {
-  static const auto hand = HandModel::loadDefault();
-  return hand;
-}
+using test::barrett;
 
 TEST(TactilePanel, LaysOutEveryCellInsideWithoutOverlap) {
   TactilePanel panel(barrett());

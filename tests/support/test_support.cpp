@@ -7,6 +7,11 @@
 namespace semgrasp::test {
 namespace fs = std::filesystem;
 
+std::shared_ptr<const HandModel> barrett() {
+  static const auto hand = HandModel::loadDefault();
+  return hand;
+}
+
 std::string modelsDir() { return SEMGRASP_MODEL_DIR; }
 std::string dataDir() { return SEMGRASP_TEST_DATA_DIR; }
 std::string outputDir() {

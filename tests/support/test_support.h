@@ -1,7 +1,9 @@
 #pragma once
 // Shared helpers for SemGrasp's test suites: model and data locations, temporary folders.
+#include <memory>
 #include <string>
 
+#include "core/hand/hand_model.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace semgrasp::test {
@@ -10,6 +12,9 @@ std::string modelsDir();           // the bundled models (SEMGRASP_MODEL_DIR)
 std::string dataDir();             // tests/data
 std::string outputDir();           // build/test-output: images written by tests, kept by CI
 std::string tempDir(const std::string& name);  // a fresh, empty folder for one test
+
+// The bundled Barrett hand, loaded once per test program.
+std::shared_ptr<const HandModel> barrett();
 
 // An axis-aligned box mesh with outward-facing triangles.
 TriangleMesh boxMesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max);

@@ -13,10 +13,7 @@ using namespace semgrasp;
 
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 // The palm above the box, approach straight down, fingers open; then moved in until touching.
 HandState fromAbove(const GraspWorld& w, double spread = 0.0) {

@@ -14,10 +14,7 @@ using namespace semgrasp;
 
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 Eigen::Vector3d jointOrigin(const HandModel& h, const HandState& s, const std::string& joint) {
   const auto poses = h.linkPoses(s);

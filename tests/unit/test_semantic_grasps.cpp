@@ -21,10 +21,7 @@ using namespace semgrasp;
 
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 struct MugGrasp {
   ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());

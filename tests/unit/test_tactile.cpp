@@ -12,10 +12,7 @@ using namespace semgrasp;
 
 namespace {
 
-std::shared_ptr<const HandModel> barrett() {
-  static auto h = HandModel::loadDefault();
-  return h;
-}
+using test::barrett;
 
 // A box centred under the palm, grasped from above: the scene is symmetric under x -> -x,
 // which swaps fingers 1 and 2.
