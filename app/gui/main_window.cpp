@@ -1,6 +1,7 @@
 #include "app/gui/main_window.h"
 
 #include <QAction>
+#include <nlohmann/json.hpp>
 #include <QCloseEvent>
 #include <QFileInfo>
 #include <QPushButton>
@@ -25,6 +26,7 @@
 #include "core/planning/task_constraints.h"
 #include "core/semantic/grasp_authoring.h"
 #include "core/semantic/semantic_grasp.h"
+#include "widgets/database_panel.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/hand_panel.h"
 #include "widgets/planning_panel.h"
@@ -85,10 +87,20 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {
     if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);
   });
+  database_ = new widgets::DatabasePanel(this);
+  auto* dbDock = new QDockWidget("Database", this);
+  dbDock->setObjectName("database");
+  dbDock->setWidget(database_);
+  addDockWidget(Qt::LeftDockWidgetArea, dbDock);
+  tabifyDockWidget(planDock, dbDock);
+  sphereDock->raise();
+  connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
+    if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
+  });
   planPoll_ = new QTimer(this);
   planPoll_->setInterval(50);
   connect(planPoll_, &QTimer::timeout, this, &MainWindow::pollPlanning);
-  databasePath_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/grasps.db";
+  setDatabasePath(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/grasps.db");
   undo_ = new QUndoStack(this);
   connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
   autosave_ = new QTimer(this);
@@ -139,6 +151,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   view->addAction(graspDock->toggleViewAction());
   view->addAction(sphereDock->toggleViewAction());
   view->addAction(planDock->toggleViewAction());
+  view->addAction(dbDock->toggleViewAction());
 
   connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
     setHandState(hand_->stateFromDofs(state_.wrist, dofs));
@@ -447,6 +460,37 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     // Discard keeps the autosave, so a regretted discard can still be recovered.
   }
   event->accept();
+}
+
+void MainWindow::setDatabasePath(const QString& path) {
+  databasePath_ = path;
+  database_->setDatabase(path);
+}
+
+bool MainWindow::previewGrasp(const DbGrasp& g) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(g.grasp);
+    const auto& w = j.at("wrist");
+    const auto& p = w.at("position");
+    const auto& q = w.at("quaternion_wxyz");
+    Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+    wrist.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
+                         .normalized()
+                         .toRotationMatrix();
+    wrist.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    std::vector<double> joints;
+    for (int ji : hand_->reportedJoints()) joints.push_back(j.at("joints").at(hand_->joints()[static_cast<size_t>(ji)].name).get<double>());
+    if (!object_ || object_->info.name != g.object)
+      if (!openObject(QString::fromStdString(g.object), true)) return false;
+    const HandState s = hand_->stateFromJoints(wrist, joints);
+    beforeClose_ = s;
+    setHandState(s);
+  } catch (const std::exception& e) {
+    lastError_ = QString("grasp %1 in %2: %3").arg(g.id).arg(databasePath_, QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(QString("grasp %1: %2, %3").arg(g.id).arg(QString::fromStdString(g.object), QString::fromStdString(g.label)));
+  return true;
 }
 
 void MainWindow::chooseMap() {

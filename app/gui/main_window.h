@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/contact/grasp_world.h"
+#include "core/database/grasp_database.h"
 #include "core/grasp/grasp_outcome.h"
 #include "core/hand/hand_model.h"
 #include "core/map/affordance_map.h"
@@ -21,6 +22,7 @@ struct PlanReport;
 }
 
 namespace semgrasp::widgets {
+class DatabasePanel;
 class GraspListPanel;
 class PlanningPanel;
 class ViewDetail;
@@ -89,7 +91,10 @@ class MainWindow : public QMainWindow {
   const cli::PlanReport* planReport() const { return report_.get(); }
   bool showResult(int rank);
   bool acceptResult(int rank);
-  void setDatabasePath(const QString& path) { databasePath_ = path; }
+  void setDatabasePath(const QString& path);
+  widgets::DatabasePanel* databasePanel() const { return database_; }
+  // Shows a stored grasp on its object (as the database holds it: the target's own frame).
+  bool previewGrasp(const DbGrasp& grasp);
   QString databasePath() const { return databasePath_; }
 
  protected:
@@ -124,6 +129,7 @@ class MainWindow : public QMainWindow {
   widgets::ViewSphereBrowser* sphere_ = nullptr;
   widgets::ViewDetail* detail_ = nullptr;
   widgets::PlanningPanel* planning_ = nullptr;
+  widgets::DatabasePanel* database_ = nullptr;
   std::unique_ptr<cli::PlanReport> report_;
   std::unique_ptr<ObjectModel> planTarget_;
   struct PlanJob;

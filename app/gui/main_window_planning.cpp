@@ -14,6 +14,7 @@
 #include "core/common/error.h"
 #include "core/database/grasp_database.h"
 #include "core/map/approach_methods.h"
+#include "widgets/database_panel.h"
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
 
@@ -157,6 +158,7 @@ bool MainWindow::acceptResult(int rank) {
     lastError_ = QString::fromStdString(e.what());
     return false;
   }
+  database_->reload();
   statusBar()->showMessage("accepted into " + databasePath_);
   return true;
 }

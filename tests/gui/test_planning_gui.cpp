@@ -17,6 +17,8 @@
 #include "core/map/map_io.h"
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"
+#include "core/common/atomic_file.h"
+#include "widgets/database_panel.h"
 #include "widgets/planning_panel.h"
 #include "widgets/view_detail.h"
 #include "widgets/view_sphere_browser.h"
@@ -102,6 +104,27 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   const auto rows = d.find("mujoco_mug", "pour-water");
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planReport()->result.grasps[0].outcome.quality.epsilon);
+  // The database panel finds it; preview puts it back on its object; export writes MoveIt JSON.
+  widgets::DatabasePanel* dbPanel = w.databasePanel();
+  dbPanel->objectBox()->setCurrentText("mujoco_mug");
+  dbPanel->labelBox()->setCurrentText("pour-water");
+  ASSERT_EQ(dbPanel->shown().size(), 1u);
+  const Eigen::Isometry3d planned = w.planReport()->result.grasps[0].outcome.grasp.state.wrist;
+  w.openObject("ycb_025_mug", true);  // somewhere else first
+  dbPanel->selectRow(0);
+  QTest::mouseClick(dbPanel->previewButton(), Qt::LeftButton);
+  EXPECT_EQ(w.object()->info.name, "mujoco_mug");
+  EXPECT_LT((w.handState().wrist.translation() - planned.translation()).norm(), 1e-9) << "yaw 0: the target's own frame";
+  const std::string json = test::tempDir("gui-plan-export") + "/grasp.json";
+  ASSERT_TRUE(dbPanel->exportSelected(QString::fromStdString(json))) << dbPanel->errorText().toStdString();
+  EXPECT_NE(readFileBytes(json).find("grasp_pose"), std::string::npos);
+  // A file that is not a database is refused with its name, and the panel stays usable.
+  const std::string junk = test::tempDir("gui-plan-junk") + "/junk.db";
+  writeFileAtomically(junk, "this is not sqlite");
+  EXPECT_FALSE(dbPanel->setDatabase(QString::fromStdString(junk)));
+  EXPECT_TRUE(dbPanel->errorText().contains("junk.db")) << dbPanel->errorText().toStdString();
+  EXPECT_TRUE(dbPanel->setDatabase(QString::fromStdString(db)));
+  EXPECT_EQ(dbPanel->shown().size(), 1u);
 }
 
 }  // namespace
