@@ -64,3 +64,41 @@ TEST(SceneView, MouseDragTurnsTheCamera) {
 
 }  // namespace
 }  // namespace semgrasp
+
+namespace semgrasp {
+namespace {
+
+// The 3-D view against a stored picture (tests/data/baselines/scene_mug_grasp.png): the mug, the
+// table and the hand closed on the mug, 480 x 360, default camera. Metric: the fraction of pixels
+// whose colour differs by more than 24 (of 255) in any channel; it must stay under 1 %. The same
+// Mesa llvmpipe renders this bit for bit; the margin is for small driver or VTK differences.
+// Regenerate with SEMGRASP_UPDATE_BASELINES=1 after a deliberate change of the view.
+TEST(SceneView, MatchesItsBaselineImage) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  widgets::SceneView view;
+  view.resize(480, 360);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  view.setObject(mug);
+  auto hand = test::barrett();
+  view.setHand(hand);
+  HandState s = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.25, M_PI / 2),
+                                    Eigen::VectorXd::Zero(4));
+  const GraspWorld world(hand, mug.mesh, {true, 0.0});
+  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  view.setHandState(closeAndEvaluate(world, s).grasp.state);
+  const QImage image = view.renderToImage().convertToFormat(QImage::Format_RGB32);
+  const QString baseline = QString::fromStdString(test::dataDir() + "/baselines/scene_mug_grasp.png");
+  image.save(QString::fromStdString(test::outputDir() + "/scene_mug_grasp.png"));
+  if (qEnvironmentVariableIntValue("SEMGRASP_UPDATE_BASELINES") == 1) {
+    ASSERT_TRUE(image.save(baseline));
+  }
+  const QImage expected(baseline);
+  ASSERT_FALSE(expected.isNull()) << "missing baseline " << baseline.toStdString();
+  ASSERT_EQ(expected.size(), image.size());
+  EXPECT_LT(test::changedFraction(expected, image), 0.01) << "compare test-output/scene_mug_grasp.png with the baseline";
+}
+
+}  // namespace
+}  // namespace semgrasp
