@@ -5,7 +5,6 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
@@ -14,6 +13,7 @@
 #include <set>
 
 #include "core/common/atomic_file.h"
+#include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
 
@@ -26,14 +26,7 @@ DatabasePanel::DatabasePanel(QWidget* parent) : QWidget(parent) {
   object_->setObjectName("dbObject");
   label_ = new QComboBox(this);
   label_->setObjectName("dbLabel");
-  table_ = new QTableWidget(0, 6, this);
-  table_->setObjectName("dbGrasps");
-  table_->setHorizontalHeaderLabels({"id", "object", "label", "rank", "ε", "eq. 1 distance"});
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->verticalHeader()->setVisible(false);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_ = makeRowTable(this, "dbGrasps", {"id", "object", "label", "rank", "ε", "eq. 1 distance"});
   preview_ = new QPushButton("Preview", this);
   preview_->setObjectName("dbPreview");
   export_ = new QPushButton("Export JSON…", this);
@@ -124,8 +117,7 @@ void DatabasePanel::filter() {
 }
 
 int DatabasePanel::selectedRow() const {
-  const auto rows = table_->selectionModel()->selectedRows();
-  return rows.isEmpty() ? -1 : rows.front().row();
+  return selectedRowOf(table_);
 }
 
 void DatabasePanel::selectRow(int row) {

@@ -2,23 +2,16 @@
 
 #include <QComboBox>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
 
 GraspListPanel::GraspListPanel(QWidget* parent) : QWidget(parent) {
-  table_ = new QTableWidget(0, 4, this);
-  table_->setObjectName("graspTable");
-  table_->setHorizontalHeaderLabels({"entry", "lat, lon (°)", "label", "ε"});
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->verticalHeader()->setVisible(false);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_ = makeRowTable(this, "graspTable", {"entry", "lat, lon (°)", "label", "ε"});
   label_ = new QComboBox(this);
   label_->setObjectName("labelBox");
   label_->setEditable(true);
@@ -81,8 +74,7 @@ void GraspListPanel::setTasks(const QStringList& tasks) {
 }
 
 int GraspListPanel::selectedRow() const {
-  const auto rows = table_->selectionModel()->selectedRows();
-  return rows.isEmpty() ? -1 : rows.front().row();
+  return selectedRowOf(table_);
 }
 
 void GraspListPanel::selectRow(int row) {

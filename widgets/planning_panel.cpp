@@ -3,7 +3,6 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -11,6 +10,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
 
@@ -28,14 +28,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);
-  table_ = new QTableWidget(0, 5, this);
-  table_->setObjectName("planResults");
-  table_->setHorizontalHeaderLabels({"rank", "ε", "volume", "eq. 1 distance", "task"});
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->verticalHeader()->setVisible(false);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_ = makeRowTable(this, "planResults", {"rank", "ε", "volume", "eq. 1 distance", "task"});
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   auto* form = new QFormLayout;
@@ -104,8 +97,7 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
 }
 
 int PlanningPanel::selectedResult() const {
-  const auto rows = table_->selectionModel()->selectedRows();
-  return rows.isEmpty() ? -1 : rows.front().row();
+  return selectedRowOf(table_);
 }
 
 void PlanningPanel::selectResult(int row) {

@@ -1,0 +1,25 @@
+#include "widgets/row_table.h"
+
+#include <QHeaderView>
+#include <QTableWidget>
+
+namespace semgrasp::widgets {
+
+QTableWidget* makeRowTable(QWidget* parent, const QString& objectName, const QStringList& headers) {
+  auto* table = new QTableWidget(0, static_cast<int>(headers.size()), parent);
+  table->setObjectName(objectName);
+  table->setHorizontalHeaderLabels(headers);
+  table->horizontalHeader()->setStretchLastSection(true);
+  table->verticalHeader()->setVisible(false);
+  table->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table->setSelectionMode(QAbstractItemView::SingleSelection);
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  return table;
+}
+
+int selectedRowOf(const QTableWidget* table) {
+  const auto rows = table->selectionModel()->selectedRows();
+  return rows.isEmpty() ? -1 : rows.front().row();
+}
+
+}  // namespace semgrasp::widgets
