@@ -205,9 +205,13 @@ bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
 
 void MainWindow::placeHandAtStart() {
   // As `semgrasp grasp --approach 20,180 --roll 90`: palm toward the object, fingers open, in contact.
+  placeHandOn({20.0, 180.0});
+}
+
+void MainWindow::placeHandOn(const ViewDirection& dir) {
   const Eigen::AlignedBox3d box = object_->mesh.bounds();
   const double radius = 0.5 * box.diagonal().norm();
-  HandState s = hand_->stateFromDofs(wristOnViewSphere(*hand_, box.center(), {20.0, 180.0}, radius + 0.12, M_PI / 2),
+  HandState s = hand_->stateFromDofs(wristOnViewSphere(*hand_, box.center(), dir, radius + 0.12, M_PI / 2),
                                      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
   approachToContact(*world_, s, radius + 0.12, 0.5e-3, nullptr);
   beforeClose_ = s;
@@ -354,14 +358,7 @@ void MainWindow::selectEntry(long entry) {
 
 void MainWindow::snapHandToEntry(long entry) {
   if (!map_ || !world_ || entry < 0 || entry >= static_cast<long>(map_->entries.size())) return;
-  const Eigen::AlignedBox3d box = object_->mesh.bounds();
-  const double radius = 0.5 * box.diagonal().norm();
-  HandState s = hand_->stateFromDofs(wristOnViewSphere(*hand_, box.center(), map_->entries[static_cast<size_t>(entry)].direction,
-                                                       radius + 0.12, M_PI / 2),
-                                     Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
-  approachToContact(*world_, s, radius + 0.12, 0.5e-3, nullptr);
-  beforeClose_ = s;
-  setHandState(s);
+  placeHandOn(map_->entries[static_cast<size_t>(entry)].direction);
 }
 
 bool MainWindow::mapModified() const { return map_ && (!undo_->isClean() || mapModifiedByRecovery_); }

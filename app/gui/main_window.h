@@ -105,6 +105,7 @@ class MainWindow : public QMainWindow {
   void scheduleVolume(); // the volume of outcome_'s contacts, off the GUI thread
   void showOutcome();
   void placeHandAtStart();
+  void placeHandOn(const ViewDirection& dir);  // fingers open, moved in to contact along dir
   void chooseObject();
   void chooseScreenshot();
   void chooseMap();
