@@ -1,8 +1,11 @@
 // semgrasp-app: the desktop application. A thin shell: parses the command line, builds the main
 // window, opens the files given, and with --screenshot PNG saves the window once everything is
-// loaded and drawn, then quits (so scripts and tests can look at it).
+// loaded and drawn, then quits (so scripts and tests can look at it). --target picks a planning
+// target (shown beside the source) and --plan TASK plans on it.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <cstdio>
 
@@ -21,6 +24,10 @@ int main(int argc, char** argv) {
   cli.addOption(screenshot);
   QCommandLineOption closeHand("close", "close the hand (auto-grasp) once the object is loaded");
   cli.addOption(closeHand);
+  QCommandLineOption target("target", "a bundled target to plan on, shown beside the source", "NAME");
+  cli.addOption(target);
+  QCommandLineOption plan("plan", "plan TASK on the target once loaded and show the best result", "TASK");
+  cli.addOption(plan);
   cli.process(app);
   std::shared_ptr<const semgrasp::HandModel> hand;
   try {
@@ -29,15 +36,33 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "semgrasp-app: %s\n", e.what());
     return 1;
   }
-  semgrasp::app::MainWindow window(hand);
   const bool headless = cli.isSet(screenshot);
+  // A scripted run neither reads nor changes the person's settings: its picture is the same every time.
+  QTemporaryDir scratch;
+  if (headless) QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, scratch.path());
+  semgrasp::app::MainWindow window(hand);
   for (const QString& f : cli.positionalArguments())
-    if (!(f.endsWith(".sgmap") ? window.openMap(f, headless) : window.openObject(f, headless))) {
+    if (f.endsWith(".sgmap") ? window.openMap(f, headless) : window.openObject(f, headless)) {
+      if (!headless) window.noteRecent(f);
+    } else {
       std::fprintf(stderr, "semgrasp-app: %s\n", window.lastError().toLocal8Bit().constData());
       if (headless) return 1;
     }
+  if (cli.isSet(target)) window.setPlanTarget(cli.value(target));
   window.show();
   if (cli.isSet(closeHand)) window.closeHand();
+  if (cli.isSet(plan)) {
+    if (!cli.isSet(target)) {
+      std::fprintf(stderr, "semgrasp-app: --plan needs --target\n");
+      return 2;
+    }
+    window.startPlanning(cli.value(target), cli.value(plan));
+    // Headless runs wait for the result so the screenshot shows it; otherwise the window is live.
+    if (headless && (!window.waitForPlanning(600000) || !window.showResult(0))) {
+      std::fprintf(stderr, "semgrasp-app: planning: %s\n", window.lastError().toLocal8Bit().constData());
+      return 1;
+    }
+  }
   if (headless) {
     // After the first frames are on screen.
     QTimer::singleShot(500, &window, [&] {

@@ -7,6 +7,10 @@
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QUndoStack>
+#include <QComboBox>
+#include <QLabel>
+#include <QProgressBar>
+#include <QSplitter>
 #include <QVBoxLayout>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -22,6 +26,7 @@
 #include "core/contact/grasp_placement.h"
 #include "app/cli/plan_io.h"
 #include "app/gui/map_commands.h"
+#include "app/gui/worker_job.h"
 #include "core/map/map_io.h"
 #include "core/planning/task_constraints.h"
 #include "core/semantic/grasp_authoring.h"
@@ -40,9 +45,30 @@ namespace semgrasp::app {
 MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) : QMainWindow(parent), hand_(std::move(hand)) {
   setWindowTitle("SemGrasp");
   pool_.setMaxThreadCount(1);
-  scene_ = new widgets::SceneView(this);
-  scene_->setHand(hand_);
-  setCentralWidget(scene_);
+  // The session's view, and beside it the plan's counterpart (main_window_compare.cpp).
+  views_ = new QSplitter(Qt::Horizontal, this);
+  auto captioned = [this](QLabel*& label, const char* name) {
+    auto* box = new QWidget(views_);
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    label = new QLabel(box);
+    label->setObjectName(QString(name) + "Caption");
+    label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // a long caption must not widen the window
+    label->setWordWrap(true);
+    auto* view = new widgets::SceneView(box);
+    view->setObjectName(name);
+    view->setHand(hand_);
+    layout->addWidget(label);
+    layout->addWidget(view, 1);
+    return view;
+  };
+  scene_ = captioned(mainLabel_, "sessionView");
+  compare_ = captioned(compareLabel_, "compareView");
+  views_->addWidget(scene_->parentWidget());
+  views_->addWidget(compare_->parentWidget());
+  compare_->parentWidget()->hide();  // until there is a counterpart to show
+  setCentralWidget(views_);
   handPanel_ = new widgets::HandPanel(hand_, this);
   auto* handDock = new QDockWidget("Hand", this);
   handDock->setObjectName("hand");
@@ -82,6 +108,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   tabifyDockWidget(sphereDock, planDock);
   sphereDock->raise();
   connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
+  connect(planning_->targetBox(), &QComboBox::textActivated, this, &MainWindow::setPlanTarget);
   connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
   connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });
   connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {
@@ -97,9 +124,21 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
     if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
   });
-  planPoll_ = new QTimer(this);
-  planPoll_->setInterval(50);
-  connect(planPoll_, &QTimer::timeout, this, &MainWindow::pollPlanning);
+  jobPoll_ = new QTimer(this);
+  jobPoll_->setInterval(50);
+  connect(jobPoll_, &QTimer::timeout, this, &MainWindow::pollJobs);
+  mapProgress_ = new QProgressBar(this);
+  mapProgress_->setObjectName("mapProgress");
+  mapProgress_->setRange(0, 1000);
+  mapProgress_->setMaximumWidth(220);
+  mapProgress_->setFormat("map %p%");
+  mapCancel_ = new QPushButton("Cancel", this);
+  mapCancel_->setObjectName("cancelMapBuild");
+  statusBar()->addPermanentWidget(mapProgress_);
+  statusBar()->addPermanentWidget(mapCancel_);
+  mapProgress_->hide();
+  mapCancel_->hide();
+  connect(mapCancel_, &QPushButton::clicked, this, &MainWindow::cancelMapBuild);
   setDatabasePath(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/grasps.db");
   undo_ = new QUndoStack(this);
   connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
@@ -110,6 +149,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(grasps_, &widgets::GraspListPanel::addRequested, this, [this](const QString& label) {
     if (!authorCurrentGrasp(label)) QMessageBox::information(this, "Grasp not saved", lastError_);
   });
+  connect(grasps_, &widgets::GraspListPanel::rowSelected, this, [this](int row) { showAuthoredGrasp(row); });
   connect(grasps_, &widgets::GraspListPanel::deleteRequested, this, [this](int row) {
     const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
     undo_->push(new DeleteGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), [this] { mapChanged(); }));
@@ -129,23 +169,36 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open object…", QKeySequence::Open, this, &MainWindow::chooseObject);
   file->addAction("Open &map…", QKeySequence("Ctrl+M"), this, &MainWindow::chooseMap);
+  recentMenu_ = file->addMenu("Open &recent");
   file->addAction("&Save map", QKeySequence::Save, this, [this] {
-    if (!saveMapFile()) QMessageBox::warning(this, "Save map", lastError_);
+    if (mapPath_.isEmpty()) chooseSaveMapAs();
+    else if (!saveMapFile()) QMessageBox::warning(this, "Save map", lastError_);
   });
+  file->addAction("Save map &as…", QKeySequence::SaveAs, this, &MainWindow::chooseSaveMapAs);
   file->addAction("Save &screenshot…", QKeySequence("Ctrl+Shift+S"), this, &MainWindow::chooseScreenshot);
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+  QMenu* mapMenu = menuBar()->addMenu("M&ap");
+  mapMenu->addAction("&Build a map of this object…", QKeySequence("Ctrl+B"), this, &MainWindow::chooseMapBuild);
   QMenu* edit = menuBar()->addMenu("&Edit");
   edit->addAction(undo_->createUndoAction(this, "&Undo"));
   edit->actions().back()->setShortcut(QKeySequence::Undo);
   edit->addAction(undo_->createRedoAction(this, "&Redo"));
   edit->actions().back()->setShortcut(QKeySequence::Redo);
   QMenu* view = menuBar()->addMenu("&View");
-  QAction* parts = view->addAction("Part regions");
-  parts->setCheckable(true);
-  parts->setChecked(true);
-  connect(parts, &QAction::toggled, scene_, &widgets::SceneView::setPartsVisible);
+  partsAction_ = view->addAction("Part regions");
+  partsAction_->setCheckable(true);
+  partsAction_->setChecked(true);
+  connect(partsAction_, &QAction::toggled, scene_, &widgets::SceneView::setPartsVisible);
+  connect(partsAction_, &QAction::toggled, compare_, &widgets::SceneView::setPartsVisible);
   view->addAction("Reset camera", scene_, &widgets::SceneView::resetCamera);
+  compareAction_ = view->addAction("Plan counterpart beside the view");
+  compareAction_->setCheckable(true);
+  compareAction_->setChecked(true);
+  connect(compareAction_, &QAction::toggled, this, [this](bool on) {
+    compareEnabled_ = on;
+    updateCompare();
+  });
   view->addAction(handDock->toggleViewAction());
   view->addAction(tactileDock->toggleViewAction());
   view->addAction(graspDock->toggleViewAction());
@@ -167,6 +220,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   statusBar()->showMessage("Open an object (File > Open) to begin");
   resize(1280, 860);
   resizeDocks({sphereDock, handDock}, {300, 430}, Qt::Horizontal);  // the 3-D view keeps the most room
+  restoreSettings();
 }
 
 MainWindow::~MainWindow() {
@@ -196,6 +250,7 @@ bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
   grasps_->setTasks(tasks);
   updateTitle();
   placeHandAtStart();
+  updateCompare();
   statusBar()->showMessage(QString("%1: %2 triangles, class %3")
                                .arg(QString::fromStdString(object_->info.name))
                                .arg(object_->mesh.triangles.size())
@@ -309,9 +364,10 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
     if (!openObject(QString::fromStdString(map->meta.objectName), quiet)) return false;
     map_ = std::move(map);
     source_ = std::make_shared<const ObjectModel>(*object_);
+    sourceWorld_ = world_;
     mapPath_ = path;
     undo_->clear();
-    mapModifiedByRecovery_ = source != path;  // recovered changes are not in the file yet
+    mapDiffersFromFile_ = source != path;  // recovered changes are not in the file yet
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     if (!quiet) QMessageBox::warning(this, "Cannot open the map", lastError_);
@@ -361,11 +417,15 @@ void MainWindow::snapHandToEntry(long entry) {
   placeHandOn(map_->entries[static_cast<size_t>(entry)].direction);
 }
 
-bool MainWindow::mapModified() const { return map_ && (!undo_->isClean() || mapModifiedByRecovery_); }
+bool MainWindow::mapModified() const { return map_ && (!undo_->isClean() || mapDiffersFromFile_); }
 
 bool MainWindow::saveMapFile() {
   if (!map_) {
     lastError_ = "no map is open";
+    return false;
+  }
+  if (mapPath_.isEmpty()) {
+    lastError_ = "the map has no file yet: use Save map as";
     return false;
   }
   try {
@@ -375,7 +435,7 @@ bool MainWindow::saveMapFile() {
     return false;
   }
   undo_->setClean();
-  mapModifiedByRecovery_ = false;
+  mapDiffersFromFile_ = false;
   QFile::remove(autosavePath(mapPath_));
   autosave_->stop();
   updateTitle();
@@ -431,7 +491,7 @@ void MainWindow::mapChanged() {
 }
 
 void MainWindow::writeAutosave() {
-  if (!mapModified()) return;
+  if (!mapModified() || mapPath_.isEmpty()) return;  // a new map has no file to sit beside yet
   try {
     saveMap(*map_, autosavePath(mapPath_).toStdString());
   } catch (const std::exception& e) {
@@ -442,20 +502,23 @@ void MainWindow::writeAutosave() {
 void MainWindow::updateTitle() {
   QString t = "SemGrasp";
   if (object_) t += " — " + QString::fromStdString(object_->info.name);
-  if (map_) t += " — " + QFileInfo(mapPath_).fileName() + (mapModified() ? " *" : "");
+  if (map_) t += " — " + (mapPath_.isEmpty() ? QString("new map") : QFileInfo(mapPath_).fileName()) + (mapModified() ? " *" : "");
   setWindowTitle(t);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (mapModified()) {
-    const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to " + QFileInfo(mapPath_).fileName() + "?",
+    const QString name = mapPath_.isEmpty() ? QString("the new map") : QFileInfo(mapPath_).fileName();
+    const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to " + name + "?",
                                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveMapFile())) {
+    if (answer == QMessageBox::Save && mapPath_.isEmpty()) chooseSaveMapAs();
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && (mapPath_.isEmpty() || !saveMapFile()))) {
       event->ignore();
       return;
     }
     // Discard keeps the autosave, so a regretted discard can still be recovered.
   }
+  saveSettings();
   event->accept();
 }
 
@@ -491,8 +554,10 @@ bool MainWindow::previewGrasp(const DbGrasp& g) {
 }
 
 void MainWindow::chooseMap() {
-  const QString file = QFileDialog::getOpenFileName(this, "Open a map", {}, "SemGrasp maps (*.sgmap);;All files (*)");
-  if (!file.isEmpty()) openMap(file);
+  const QString file = QFileDialog::getOpenFileName(this, "Open a map", dialogDir(), "SemGrasp maps (*.sgmap);;All files (*)");
+  if (file.isEmpty()) return;
+  noteDialogFile(file);
+  if (openMap(file)) noteRecent(file);
 }
 
 void MainWindow::chooseObject() {
@@ -501,15 +566,18 @@ void MainWindow::chooseObject() {
                                              QLineEdit::Normal, {}, &ok);
   if (!ok) return;
   if (!name.isEmpty()) {
-    openObject(name);
+    if (openObject(name)) noteRecent(name);
     return;
   }
-  const QString file = QFileDialog::getOpenFileName(this, "Open a mesh", {}, "Meshes (*.obj *.stl *.ply *.dae *.gltf *.glb *.off);;All files (*)");
-  if (!file.isEmpty()) openObject(file);
+  const QString file =
+      QFileDialog::getOpenFileName(this, "Open a mesh", dialogDir(), "Meshes (*.obj *.stl *.ply *.dae *.gltf *.glb *.off);;All files (*)");
+  if (file.isEmpty()) return;
+  noteDialogFile(file);
+  if (openObject(file)) noteRecent(file);
 }
 
 void MainWindow::chooseScreenshot() {
-  const QString file = QFileDialog::getSaveFileName(this, "Save screenshot", "semgrasp.png", "PNG (*.png)");
+  const QString file = QFileDialog::getSaveFileName(this, "Save screenshot", dialogDir() + "/semgrasp.png", "PNG (*.png)");
   if (!file.isEmpty() && !saveScreenshot(file)) QMessageBox::warning(this, "Screenshot", lastError_);
 }
 

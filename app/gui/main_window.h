@@ -3,6 +3,9 @@
 // tactile readout below. It owns the session (object, hand, hand state) and keeps every view in
 // step with it: moving a slider redraws the hand, its contacts, the tactile cells and epsilon at
 // once; the wrench-space volume (a full convex hull, about 0.1 s) follows from a worker thread.
+// Beside the 3-D view, a second view shows the counterpart of a plan (as the paper's Fig. 14):
+// the exemplar on the source when the session shows a result on the target, and the planning
+// target (with the selected result) when the session is on the source. Sources sit on the left.
 #include <QMainWindow>
 #include <QThreadPool>
 #include <QTimer>
@@ -13,8 +16,15 @@
 #include "core/grasp/grasp_outcome.h"
 #include "core/hand/hand_model.h"
 #include "core/map/affordance_map.h"
+#include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
 
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QSplitter;
+class QPushButton;
 class QUndoStack;
 
 namespace semgrasp::cli {
@@ -23,6 +33,7 @@ struct PlanReport;
 
 namespace semgrasp::widgets {
 class DatabasePanel;
+class ObjectPanel;
 class GraspListPanel;
 class PlanningPanel;
 class ViewDetail;
@@ -33,6 +44,9 @@ class TactilePanel;
 }  // namespace semgrasp::widgets
 
 namespace semgrasp::app {
+
+template <class T>
+class WorkerJob;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -50,6 +64,7 @@ class MainWindow : public QMainWindow {
   // instead when `recover` (a person is asked unless quiet). Same error rules as openObject.
   bool openMap(const QString& path, bool quiet = false, bool recover = false);
   bool saveMapFile();  // atomically over the map's file; clears the modified state and the autosave
+  bool saveMapAs(const QString& path);  // the map (e.g. a new one) under a new name, which it then keeps
   bool mapModified() const;
   QString mapPath() const { return mapPath_; }
   const AffordanceMap* map() const { return map_.get(); }
@@ -60,6 +75,12 @@ class MainWindow : public QMainWindow {
   static QString autosavePath(const QString& mapPath) { return mapPath + ".autosave"; }
   void writeAutosave();  // now (it also runs a few seconds after each edit)
   QString lastError() const { return lastError_; }
+
+  // Settings (main_window_settings.cpp): restored on construction, saved on close.
+  QStringList recentFiles() const;             // newest first: maps and meshes by absolute path, bundled names
+  void noteRecent(const QString& nameOrPath);  // after a person opened it
+  bool openRecent(const QString& nameOrPath);
+  void saveSettings() const;
 
   // The session, for the views and the tests.
   const ObjectModel* object() const { return object_.get(); }
@@ -81,6 +102,18 @@ class MainWindow : public QMainWindow {
   void selectEntry(long entry);
   void snapHandToEntry(long entry);
 
+  // Building a map of the session object (main_window_maps.cpp), on a worker thread with
+  // progress and Cancel in the status bar. The new map becomes the session's, unsaved.
+  void startMapBuild(const MapBuildParams& params);
+  void cancelMapBuild();
+  bool buildingMap() const;
+  bool waitForMapBuild(int timeoutMs);  // for scripts and tests: processes events meanwhile
+  QProgressBar* mapProgress() const { return mapProgress_; }
+  QPushButton* mapCancelButton() const { return mapCancel_; }
+
+  // The authored grasp in row `row` of the grasp list, on the source, and its entry selected.
+  bool showAuthoredGrasp(int row);
+
   // Planning (main_window_planning.cpp): runs on a worker thread; the panel shows progress and
   // the ranked results. showResult puts the target and the grasp in the 3-D view; acceptResult
   // stores it in the grasp database (databasePath()).
@@ -90,6 +123,9 @@ class MainWindow : public QMainWindow {
   bool waitForPlanning(int timeoutMs);  // for scripts and tests: processes events meanwhile
   const cli::PlanReport* planReport() const { return report_.get(); }
   bool showResult(int rank);
+  void setPlanTarget(const QString& name);  // chosen in the planning panel and shown beside the source
+  widgets::SceneView* compareView() const { return compare_; }
+  QString compareCaption() const;
   bool acceptResult(int rank);
   void setDatabasePath(const QString& path);
   widgets::DatabasePanel* databasePanel() const { return database_; }
@@ -111,6 +147,13 @@ class MainWindow : public QMainWindow {
   void chooseMap();
   void mapChanged();     // after any edit: list, title, autosave timer
   void updateTitle();
+  void restoreSettings();
+  void rebuildRecentMenu();
+  QString dialogDir() const;  // where file dialogs start: the folder of the last file chosen
+  void noteDialogFile(const QString& file);
+  QAction* partsAction_ = nullptr;
+  QAction* compareAction_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
 
   std::shared_ptr<const HandModel> hand_;
   std::unique_ptr<ObjectModel> object_;
@@ -124,7 +167,6 @@ class MainWindow : public QMainWindow {
   widgets::GraspListPanel* grasps_ = nullptr;
   void refreshMapViews();  // view sphere, detail and planning choices after a map change
   void finishPlanning();
-  void pollPlanning();  // progress bar, and the results once the worker is done
   std::shared_ptr<AffordanceMap> map_;
   std::shared_ptr<const ObjectModel> source_;  // the map's source object (the session object may be a target)
   widgets::ViewSphereBrowser* sphere_ = nullptr;
@@ -132,18 +174,38 @@ class MainWindow : public QMainWindow {
   widgets::PlanningPanel* planning_ = nullptr;
   widgets::DatabasePanel* database_ = nullptr;
   std::unique_ptr<cli::PlanReport> report_;
-  std::unique_ptr<ObjectModel> planTarget_;
-  struct PlanJob;
-  std::shared_ptr<PlanJob> job_;
-  QTimer* planPoll_ = nullptr;
+  std::shared_ptr<const ObjectModel> planTarget_;
+  int shownResult_ = -1;
+  std::unique_ptr<WorkerJob<cli::PlanReport>> planJob_;
+  std::shared_ptr<const ObjectModel> pendingPlanTarget_;
+  std::shared_ptr<const AffordanceMap> pendingPlanMap_, planMap_;  // what the results refer to
+  std::unique_ptr<WorkerJob<AffordanceMap>> mapJob_;
+  QProgressBar* mapProgress_ = nullptr;
+  QPushButton* mapCancel_ = nullptr;
+  QTimer* jobPoll_ = nullptr;
+  void pollJobs();  // progress bars, and the results of finished jobs
+  void finishMapBuild();
+  void chooseMapBuild();
+  void chooseSaveMapAs();
+  // The compare view (main_window_compare.cpp).
+  widgets::SceneView* compare_ = nullptr;
+  QLabel* compareLabel_ = nullptr;
+  QLabel* mainLabel_ = nullptr;
+  QSplitter* views_ = nullptr;
+  std::shared_ptr<const GraspWorld> sourceWorld_;
+  QString planTargetName_;
+  bool compareEnabled_ = true;
+  std::string compareObject_;  // what the compare view holds, to keep its camera while it stays
+  std::shared_ptr<const ObjectModel> compareTarget_;  // the bare target shown before any plan
+  void updateCompare();
   QString databasePath_;
   QStringList planTargets_;
   std::string planTargetsClass_;
   QString mapPath_;
   QUndoStack* undo_ = nullptr;
   QTimer* autosave_ = nullptr;
-  bool closed_ = false;
-  bool mapModifiedByRecovery_ = false;  // recovered from an autosave: differs from the file  // outcome_ is a closed grasp (Close pressed, hand not moved since)
+  bool closed_ = false;  // outcome_ is a closed grasp (Close pressed, hand not moved since)
+  bool mapDiffersFromFile_ = false;  // recovered from an autosave, or new: differs from the file
   QString lastError_;
   QThreadPool pool_;       // volume jobs; waited for on destruction
   unsigned generation_ = 0;  // a volume result is shown only for the state it was asked for

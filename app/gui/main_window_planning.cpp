@@ -6,11 +6,10 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QStatusBar>
-#include <atomic>
-#include <thread>
 
 #include "app/cli/plan_io.h"
 #include "app/gui/main_window.h"
+#include "app/gui/worker_job.h"
 #include "core/common/error.h"
 #include "core/database/grasp_database.h"
 #include "core/map/approach_methods.h"
@@ -20,91 +19,60 @@
 
 namespace semgrasp::app {
 
-struct MainWindow::PlanJob {
-  std::thread thread;
-  std::atomic<bool> cancel{false}, done{false};
-  std::atomic<size_t> progressDone{0}, progressTotal{1};
-  std::unique_ptr<cli::PlanReport> report;
-  std::unique_ptr<ObjectModel> target;
-  std::string error;
-  QString task;
-  ~PlanJob() {
-    if (thread.joinable()) thread.join();
-  }
-};
-
-bool MainWindow::planning() const { return job_ != nullptr; }
+bool MainWindow::planning() const { return planJob_ != nullptr; }
 
 void MainWindow::startPlanning(const QString& target, const QString& task) {
-  if (job_ || !map_) return;
-  auto job = std::make_shared<PlanJob>();
+  if (planJob_ || !map_) return;
+  std::shared_ptr<const ObjectModel> object;
   try {
-    job->target = std::make_unique<ObjectModel>(loadObject(target.toStdString(), defaultModelsDir()));
+    object = std::make_shared<const ObjectModel>(loadObject(target.toStdString(), defaultModelsDir()));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     planning_->setResults({}, lastError_);
     return;
   }
-  job->task = task;
-  job_ = job;
   planning_->setRunning(true);
   planning_->setResults({}, QString("planning %1 on %2…").arg(task, target));
+  // A copy: the person may keep editing the map, and the results refer to this one's exemplars.
   auto map = std::make_shared<const AffordanceMap>(*map_);
-  const std::string mapPath = mapPath_.toStdString();
   PlannerParams p;
   p.estimator = approachMethod(cli::kDefaultPlanMethod, map->meta.sphere.stepDeg);
-  job->thread = std::thread([job, map, mapPath, p, hand = hand_, taskName = task.toStdString()] {
-    try {
-      auto progress = [&job](size_t done, size_t total) {
-        job->progressDone = done;
-        job->progressTotal = std::max<size_t>(1, total);
-        return !job->cancel.load();
-      };
-      job->report = std::make_unique<cli::PlanReport>(
-          cli::planAndReport(*map, mapPath, hand, *job->target, taskName, 0.0, p, cli::kDefaultPlanMethod, progress));
-    } catch (const Cancelled&) {
-      job->error = "cancelled";
-    } catch (const std::exception& e) {
-      job->error = e.what();
-    }
-    job->done = true;
-  });
-  planPoll_->start();
-}
-
-void MainWindow::pollPlanning() {
-  if (!job_) return;
-  planning_->setProgress(static_cast<double>(job_->progressDone) / static_cast<double>(job_->progressTotal));
-  if (job_->done) finishPlanning();
+  pendingPlanTarget_ = object;
+  pendingPlanMap_ = map;
+  planJob_ = std::make_unique<WorkerJob<cli::PlanReport>>(
+      [map, object, p, hand = hand_, mapPath = mapPath_.toStdString(), taskName = task.toStdString()](const Progress& progress) {
+        return cli::planAndReport(*map, mapPath, hand, *object, taskName, 0.0, p, cli::kDefaultPlanMethod, progress);
+      });
+  jobPoll_->start();
 }
 
 void MainWindow::cancelPlanning() {
-  if (job_) job_->cancel = true;
+  if (planJob_) planJob_->cancel();
 }
 
 bool MainWindow::waitForPlanning(int timeoutMs) {
   QElapsedTimer t;
   t.start();
-  while (job_ && t.elapsed() < timeoutMs) {
+  while (planJob_ && t.elapsed() < timeoutMs) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (job_ && job_->done) finishPlanning();
+    pollJobs();
   }
-  return job_ == nullptr;
+  return planJob_ == nullptr;
 }
 
 void MainWindow::finishPlanning() {
-  planPoll_->stop();
-  std::shared_ptr<PlanJob> job = std::move(job_);
-  job_.reset();
-  job->thread.join();
+  std::unique_ptr<WorkerJob<cli::PlanReport>> job = std::move(planJob_);
   planning_->setRunning(false);
-  if (!job->report) {
-    lastError_ = QString::fromStdString(job->error);
-    planning_->setResults({}, job->error == "cancelled" ? QString("cancelled") : "planning failed: " + lastError_);
+  if (!job->result()) {
+    lastError_ = QString::fromStdString(job->error());
+    planning_->setResults({}, job->cancelled() ? QString("cancelled") : "planning failed: " + lastError_);
     return;
   }
-  report_ = std::move(job->report);
-  planTarget_ = std::move(job->target);
+  report_ = std::make_unique<cli::PlanReport>(std::move(*job->result()));
+  planTarget_ = std::move(pendingPlanTarget_);
+  planMap_ = std::move(pendingPlanMap_);
+  shownResult_ = -1;
+  planTargetName_ = QString::fromStdString(planTarget_->info.name);
   const PlanResult& r = report_->result;
   std::vector<widgets::PlanRow> rows;
   for (size_t i = 0; i < r.grasps.size(); ++i) {
@@ -127,16 +95,20 @@ void MainWindow::finishPlanning() {
                              .arg(r.stats.stable);
   planning_->setResults(rows, summary);
   statusBar()->showMessage(summary);
+  if (rows.empty()) updateCompare();
+  else planning_->selectResult(0);  // the best one, on the target beside its exemplar
 }
 
 bool MainWindow::showResult(int rank) {
   if (!report_ || !planTarget_ || rank < 0 || rank >= static_cast<int>(report_->result.grasps.size())) return false;
+  shownResult_ = rank;
   if (!object_ || object_->info.name != planTarget_->info.name) {
     if (!openObject(QString::fromStdString(planTarget_->info.name), true)) return false;
   }
   const GraspOutcome& g = report_->result.grasps[static_cast<size_t>(rank)].outcome;
   beforeClose_ = g.grasp.state;
   setHandState(g.grasp.state);
+  updateCompare();
   statusBar()->showMessage(QString("result #%1 on %2: epsilon %3, task %4")
                                .arg(rank + 1)
                                .arg(QString::fromStdString(planTarget_->info.name))

@@ -20,6 +20,7 @@
 #include "core/common/atomic_file.h"
 #include "widgets/database_panel.h"
 #include "widgets/planning_panel.h"
+#include "widgets/scene_view.h"
 #include "widgets/view_detail.h"
 #include "widgets/view_sphere_browser.h"
 
@@ -74,6 +75,10 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   widgets::PlanningPanel* panel = w.planningPanel();
   ASSERT_GE(panel->targetBox()->findText("mujoco_mug"), 0) << "the class's targets are offered";
   ASSERT_EQ(panel->taskBox()->findText("pour-water"), 0) << "and the map's labels";
+  // A chosen target is shown beside the source before any plan.
+  EXPECT_EQ(w.compareCaption(), QString());
+  w.setPlanTarget("mujoco_mug");
+  EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug")) << w.compareCaption().toStdString();
   // Cancel stops a run and leaves no result.
   w.startPlanning("mujoco_mug", "pour-water");
   EXPECT_TRUE(w.planning());
@@ -91,11 +96,22 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   ASSERT_GE(n, 1u) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->results()->rowCount(), static_cast<int>(n));
   for (const auto& g : w.planReport()->result.grasps) EXPECT_GT(g.outcome.quality.epsilon, 0.0);
-  // Selecting a result shows it on the target.
+  // The best result is shown on the target, with its exemplar on the source beside it, on the left
+  // (the paper's Fig. 14).
   panel->selectResult(0);
   ASSERT_NE(w.object(), nullptr);
   EXPECT_EQ(w.object()->info.name, "mujoco_mug");
   EXPECT_GT(w.outcome().grasp.contacts.size(), 0u);
+  EXPECT_TRUE(w.compareCaption().startsWith("Exemplar on the source ycb_025_mug: pour-water")) << w.compareCaption().toStdString();
+  EXPECT_GT(w.compareView()->contactCount(), 0u) << "the exemplar's contacts on the source";
+  EXPECT_LT(w.compareView()->mapTo(&w, QPoint(0, 0)).x(), w.sceneView()->mapTo(&w, QPoint(0, 0)).x());
+  // Back on the source (an authored grasp from the list), the target and its result sit on the right.
+  ASSERT_TRUE(w.showAuthoredGrasp(0));
+  EXPECT_EQ(w.object()->info.name, "ycb_025_mug");
+  EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug: result #1")) << w.compareCaption().toStdString();
+  EXPECT_GT(w.compareView()->mapTo(&w, QPoint(0, 0)).x(), w.sceneView()->mapTo(&w, QPoint(0, 0)).x());
+  panel->selectResult(0);
+  w.showResult(0);
   // Accept stores it in the database, in the target's frame, found by object and label.
   const std::string db = test::tempDir("gui-plan-db") + "/grasps.db";
   w.setDatabasePath(QString::fromStdString(db));

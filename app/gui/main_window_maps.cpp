@@ -1,0 +1,199 @@
+// The main window's maps: building one of the session object in the background (progress and
+// Cancel in the status bar; the window stays usable), saving it under a new name, and showing
+// an authored grasp from the list on the source.
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QUndoStack>
+#include <cmath>
+
+#include "app/gui/main_window.h"
+#include "app/gui/worker_job.h"
+#include "app/cli/plan_io.h"
+#include "core/map/map_io.h"
+#include "core/semantic/semantic_grasp.h"
+#include "widgets/grasp_list_panel.h"
+#include "widgets/planning_panel.h"
+#include "widgets/view_detail.h"
+
+namespace semgrasp::app {
+
+bool MainWindow::buildingMap() const { return mapJob_ != nullptr; }
+
+void MainWindow::startMapBuild(const MapBuildParams& params) {
+  if (mapJob_) return;
+  if (!object_) {
+    lastError_ = "open an object first";
+    return;
+  }
+  auto object = std::make_shared<const ObjectModel>(*object_);
+  mapJob_ = std::make_unique<WorkerJob<AffordanceMap>>(
+      [object, params](const Progress& progress) { return buildMap(*object, params, progress); });
+  mapProgress_->setValue(0);
+  mapProgress_->show();
+  mapCancel_->show();
+  mapCancel_->setEnabled(true);
+  statusBar()->showMessage(QString("building a map of %1…").arg(QString::fromStdString(object->info.name)));
+  jobPoll_->start();
+}
+
+void MainWindow::cancelMapBuild() {
+  if (!mapJob_) return;
+  mapJob_->cancel();
+  mapCancel_->setEnabled(false);  // the worker stops at its next view
+}
+
+bool MainWindow::waitForMapBuild(int timeoutMs) {
+  QElapsedTimer t;
+  t.start();
+  while (mapJob_ && t.elapsed() < timeoutMs) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    pollJobs();
+  }
+  return mapJob_ == nullptr;
+}
+
+void MainWindow::pollJobs() {
+  if (planJob_) {
+    planning_->setProgress(planJob_->fraction());
+    if (planJob_->finished()) finishPlanning();
+  }
+  if (mapJob_) {
+    mapProgress_->setValue(static_cast<int>(std::lround(1000.0 * mapJob_->fraction())));
+    if (mapJob_->finished()) finishMapBuild();
+  }
+  if (!planJob_ && !mapJob_) jobPoll_->stop();
+}
+
+void MainWindow::finishMapBuild() {
+  std::unique_ptr<WorkerJob<AffordanceMap>> job = std::move(mapJob_);
+  mapProgress_->hide();
+  mapCancel_->hide();
+  if (!job->result()) {
+    lastError_ = QString::fromStdString(job->error());
+    statusBar()->showMessage(job->cancelled() ? QString("map building cancelled") : "map building failed: " + lastError_);
+    return;
+  }
+  // The object may have changed meanwhile: the map belongs to the one it was built on.
+  AffordanceMap& built = *job->result();
+  if (!object_ || object_->mesh.contentHash() != built.meta.objectHash) {
+    lastError_ = QString("the map of %1 was built, but the session moved to another object; it was not kept")
+                     .arg(QString::fromStdString(built.meta.objectName));
+    statusBar()->showMessage(lastError_);
+    return;
+  }
+  map_ = std::make_shared<AffordanceMap>(std::move(built));
+  source_ = std::make_shared<const ObjectModel>(*object_);
+  sourceWorld_ = world_;
+  mapPath_.clear();
+  undo_->clear();
+  mapDiffersFromFile_ = true;  // nothing on disk yet
+  mapChanged();
+  detail_->setSource(map_, source_);
+  statusBar()->showMessage(QString("map of %1: %2 views in %3 s (File > Save map as to keep it)")
+                               .arg(QString::fromStdString(map_->meta.objectName))
+                               .arg(map_->entries.size())
+                               .arg(map_->meta.buildSeconds, 0, 'f', 1));
+}
+
+void MainWindow::chooseMapBuild() {
+  if (!object_) {
+    QMessageBox::information(this, "Build a map", "Open an object first (File > Open object).");
+    return;
+  }
+  if (mapModified() &&
+      QMessageBox::question(this, "Build a map", "The current map has unsaved changes. Build a new one and discard them?") !=
+          QMessageBox::Yes)
+    return;
+  QDialog dialog(this);
+  dialog.setWindowTitle("Build a map of " + QString::fromStdString(object_->info.name));
+  auto* form = new QFormLayout(&dialog);
+  auto* step = new QDoubleSpinBox(&dialog);
+  step->setObjectName("mapStep");
+  step->setRange(1.0, 30.0);
+  step->setDecimals(1);
+  step->setSuffix("°");
+  step->setValue(MapBuildParams{}.sphere.stepDeg);
+  auto* renderer = new QComboBox(&dialog);
+  renderer->addItems({"embree", "osmesa"});
+  auto* views = new QLabel(&dialog);
+  auto count = [&] {
+    ViewSphereParams sp;
+    sp.stepDeg = step->value();
+    views->setText(QString("%1 views").arg(sampleViewSphere(sp).size()));
+  };
+  connect(step, &QDoubleSpinBox::valueChanged, &dialog, count);
+  count();
+  form->addRow("View-sphere step", step);
+  form->addRow("", views);
+  form->addRow("Depth renderer", renderer);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  MapBuildParams p;
+  p.sphere.stepDeg = step->value();
+  p.renderer = parseRendererKind(renderer->currentText().toStdString());
+  startMapBuild(p);
+}
+
+bool MainWindow::saveMapAs(const QString& path) {
+  if (!map_) {
+    lastError_ = "no map is open";
+    return false;
+  }
+  const QString before = mapPath_;
+  mapPath_ = path;
+  if (!saveMapFile()) {
+    mapPath_ = before;
+    return false;
+  }
+  if (!before.isEmpty() && before != path) QFile::remove(autosavePath(before));
+  return true;
+}
+
+void MainWindow::chooseSaveMapAs() {
+  if (!map_) return;
+  const QString suggested =
+      mapPath_.isEmpty() ? dialogDir() + "/" + QString::fromStdString(map_->meta.objectName) + ".sgmap" : mapPath_;
+  const QString file = QFileDialog::getSaveFileName(this, "Save the map as", suggested, "SemGrasp maps (*.sgmap)");
+  if (file.isEmpty()) return;
+  noteDialogFile(file);
+  if (saveMapAs(file)) noteRecent(file);
+  else QMessageBox::warning(this, "Save map", lastError_);
+}
+
+bool MainWindow::showAuthoredGrasp(int row) {
+  const auto& rows = grasps_->grasps();
+  if (!map_ || !source_ || row < 0 || row >= static_cast<int>(rows.size())) return false;
+  const auto& r = rows[static_cast<size_t>(row)];
+  try {
+    const SemanticGrasp g =
+        fromRecord(map_->entries[static_cast<size_t>(r.entry)].grasps[static_cast<size_t>(r.index)].record, "map");
+    if (!object_ || object_->info.name != source_->info.name)
+      if (!openObject(QString::fromStdString(source_->info.name), true)) return false;
+    const HandState s = hand_->stateFromJoints(g.wrist, g.joints);
+    beforeClose_ = s;
+    setHandState(s);
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    statusBar()->showMessage(lastError_);
+    return false;
+  }
+  selectEntry(r.entry);
+  statusBar()->showMessage(QString("%1 at lat %2°, lon %3°").arg(r.label).arg(r.latDeg).arg(r.lonDeg));
+  return true;
+}
+
+}  // namespace semgrasp::app

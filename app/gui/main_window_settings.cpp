@@ -1,0 +1,80 @@
+// What the main window remembers between sessions (QSettings: ~/.config/SemGrasp/SemGrasp.conf):
+// its geometry and dock layout, the recent files (File > Open recent), the grasp database, the
+// folder file dialogs start in, and the View menu's toggles.
+#include <QAction>
+#include <QFileInfo>
+#include <QMenu>
+#include <QSettings>
+
+#include "app/gui/main_window.h"
+
+namespace semgrasp::app {
+
+namespace {
+constexpr int kMaxRecent = 8;
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value("recent").toStringList(); }
+
+void MainWindow::noteRecent(const QString& nameOrPath) {
+  // Files by absolute path, so a recent entry opens from any working directory; bundled names as they are.
+  const QString key = QFileInfo::exists(nameOrPath) ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath;
+  QStringList recent = recentFiles();
+  recent.removeAll(key);
+  recent.prepend(key);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  QSettings().setValue("recent", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = recentFiles();
+  for (int i = 0; i < recent.size(); ++i) {
+    const QString f = recent[i];
+    QAction* a = recentMenu_->addAction(QString("&%1 %2").arg(i + 1).arg(QFileInfo(f).fileName()));
+    a->setToolTip(f);
+    a->setData(f);
+    connect(a, &QAction::triggered, this, [this, f] { openRecent(f); });
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+  if (!recent.isEmpty()) {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction("Clear the list", this, [this] {
+      QSettings().remove("recent");
+      rebuildRecentMenu();
+    });
+  }
+}
+
+bool MainWindow::openRecent(const QString& nameOrPath) {
+  const bool ok = nameOrPath.endsWith(".sgmap") ? openMap(nameOrPath) : openObject(nameOrPath);
+  if (ok) noteRecent(nameOrPath);
+  return ok;
+}
+
+QString MainWindow::dialogDir() const { return QSettings().value("dialogs/dir").toString(); }
+
+void MainWindow::noteDialogFile(const QString& file) { QSettings().setValue("dialogs/dir", QFileInfo(file).absolutePath()); }
+
+void MainWindow::restoreSettings() {
+  QSettings s;
+  if (s.contains("window/geometry")) restoreGeometry(s.value("window/geometry").toByteArray());
+  if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+  partsAction_->setChecked(s.value("view/parts", true).toBool());
+  compareAction_->setChecked(s.value("view/compare", true).toBool());
+  const QString db = s.value("database/path").toString();
+  if (!db.isEmpty()) setDatabasePath(db);
+  rebuildRecentMenu();
+}
+
+void MainWindow::saveSettings() const {
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  s.setValue("view/parts", partsAction_->isChecked());
+  s.setValue("view/compare", compareAction_->isChecked());
+  s.setValue("database/path", databasePath_);
+}
+
+}  // namespace semgrasp::app

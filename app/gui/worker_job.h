@@ -1,0 +1,68 @@
+#pragma once
+// A long computation (building a map, planning) on its own thread, watched from the GUI thread:
+// the window polls its progress, may ask it to stop (the work sees `false` from its progress
+// callback at its next report and throws Cancelled), and takes the result or the error once done.
+#include <atomic>
+#include <exception>
+#include <functional>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/common/error.h"
+#include "core/map/map_builder.h"
+
+namespace semgrasp::app {
+
+template <class T>
+class WorkerJob {
+ public:
+  explicit WorkerJob(std::function<T(const Progress&)> work) {
+    thread_ = std::thread([this, work = std::move(work)] {
+      const Progress progress = [this](size_t done, size_t total) {
+        done_.store(done);
+        total_.store(total > 0 ? total : 1);
+        return !cancel_.load();
+      };
+      try {
+        result_.emplace(work(progress));
+      } catch (const Cancelled&) {
+        cancelled_ = true;
+        error_ = "cancelled";
+      } catch (const std::exception& e) {
+        error_ = e.what();
+      }
+      finished_.store(true);
+    });
+  }
+  ~WorkerJob() {
+    cancel();
+    join();
+  }
+  WorkerJob(const WorkerJob&) = delete;
+  WorkerJob& operator=(const WorkerJob&) = delete;
+
+  void cancel() { cancel_.store(true); }
+  bool finished() const { return finished_.load(); }
+  double fraction() const { return static_cast<double>(done_.load()) / static_cast<double>(total_.load()); }
+  // After finished(): the result if the work returned one; otherwise error() says why.
+  std::optional<T>& result() {
+    join();
+    return result_;
+  }
+  const std::string& error() const { return error_; }
+  bool cancelled() const { return cancelled_; }
+
+ private:
+  void join() {
+    if (thread_.joinable()) thread_.join();
+  }
+  std::thread thread_;
+  std::atomic<bool> cancel_{false}, finished_{false};
+  std::atomic<size_t> done_{0}, total_{1};
+  std::optional<T> result_;  // written by the worker before finished_, read after
+  std::string error_;
+  bool cancelled_ = false;
+};
+
+}  // namespace semgrasp::app

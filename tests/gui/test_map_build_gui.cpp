@@ -1,0 +1,97 @@
+// Building a map in the main window: in the background with a progress bar (the hand still
+// moves meanwhile), Cancel, a result that becomes the session's new unsaved map, Save map as,
+// and a build whose object was replaced meanwhile (not kept, and said so).
+#include <gtest/gtest.h>
+
+#include <QFileInfo>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QTest>
+
+#include "app/gui/main_window.h"
+#include "core/map/map_io.h"
+#include "tests/gui/gui_support.h"
+#include "tests/support/test_support.h"
+#include "widgets/view_sphere_browser.h"
+
+namespace semgrasp {
+namespace {
+
+using test::barrett;
+
+MapBuildParams coarse(double stepDeg) {
+  MapBuildParams p;
+  p.sphere.stepDeg = stepDeg;
+  p.camera.width = p.camera.height = 64;
+  return p;
+}
+
+TEST(MapBuildGui, BuildsInTheBackgroundAndSavesAs) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  ASSERT_TRUE(w.openObject("ycb_025_mug", true)) << w.lastError().toStdString();
+  w.startMapBuild(coarse(6.0));
+  ASSERT_TRUE(w.buildingMap());
+  EXPECT_TRUE(w.mapProgress()->isVisible());
+  EXPECT_TRUE(w.mapCancelButton()->isEnabled());
+  // The session stays live: moving the hand re-evaluates it while the map builds.
+  HandState s = w.handState();
+  s.wrist.translation().z() += 0.01;
+  w.setHandState(s);
+  EXPECT_NEAR(w.handState().wrist.translation().z(), s.wrist.translation().z(), 1e-12);
+  ASSERT_TRUE(w.waitForMapBuild(120000));
+  EXPECT_FALSE(w.mapProgress()->isVisible());
+  ASSERT_NE(w.map(), nullptr) << w.lastError().toStdString();
+  ViewSphereParams sp;
+  sp.stepDeg = 6.0;
+  EXPECT_EQ(w.map()->entries.size(), sampleViewSphere(sp).size());
+  EXPECT_EQ(w.map()->meta.objectName, "ycb_025_mug");
+  EXPECT_FALSE(w.viewSphere()->entryPosition(static_cast<long>(w.map()->entries.size()) - 1).isNull()) << "the browser shows the new map";
+  EXPECT_TRUE(w.mapModified()) << "a new map is not on disk yet";
+  EXPECT_TRUE(w.windowTitle().contains("new map *")) << w.windowTitle().toStdString();
+  EXPECT_FALSE(w.saveMapFile()) << "no file to save over";
+  EXPECT_TRUE(w.lastError().contains("Save map as")) << w.lastError().toStdString();
+  const QString path = QString::fromStdString(test::tempDir("gui-mapbuild") + "/mug6.sgmap");
+  ASSERT_TRUE(w.saveMapAs(path)) << w.lastError().toStdString();
+  EXPECT_FALSE(w.mapModified());
+  EXPECT_EQ(w.mapPath(), path);
+  EXPECT_EQ(loadMap(path.toStdString()).entries.size(), w.map()->entries.size());
+  app::MainWindow again(barrett());
+  EXPECT_TRUE(again.openMap(path, true)) << again.lastError().toStdString();
+}
+
+TEST(MapBuildGui, CancelKeepsTheMapThatWasThere) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  ASSERT_TRUE(w.openObject("ycb_025_mug", true));
+  w.startMapBuild(coarse(10.0));
+  ASSERT_TRUE(w.waitForMapBuild(120000));
+  ASSERT_NE(w.map(), nullptr);
+  const size_t before = w.map()->entries.size();
+  w.startMapBuild(coarse(1.0));  // about 32000 views: long enough to be cancelled part way
+  ASSERT_TRUE(w.buildingMap());
+  QTest::qWait(200);
+  QTest::mouseClick(w.mapCancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForMapBuild(60000));
+  ASSERT_NE(w.map(), nullptr);
+  EXPECT_EQ(w.map()->entries.size(), before);
+  EXPECT_TRUE(w.statusBar()->currentMessage().contains("cancelled")) << w.statusBar()->currentMessage().toStdString();
+}
+
+TEST(MapBuildGui, AMapOfAnObjectNoLongerOpenIsNotKept) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  ASSERT_TRUE(w.openObject("ycb_025_mug", true));
+  w.startMapBuild(coarse(8.0));
+  ASSERT_TRUE(w.openObject("mujoco_mug", true));
+  ASSERT_TRUE(w.waitForMapBuild(120000));
+  EXPECT_EQ(w.map(), nullptr);
+  EXPECT_TRUE(w.lastError().contains("ycb_025_mug")) << w.lastError().toStdString();
+}
+
+}  // namespace
+}  // namespace semgrasp
