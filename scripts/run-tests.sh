@@ -8,4 +8,4 @@ cmake --preset release
 cmake --build --preset release -j "$(nproc)"
 # Image-producing tests write into build/release/test-output (kept by CI on failure).
 # One X server (Xvfb) for the whole run: the GUI tests with a 3-D view need a real GL platform.
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset release -j 2 --timeout 900
+xvfb-run -a -s "-screen 0 1920x1200x24" ctest --preset release -j 2 --timeout 900

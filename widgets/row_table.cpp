@@ -9,6 +9,8 @@ QTableWidget* makeRowTable(QWidget* parent, const QString& objectName, const QSt
   auto* table = new QTableWidget(0, static_cast<int>(headers.size()), parent);
   table->setObjectName(objectName);
   table->setHorizontalHeaderLabels(headers);
+  // Columns as wide as their contents, so a narrow dock shows every column before it scrolls.
+  table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table->horizontalHeader()->setStretchLastSection(true);
   table->verticalHeader()->setVisible(false);
   table->setSelectionBehavior(QAbstractItemView::SelectRows);

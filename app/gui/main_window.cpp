@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QProgressBar>
+#include <QScreen>
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <QDockWidget>
@@ -19,6 +20,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -218,8 +220,10 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(handPanel_, &widgets::HandPanel::openRequested, this, &MainWindow::openHand);
   state_ = hand_->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
   statusBar()->showMessage("Open an object (File > Open) to begin");
-  resize(1280, 860);
-  resizeDocks({sphereDock, handDock}, {300, 430}, Qt::Horizontal);  // the 3-D view keeps the most room
+  // Room for the session's view and its plan counterpart side by side, within the screen.
+  const QRect screenRect = screen()->availableGeometry();
+  resize(std::min(1600, screenRect.width()), std::min(1000, screenRect.height()));
+  resizeDocks({sphereDock, handDock}, {340, 430}, Qt::Horizontal);  // the 3-D view keeps the most room
   restoreSettings();
 }
 

@@ -4,6 +4,12 @@
 #include <QImage>
 #include <gtest/gtest.h>
 
+#include <string>
+
+namespace semgrasp::app {
+class MainWindow;
+}
+
 // QOpenGLWidget needs a real GL platform; under Qt's offscreen platform it would crash.
 #define SEMGRASP_NEED_GL_PLATFORM()                                                                          \
   do {                                                                                                       \
@@ -17,6 +23,10 @@ namespace semgrasp::test {
 // Fraction of pixels whose colour differs by more than `tol` (0-255, any channel) between two
 // images of the same size (1 if the sizes differ).
 double changedFraction(const QImage& a, const QImage& b, int tol = 24);
+
+// A map of the source mug (coarse by default, fast to build) holding the bundled pour-water
+// exemplar (approach 5, 270, roll 90), authored in the window and saved; returns its path.
+std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg = 10.0, int pixels = 64);
 
 // Fraction of pixels that are the hand's blue (b well above r and g).
 double bluishFraction(const QImage& image);

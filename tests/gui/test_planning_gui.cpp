@@ -29,24 +29,7 @@ namespace {
 
 using test::barrett;
 
-// A coarse map of the source mug holding the bundled pour-water exemplar, authored in the window.
-std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name) {
-  MapBuildParams p;
-  p.sphere.stepDeg = 10.0;
-  p.camera.width = p.camera.height = 64;
-  const std::string path = test::tempDir("gui-plan-" + name) + "/mug.sgmap";
-  saveMap(buildMap(loadObject("ycb_025_mug", test::modelsDir()), p), path);
-  EXPECT_TRUE(w.openMap(QString::fromStdString(path), true)) << w.lastError().toStdString();
-  const GraspWorld world(barrett(), w.object()->mesh, {true, 0.0});
-  HandState s = barrett()->stateFromDofs(
-      wristOnViewSphere(*barrett(), w.object()->mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
-  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
-  w.setHandState(s);
-  w.closeHand();
-  EXPECT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();
-  EXPECT_TRUE(w.saveMapFile());
-  return path;
-}
+using test::mugMapWithExemplar;
 
 TEST(PlanningGui, ViewSphereEntryShowsItsViewAndTakesTheHand) {
   SEMGRASP_NEED_GL_PLATFORM();

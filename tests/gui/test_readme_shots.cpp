@@ -1,0 +1,87 @@
+// The README's pictures of the app, taken as a person would see each main view: authoring on
+// the source (hand closed, tactile cells lit), the view sphere with an entry's depth view and
+// feature, a plan's best result beside its exemplar (Fig. 14), and the grasp database. They are
+// written to test-output/readme/; scripts/update-readme-shots.sh copies them into the README.
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QDockWidget>
+#include <QSettings>
+#include <QTest>
+
+#include "app/cli/plan_io.h"
+#include "app/gui/main_window.h"
+#include "tests/gui/gui_support.h"
+#include "tests/support/test_support.h"
+#include "widgets/database_panel.h"
+#include "widgets/planning_panel.h"
+#include "widgets/scene_view.h"
+#include "widgets/tactile_panel.h"
+#include "widgets/view_sphere_browser.h"
+
+namespace semgrasp {
+namespace {
+
+using test::barrett;
+
+QString shotDir() {
+  const QString dir = QString(SEMGRASP_TEST_OUTPUT_DIR) + "/readme";
+  QDir().mkpath(dir);
+  return dir;
+}
+
+// Saves `widget` as a person sees it (after its views have drawn) and returns the picture.
+QImage shoot(QWidget* widget, const QString& name) {
+  QTest::qWait(300);
+  const QImage image = widget->grab().toImage();
+  EXPECT_TRUE(image.save(shotDir() + "/" + name)) << name.toStdString();
+  return image;
+}
+
+void raiseDock(QMainWindow& w, const char* name) {
+  auto* dock = w.findChild<QDockWidget*>(name);
+  ASSERT_NE(dock, nullptr) << name;
+  dock->raise();
+}
+
+TEST(ReadmeShots, EachMainView) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  QSettings().clear();
+  app::MainWindow w(barrett());
+  w.resize(1600, 1000);
+  w.show();
+  // The full 8100-view map a person would use, with the bundled pour-water exemplar authored.
+  test::mugMapWithExemplar(w, "readme", 2.0, 128);
+  ASSERT_NE(w.map(), nullptr);
+  ASSERT_EQ(w.map()->entries.size(), 8100u);
+  EXPECT_GT(w.tactilePanel()->activeCells(), 0);
+
+  const QImage authoring = shoot(&w, "app_authoring.png");
+  EXPECT_GT(test::bluishFraction(w.sceneView()->grab().toImage()), 0.02) << "the hand is in the view";
+
+  const QImage sphere = shoot(w.findChild<QDockWidget*>("viewSphere"), "app_view_sphere.png");
+  EXPECT_GT(sphere.width(), 200);
+  EXPECT_EQ(w.viewSphere()->entriesWithGrasps(), 1);
+
+  w.setPlanTarget("mujoco_mug");
+  w.startPlanning("mujoco_mug", "pour-water");
+  ASSERT_TRUE(w.waitForPlanning(180000));
+  ASSERT_NE(w.planReport(), nullptr) << w.lastError().toStdString();
+  ASSERT_FALSE(w.planReport()->result.grasps.empty());
+  raiseDock(w, "planning");
+  const QImage planning = shoot(&w, "app_planning.png");
+  EXPECT_TRUE(w.compareCaption().startsWith("Exemplar on the source")) << w.compareCaption().toStdString();
+  EXPECT_GT(test::bluishFraction(w.compareView()->grab().toImage()), 0.02) << "the exemplar's hand beside the result";
+  EXPECT_GT(test::changedFraction(authoring, planning), 0.05) << "planning changed what the window shows";
+
+  w.setDatabasePath(QString::fromStdString(test::tempDir("gui-readme-db") + "/grasps.db"));
+  ASSERT_TRUE(w.acceptResult(0)) << w.lastError().toStdString();
+  raiseDock(w, "database");
+  w.databasePanel()->selectRow(0);
+  ASSERT_EQ(w.databasePanel()->shown().size(), 1u);
+  shoot(&w, "app_database.png");
+  raiseDock(w, "viewSphere");
+}
+
+}  // namespace
+}  // namespace semgrasp
