@@ -16,7 +16,8 @@ semgrasp_warnings(semgrasp)
 # The desktop app (Qt6 + VTK): app/gui/main_window.* composes the widgets; main.cpp is the shell.
 if(SEMGRASP_BUILD_GUI)
   add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/main_window_planning.cpp
-              gui/main_window_maps.cpp gui/main_window_compare.cpp gui/main_window_settings.cpp gui/worker_job.h
+              gui/main_window_maps.cpp gui/main_window_compare.cpp gui/main_window_settings.cpp gui/main_window_object.cpp
+              gui/worker_job.h
               gui/map_commands.cpp gui/map_commands.h)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)
   # semgrasp_cli for plan_io: one planning run checked and turned into database rows, as `plan` does.

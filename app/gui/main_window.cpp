@@ -36,6 +36,7 @@
 #include "widgets/database_panel.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/hand_panel.h"
+#include "widgets/object_panel.h"
 #include "widgets/planning_panel.h"
 #include "widgets/view_detail.h"
 #include "widgets/view_sphere_browser.h"
@@ -126,6 +127,17 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
     if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
   });
+  objectPanel_ = new widgets::ObjectPanel(this);
+  auto* objectDock = new QDockWidget("Object", this);
+  objectDock->setObjectName("object");
+  objectDock->setWidget(objectPanel_);
+  addDockWidget(Qt::LeftDockWidgetArea, objectDock);
+  tabifyDockWidget(dbDock, objectDock);
+  sphereDock->raise();
+  connect(objectPanel_, &widgets::ObjectPanel::applyRequested, this, [this](const ObjectSetup& setup) {
+    if (!applyObjectSetup(setup)) QMessageBox::warning(this, "Object", lastError_);
+  });
+  connect(objectPanel_, &widgets::ObjectPanel::saveRequested, this, &MainWindow::chooseSaveObject);
   jobPoll_ = new QTimer(this);
   jobPoll_->setInterval(50);
   connect(jobPoll_, &QTimer::timeout, this, &MainWindow::pollJobs);
@@ -207,6 +219,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   view->addAction(sphereDock->toggleViewAction());
   view->addAction(planDock->toggleViewAction());
   view->addAction(dbDock->toggleViewAction());
+  view->addAction(objectDock->toggleViewAction());
 
   connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
     setHandState(hand_->stateFromDofs(state_.wrist, dofs));
@@ -238,27 +251,13 @@ MainWindow::~MainWindow() {
 
 bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
   try {
-    const std::string arg = nameOrPath.toStdString();
-    ObjectModel o = loadObject(arg, defaultModelsDir());
-    auto world = std::make_shared<const GraspWorld>(hand_, o.mesh, WorldOptions{true, 0.0});
-    object_ = std::make_unique<ObjectModel>(std::move(o));
-    world_ = std::move(world);
+    adoptObject(loadAnyObject(nameOrPath.toStdString()));
   } catch (const std::exception& e) {
+    if (openMeshInOtherUnits(nameOrPath)) return true;
     lastError_ = QString::fromStdString(e.what());
     if (!quiet) QMessageBox::warning(this, "Cannot open the object", lastError_);
     return false;
   }
-  scene_->setObject(*object_);
-  QStringList tasks;
-  for (const auto& t : tasksOfClass(object_->info.objectClass)) tasks << QString::fromStdString(t);
-  grasps_->setTasks(tasks);
-  updateTitle();
-  placeHandAtStart();
-  updateCompare();
-  statusBar()->showMessage(QString("%1: %2 triangles, class %3")
-                               .arg(QString::fromStdString(object_->info.name))
-                               .arg(object_->mesh.triangles.size())
-                               .arg(QString::fromStdString(object_->info.objectClass.empty() ? "none" : object_->info.objectClass)));
   return true;
 }
 
@@ -361,7 +360,7 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
       if (use) source = autosave;
     }
     auto map = std::make_shared<AffordanceMap>(loadMap(source.toStdString()));
-    const ObjectModel object = loadObject(map->meta.objectName, defaultModelsDir());
+    const ObjectModel object = loadAnyObject(map->meta.objectName);
     if (object.mesh.contentHash() != map->meta.objectHash)
       throw FileError(path.toStdString(), "was built on another mesh of " + map->meta.objectName + " (hash " + map->meta.objectHash +
                                               ", the bundled one is " + object.mesh.contentHash() + ")");
@@ -391,15 +390,20 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
 void MainWindow::refreshMapViews() {
   sphere_->setMap(map_);
   QStringList tasks;
-  if (map_ && planTargetsClass_ != map_->meta.objectClass) {  // loading every bundled object: once per class
+  if (map_ && planTargetsClass_ != map_->meta.objectClass) {  // loading every object: once per class
     planTargets_.clear();
     planTargetsClass_ = map_->meta.objectClass;
-    for (const auto& name : listObjects(defaultModelsDir())) {
-      try {
-        const ObjectModel o = loadObject(name, defaultModelsDir());
-        if (o.info.role == "target" && o.info.objectClass == map_->meta.objectClass) planTargets_ << QString::fromStdString(name);
-      } catch (const Error&) {
-        continue;  // a broken bundled object is not a target
+    // Bundled targets of the class, then the person's own objects of the class (any role).
+    for (const std::string& dir : {defaultModelsDir(), userModelsDir().toStdString()}) {
+      for (const auto& name : listObjects(dir)) {
+        try {
+          const ObjectModel o = loadObject(name, dir);
+          const bool mine = dir != defaultModelsDir();
+          if ((mine || o.info.role == "target") && o.info.objectClass == map_->meta.objectClass && !planTargets_.contains(QString::fromStdString(name)))
+            planTargets_ << QString::fromStdString(name);
+        } catch (const Error&) {
+          continue;  // a broken object is not a target
+        }
       }
     }
   }

@@ -18,6 +18,7 @@
 #include "core/map/affordance_map.h"
 #include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
+#include "core/mesh/object_setup.h"
 
 class QAction;
 class QLabel;
@@ -75,6 +76,15 @@ class MainWindow : public QMainWindow {
   static QString autosavePath(const QString& mapPath) { return mapPath + ".autosave"; }
   void writeAutosave();  // now (it also runs a few seconds after each edit)
   QString lastError() const { return lastError_; }
+
+  // Objects (main_window_object.cpp). A person's own objects (the object panel's Save) live in
+  // userModelsDir()/objects and are found by name after the bundled ones.
+  static QString userModelsDir();
+  static ObjectModel loadAnyObject(const std::string& nameOrPath);  // throws as loadObject
+  // A bare mesh's class, scale and upright rotation: the session object is set up again.
+  bool applyObjectSetup(const ObjectSetup& setup);
+  bool saveObjectTo(const QString& modelsDir);  // as modelsDir/objects/<name>/object.json
+  widgets::ObjectPanel* objectPanel() const { return objectPanel_; }
 
   // Settings (main_window_settings.cpp): restored on construction, saved on close.
   QStringList recentFiles() const;             // newest first: maps and meshes by absolute path, bundled names
@@ -141,6 +151,12 @@ class MainWindow : public QMainWindow {
   void scheduleVolume(); // the volume of outcome_'s contacts, off the GUI thread
   void showOutcome();
   void placeHandAtStart();
+  void adoptObject(ObjectModel object);  // the session object: views, tasks, hand at its start
+  // A bare mesh too large to be in metres, opened in mm, cm or inches (the first that fits) for
+  // the person to check in the object panel. False when none does or it is not a mesh file.
+  bool openMeshInOtherUnits(const QString& path);
+  void chooseSaveObject();
+  widgets::ObjectPanel* objectPanel_ = nullptr;
   void placeHandOn(const ViewDirection& dir);  // fingers open, moved in to contact along dir
   void chooseObject();
   void chooseScreenshot();

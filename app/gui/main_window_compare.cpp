@@ -19,7 +19,7 @@ void MainWindow::setPlanTarget(const QString& name) {
   if (planning_->targetBox()->currentText() != name) planning_->targetBox()->setCurrentText(name);
   if (!name.isEmpty() && (!compareTarget_ || compareTarget_->info.name != name.toStdString())) {
     try {
-      compareTarget_ = std::make_shared<const ObjectModel>(loadObject(name.toStdString(), defaultModelsDir()));
+      compareTarget_ = std::make_shared<const ObjectModel>(loadAnyObject(name.toStdString()));
     } catch (const std::exception& e) {
       compareTarget_.reset();
       lastError_ = QString::fromStdString(e.what());

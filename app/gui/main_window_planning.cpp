@@ -25,7 +25,7 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   if (planJob_ || !map_) return;
   std::shared_ptr<const ObjectModel> object;
   try {
-    object = std::make_shared<const ObjectModel>(loadObject(target.toStdString(), defaultModelsDir()));
+    object = std::make_shared<const ObjectModel>(loadAnyObject(target.toStdString()));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     planning_->setResults({}, lastError_);

@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/mesh/mesh_loader.h"
+#include "core/mesh/object_setup.h"
 
 namespace semgrasp {
 namespace fs = std::filesystem;
@@ -43,8 +44,7 @@ ObjectModel loadFromJson(const fs::path& jsonPath) {
       throw FileError(file, "object format version " + std::to_string(version) + " is not supported (this program reads version " +
                                 std::to_string(kObjectFormatVersion) + ")");
     }
-    ObjectModel obj;
-    ObjectInfo& info = obj.info;
+    ObjectInfo info;
     info.name = j.value("name", jsonPath.parent_path().filename().string());
     info.objectClass = j.value("class", "");
     info.role = j.value("role", "");
@@ -54,8 +54,6 @@ ObjectModel loadFromJson(const fs::path& jsonPath) {
     info.scale = j.value("scale", 1.0);
     if (!(info.scale > 0)) throw FileError(file, "\"scale\" must be positive");
     if (j.contains("rotation_rpy_deg")) info.rotation = rotationFromRpyDeg(vec3(j["rotation_rpy_deg"], file, "rotation_rpy_deg"));
-    obj.mesh = loadMesh(info.meshPath, info.scale);
-    info.translation = makeCanonical(obj.mesh, info.rotation);
     if (j.contains("parts")) {
       for (const auto& [name, p] : j["parts"].items()) {
         PartRegion part{name, Eigen::AlignedBox3d(vec3(p.at("min"), file, name + ".min"), vec3(p.at("max"), file, name + ".max"))};
@@ -63,8 +61,7 @@ ObjectModel loadFromJson(const fs::path& jsonPath) {
         info.parts.push_back(part);
       }
     }
-    obj.contentHash = obj.mesh.contentHash();
-    return obj;
+    return canonicalObject(std::move(info));
   } catch (const json::exception& e) {
     throw FileError(file, std::string("bad object description: ") + e.what());
   }
@@ -76,6 +73,15 @@ const PartRegion* ObjectModel::part(const std::string& name) const {
     if (p.name == name) return &p;
   }
   return nullptr;
+}
+
+ObjectModel canonicalObject(ObjectInfo info) {
+  ObjectModel obj;
+  obj.mesh = loadMesh(info.meshPath, info.scale);
+  info.translation = makeCanonical(obj.mesh, info.rotation);
+  obj.info = std::move(info);
+  obj.contentHash = obj.mesh.contentHash();
+  return obj;
 }
 
 Eigen::Vector3d makeCanonical(TriangleMesh& mesh, const Eigen::Matrix3d& rotation) {

@@ -1,0 +1,128 @@
+// The main window's object: opening one (bundled, the person's own, or a bare mesh), setting a
+// bare mesh's class, scale and upright rotation with the object panel, and saving it as an object
+// so that it can be reopened by name, planned on as a target, and found again by its maps.
+#include <QDir>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <filesystem>
+
+#include "app/gui/main_window.h"
+#include "core/common/error.h"
+#include "core/planning/task_constraints.h"
+#include "widgets/grasp_list_panel.h"
+#include "widgets/object_panel.h"
+#include "widgets/scene_view.h"
+
+namespace semgrasp::app {
+
+QString MainWindow::userModelsDir() { return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation); }
+
+ObjectModel MainWindow::loadAnyObject(const std::string& nameOrPath) {
+  const std::string mine = userModelsDir().toStdString();
+  if (isSafeObjectName(nameOrPath) && std::filesystem::exists(std::filesystem::path(mine) / "objects" / nameOrPath / "object.json") &&
+      !std::filesystem::exists(std::filesystem::path(defaultModelsDir()) / "objects" / nameOrPath))
+    return loadObject(nameOrPath, mine);
+  return loadObject(nameOrPath, defaultModelsDir());
+}
+
+void MainWindow::adoptObject(ObjectModel o) {
+  auto world = std::make_shared<const GraspWorld>(hand_, o.mesh, WorldOptions{true, 0.0});
+  object_ = std::make_unique<ObjectModel>(std::move(o));
+  world_ = std::move(world);
+  scene_->setObject(*object_);
+  // Bundled objects are as their object.json says; the person's own may be set up again.
+  const bool bundled = object_->info.meshPath.rfind(defaultModelsDir(), 0) == 0;
+  objectPanel_->setObject(*object_, !bundled);
+  QStringList tasks;
+  for (const auto& t : tasksOfClass(object_->info.objectClass)) tasks << QString::fromStdString(t);
+  grasps_->setTasks(tasks);
+  updateTitle();
+  placeHandAtStart();
+  updateCompare();
+  statusBar()->showMessage(QString("%1: %2 triangles, class %3")
+                               .arg(QString::fromStdString(object_->info.name))
+                               .arg(object_->mesh.triangles.size())
+                               .arg(QString::fromStdString(object_->info.objectClass.empty() ? "none" : object_->info.objectClass)));
+}
+
+bool MainWindow::openMeshInOtherUnits(const QString& path) {
+  const std::filesystem::path file = path.toStdString();
+  if (!std::filesystem::is_regular_file(file) || file.extension() == ".json") return false;
+  std::string name = file.stem().string();
+  for (char& c : name)
+    if (!isSafeObjectName(std::string(1, c))) c = '_';
+  for (const auto& [scale, unit] : {std::pair{0.001, "millimetres"}, {0.01, "centimetres"}, {0.0254, "inches"}}) {
+    try {
+      adoptObject(setUpObject(file.string(), ObjectSetup{name, "", scale, Eigen::Vector3d::Zero()}));
+    } catch (const Error&) {
+      continue;
+    }
+    statusBar()->showMessage(QString("%1 is too large to be in metres: opened as %2 (scale %3). Check it in the Object panel.")
+                                 .arg(path, unit)
+                                 .arg(scale));
+    return true;
+  }
+  return false;
+}
+
+bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
+  if (!object_) {
+    lastError_ = "open an object first";
+    return false;
+  }
+  if (source_ && map_ && object_->info.name == source_->info.name) {
+    lastError_ = QString("%1 is the source of the open map: changing its geometry would leave the map behind; "
+                         "open the mesh on its own to set it up")
+                     .arg(QString::fromStdString(object_->info.name));
+    return false;
+  }
+  try {
+    ObjectModel o = setUpObject(object_->info.meshPath, setup);
+    o.info.parts = object_->info.parts;  // kept in the canonical frame they were drawn in
+    o.info.attribution = object_->info.attribution;
+    adoptObject(std::move(o));
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::saveObjectTo(const QString& modelsDir) {
+  if (!object_) {
+    lastError_ = "open an object first";
+    return false;
+  }
+  try {
+    // The panel may hold edits not applied yet: what is saved is what the person sees set up.
+    if (objectPanel_->editable()) {
+      const ObjectSetup s = objectPanel_->setup();
+      if (s.name != object_->info.name || s.objectClass != object_->info.objectClass || s.scale != object_->info.scale ||
+          !rotationFromRpyDeg(s.rpyDeg).isApprox(object_->info.rotation, 1e-12))
+        if (!applyObjectSetup(s)) return false;
+    }
+    const QString dir = modelsDir + "/objects";
+    QDir().mkpath(dir);
+    saveObject(*object_, dir.toStdString());
+    adoptObject(loadObject(object_->info.name, modelsDir.toStdString()));  // from now on, the saved copy
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    return false;
+  }
+  planTargetsClass_.clear();  // a new object of the map's class is a new planning target
+  if (map_) refreshMapViews();
+  statusBar()->showMessage(QString("saved %1 in %2/objects").arg(QString::fromStdString(object_->info.name), modelsDir));
+  return true;
+}
+
+void MainWindow::chooseSaveObject() {
+  // The person's objects folder is where the app looks for objects by name; elsewhere is allowed.
+  QDir().mkpath(userModelsDir());
+  const QString dir = QFileDialog::getExistingDirectory(this, "Save the object in (a models folder: it goes into objects/NAME)", userModelsDir());
+  if (dir.isEmpty()) return;
+  if (!saveObjectTo(dir)) QMessageBox::warning(this, "Save the object", lastError_);
+}
+
+}  // namespace semgrasp::app

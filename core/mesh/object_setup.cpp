@@ -1,0 +1,181 @@
+#include "core/mesh/object_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+
+namespace semgrasp {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string classList() {
+  std::string s;
+  for (const auto& c : knownObjectClasses()) s += (s.empty() ? "" : ", ") + c;
+  return s;
+}
+
+// `label` names the file the setup is for, so the message says which object is wrong.
+void validate(const std::string& label, const std::string& name, const std::string& objectClass, double scale) {
+  if (!(scale > 0) || !std::isfinite(scale)) {
+    std::ostringstream os;
+    os << label << ": scale must be a positive finite number (file units -> metres), got " << scale;
+    throw InvalidArgument(os.str());
+  }
+  if (!isSafeObjectName(name)) {
+    throw InvalidArgument(label + ": object name '" + name +
+                          "' is not a safe directory name (use letters, digits, '_', '.', '-')");
+  }
+  const auto& known = knownObjectClasses();
+  if (!objectClass.empty() && std::find(known.begin(), known.end(), objectClass) == known.end()) {
+    throw InvalidArgument(label + ": unknown object class '" + objectClass + "' (known: " + classList() +
+                          ", or none)");
+  }
+}
+
+std::string num(double v) { return nlohmann::json(v).dump(); }
+std::string str(const std::string& v) { return nlohmann::json(v).dump(); }
+std::string vec(const Eigen::Vector3d& v) {
+  // Appended piecewise: `"[" + std::string` trips a GCC 12 -Wrestrict false positive.
+  std::string out("[");
+  out += num(v.x());
+  out += ", ";
+  out += num(v.y());
+  out += ", ";
+  out += num(v.z());
+  out += "]";
+  return out;
+}
+
+std::string objectJson(const ObjectInfo& info, const std::string& meshFile) {
+  std::string j = "{\n";
+  j += "  \"format\": \"semgrasp-object\",\n  \"version\": 1,\n";
+  j += "  \"name\": " + str(info.name) + ",\n";
+  j += "  \"class\": " + str(info.objectClass) + ",\n";
+  j += "  \"role\": " + str(info.role) + ",\n";
+  j += "  \"mesh\": " + str(meshFile) + ",\n";
+  j += "  \"scale\": " + num(info.scale) + ",\n";
+  j += "  \"rotation_rpy_deg\": " + vec(rpyDegFromRotation(info.rotation)) + ",\n";
+  j += "  \"parts\": {";
+  for (size_t i = 0; i < info.parts.size(); ++i) {
+    const PartRegion& p = info.parts[i];
+    j += std::string(i == 0 ? "\n" : ",\n") + "    " + str(p.name) + ": {\"min\": " + vec(p.box.min()) +
+         ", \"max\": " + vec(p.box.max()) + "}";
+  }
+  j += info.parts.empty() ? "},\n" : "\n  },\n";
+  j += "  \"attribution\": " + str(info.attribution) + "\n}\n";
+  return j;
+}
+
+// Throws unless `target` is absent, empty, or holds an object with `hash` (then only its
+// description changes: maps on it still match).
+void checkReplaceable(const fs::path& target, const std::string& hash) {
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return;
+  const std::string t = target.string();
+  if (!fs::is_directory(target, ec)) throw FileError(t, "exists and is not a directory");
+  if (fs::is_empty(target, ec)) return;
+  const fs::path json = target / "object.json";
+  if (!fs::exists(json, ec)) throw FileError(t, "holds files but no object.json; pass overwrite to write into it");
+  std::string held;
+  try {
+    held = loadObject(json.string(), "").contentHash;
+  } catch (const Error& e) {
+    throw FileError(t, std::string("holds an object that cannot be read (") + e.what() +
+                           "); pass overwrite to replace it");
+  }
+  if (held != hash) {
+    throw FileError(t, "holds a different object (content hash " + held + ", this one " + hash +
+                           "); pass overwrite to replace it");
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& knownObjectClasses() {
+  static const std::vector<std::string> classes = {"mug", "phone", "handle", "drill"};
+  return classes;
+}
+
+bool isSafeObjectName(const std::string& name) {
+  if (name.empty() || name == "." || name == ".." || name.size() > 200) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+           c == '-';
+  });
+}
+
+Eigen::Vector3d rpyDegFromRotation(const Eigen::Matrix3d& r) {
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  double roll = 0, yaw = 0;
+  if (std::hypot(r(2, 1), r(2, 2)) > 1e-9) {
+    roll = std::atan2(r(2, 1), r(2, 2));
+    yaw = std::atan2(r(1, 0), r(0, 0));
+  } else {
+    yaw = std::atan2(-r(0, 1), r(1, 1));
+  }
+  const Eigen::Vector3d raw = Eigen::Vector3d(roll, pitch, yaw) * 180.0 / M_PI;
+  // Typed angles come back as typed (90, not 89.99999999999999), so a saved object reloads with
+  // bitwise the same rotation: the shortest decimal rounding that rebuilds `r` exactly wins.
+  for (int digits = 0; digits <= 12; ++digits) {
+    const double f = std::pow(10.0, digits);
+    const Eigen::Vector3d rounded = ((raw * f).array().round() / f).matrix() + Eigen::Vector3d::Zero();  // no -0
+    if (rotationFromRpyDeg(rounded) == r) return rounded;
+  }
+  return raw;
+}
+
+ObjectModel setUpObject(const std::string& meshPath, const ObjectSetup& setup) {
+  validate(meshPath, setup.name, setup.objectClass, setup.scale);
+  if (!setup.rpyDeg.allFinite()) throw InvalidArgument(meshPath + ": upright rotation (roll, pitch, yaw) must be finite");
+  ObjectInfo info;
+  info.name = setup.name;
+  info.objectClass = setup.objectClass;
+  info.meshPath = meshPath;
+  info.scale = setup.scale;
+  info.rotation = rotationFromRpyDeg(setup.rpyDeg);
+  return canonicalObject(std::move(info));
+}
+
+void saveObject(const ObjectModel& object, const std::string& dir, bool overwrite) {
+  const ObjectInfo& info = object.info;
+  validate(info.meshPath, info.name, info.objectClass, info.scale);
+  if (!info.rotation.allFinite()) throw InvalidArgument(info.meshPath + ": rotation must be finite");
+  std::error_code ec;
+  const fs::path source(info.meshPath);
+  if (!fs::is_regular_file(source, ec)) throw FileError(info.meshPath, "mesh file to copy is missing");
+  const std::string meshFile = source.filename().string();
+  if (meshFile == "object.json") throw FileError(info.meshPath, "a mesh file cannot be called object.json");
+  const fs::path target = fs::path(dir) / info.name;
+  if (!overwrite) checkReplaceable(target, object.contentHash);
+  const bool existed = fs::exists(target, ec);
+  fs::create_directories(target, ec);
+  if (ec) throw FileError(target.string(), "cannot create directory: " + ec.message());
+
+  const fs::path meshCopy = target / meshFile;
+  if (!fs::equivalent(source, meshCopy, ec)) writeFileAtomically(meshCopy.string(), readFileBytes(info.meshPath));
+  const fs::path json = target / "object.json";
+  writeFileAtomically(json.string(), objectJson(info, meshFile));
+
+  // The copy must reload as the same geometry; a mesh with side files (.gltf + .bin) or a model
+  // not made canonical by its own metadata would not, and a map could never find it again.
+  std::string reloaded;
+  try {
+    reloaded = loadObject(json.string(), "").contentHash;
+  } catch (const Error& e) {
+    reloaded = std::string("unreadable: ") + e.what();
+  }
+  if (reloaded != object.contentHash) {
+    if (!existed) fs::remove_all(target, ec);
+    throw FileError(json.string(), "the saved object does not reload as the same mesh (content hash " + reloaded +
+                                       ", expected " + object.contentHash +
+                                       "); save a single-file mesh (OBJ, STL, PLY, GLB) set up by setUpObject");
+  }
+}
+
+}  // namespace semgrasp
