@@ -1,5 +1,7 @@
 #include "widgets/scene_view.h"
 
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
@@ -13,6 +15,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkSphereSource.h>
+#include <algorithm>
 #include <cmath>
 
 namespace semgrasp::widgets {
@@ -62,6 +65,8 @@ struct SceneView::Impl {
   vtkSmartPointer<vtkActor> object, table, grid, contacts;
   std::vector<vtkSmartPointer<vtkActor>> parts, links;
   std::shared_ptr<const HandModel> hand;
+  std::unique_ptr<WristHandles> handles;
+  bool handlesWanted = false;
   Eigen::AlignedBox3d bounds{Eigen::Vector3d(-0.1, -0.1, 0.0), Eigen::Vector3d(0.1, 0.1, 0.1)};
 };
 
@@ -81,6 +86,7 @@ SceneView::SceneView(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_uni
   impl_->table->GetProperty()->SetDiffuse(0.3);
   renderer()->AddActor(impl_->table);
   renderer()->AddActor(impl_->grid);
+  impl_->handles = std::make_unique<WristHandles>(renderer());
   resetCamera();
 }
 
@@ -103,6 +109,8 @@ void SceneView::setObject(const ObjectModel& object) {
     renderer()->AddActor(actor);
   }
   impl_->bounds = object.mesh.bounds();
+  // A few cm: big enough to grab beside a mug, small enough not to hide a small part.
+  impl_->handles->setSize(std::clamp(0.3 * impl_->bounds.diagonal().norm(), 0.03, 0.06));
   objectTriangles_ = static_cast<int>(object.mesh.triangles.size());
   resetCamera();
 }
@@ -120,6 +128,7 @@ void SceneView::setHand(std::shared_ptr<const HandModel> hand) {
   for (auto& a : impl_->links) renderer()->RemoveActor(a);
   impl_->links.clear();
   impl_->hand = std::move(hand);
+  updateWristHandlesVisibility();
   if (!impl_->hand) return;
   for (const HandLink& link : impl_->hand->links()) {
     auto actor = actorOf(toPolyData(link.mesh), 0.42, 0.56, 0.82);
@@ -131,9 +140,11 @@ void SceneView::setHand(std::shared_ptr<const HandModel> hand) {
 }
 
 void SceneView::setHandState(const HandState& state) {
-  if (!impl_->hand) return;
-  const auto poses = impl_->hand->linkPoses(state);
-  for (size_t l = 0; l < poses.size() && l < impl_->links.size(); ++l) impl_->links[l]->SetUserMatrix(toMatrix(poses[l]));
+  impl_->handles->setPose(state.wrist);
+  if (impl_->hand) {
+    const auto poses = impl_->hand->linkPoses(state);
+    for (size_t l = 0; l < poses.size() && l < impl_->links.size(); ++l) impl_->links[l]->SetUserMatrix(toMatrix(poses[l]));
+  }
   requestRender();
 }
 
@@ -194,6 +205,119 @@ void SceneView::resetCamera() {
   cam->SetViewAngle(30.0);
   renderer()->ResetCameraClippingRange();
   requestRender();
+}
+
+void SceneView::setWristHandlesVisible(bool visible) {
+  impl_->handlesWanted = visible;
+  updateWristHandlesVisibility();
+}
+
+bool SceneView::wristHandlesVisible() const { return impl_->handles->visible(); }
+const WristHandles& SceneView::wristHandles() const { return *impl_->handles; }
+
+void SceneView::updateWristHandlesVisibility() {
+  WristHandles& h = *impl_->handles;
+  const bool show = impl_->handlesWanted && impl_->hand != nullptr;
+  if (!show && h.dragging()) {
+    h.endDrag();
+    emit wristDragFinished();
+  }
+  if (!show) unsetCursor();
+  h.setVisible(show);
+  requestRender();
+}
+
+Eigen::Vector2d SceneView::displayOf(const QPointF& p) const {
+  // As VtkGlWidget hands positions to the interactor: device pixels, y up from the bottom row.
+  const double dpr = devicePixelRatioF();
+  return {std::round(p.x() * dpr), interactor()->GetSize()[1] - std::round(p.y() * dpr) - 1.0};
+}
+
+bool SceneView::beginWristDrag(QMouseEvent* e) {
+  WristHandles& h = *impl_->handles;
+  if (e->button() != Qt::LeftButton || !h.visible()) return false;
+  const Eigen::Vector2d d = displayOf(e->position());
+  if (!h.beginDrag(d.x(), d.y())) return false;
+  setCursor(Qt::ClosedHandCursor);
+  requestRender();
+  e->accept();
+  return true;
+}
+
+void SceneView::hoverWristHandles(const Eigen::Vector2d& display) {
+  WristHandles& h = *impl_->handles;
+  const WristHandles::Handle under = h.visible() ? h.pick(display.x(), display.y()) : WristHandles::Handle::None;
+  if (under == h.highlight()) return;
+  h.setHighlight(under);
+  if (under == WristHandles::Handle::None)
+    unsetCursor();
+  else
+    setCursor(Qt::OpenHandCursor);
+  requestRender();
+}
+
+void SceneView::mousePressEvent(QMouseEvent* e) {
+  if (impl_->handles->dragging()) return;  // other buttons during a drag do nothing
+  if (!beginWristDrag(e)) VtkGlWidget::mousePressEvent(e);
+}
+
+void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (impl_->handles->dragging()) return;
+  if (!beginWristDrag(e)) VtkGlWidget::mouseDoubleClickEvent(e);
+}
+
+void SceneView::mouseMoveEvent(QMouseEvent* e) {
+  WristHandles& h = *impl_->handles;
+  const Eigen::Vector2d d = displayOf(e->position());
+  if (h.dragging()) {
+    const Eigen::Isometry3d wrist = h.updateDrag(d.x(), d.y(), (e->modifiers() & Qt::ShiftModifier) != 0);
+    requestRender();
+    emit wristDragged(wrist);
+    return;
+  }
+  if (e->buttons() == Qt::NoButton) hoverWristHandles(d);  // not while the camera turns
+  VtkGlWidget::mouseMoveEvent(e);
+}
+
+void SceneView::mouseReleaseEvent(QMouseEvent* e) {
+  WristHandles& h = *impl_->handles;
+  if (!h.dragging()) {
+    VtkGlWidget::mouseReleaseEvent(e);
+    return;
+  }
+  if (e->button() != Qt::LeftButton) return;
+  h.endDrag();
+  h.setHighlight(WristHandles::Handle::None);
+  unsetCursor();
+  hoverWristHandles(displayOf(e->position()));  // still over the handle: lit and open hand again
+  requestRender();
+  emit wristDragFinished();
+}
+
+void SceneView::keyPressEvent(QKeyEvent* e) {
+  WristHandles& h = *impl_->handles;
+  if (!h.dragging() || e->key() != Qt::Key_Escape) {
+    VtkGlWidget::keyPressEvent(e);
+    return;
+  }
+  const Eigen::Isometry3d start = h.dragStart();
+  h.endDrag();
+  h.setPose(start);
+  h.setHighlight(WristHandles::Handle::None);
+  unsetCursor();
+  requestRender();
+  emit wristDragged(start);
+  emit wristDragFinished();
+}
+
+void SceneView::leaveEvent(QEvent* e) {
+  WristHandles& h = *impl_->handles;
+  if (!h.dragging() && h.highlight() != WristHandles::Handle::None) {
+    h.setHighlight(WristHandles::Handle::None);
+    unsetCursor();
+    requestRender();
+  }
+  VtkGlWidget::leaveEvent(e);
 }
 
 }  // namespace semgrasp::widgets

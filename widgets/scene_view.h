@@ -2,6 +2,7 @@
 // The 3-D view of one grasp scene: the object (with its part regions as coloured outlines), the
 // table or door plane z = 0, the Barrett hand posed by a HandState, and the contacts with their
 // friction cones. Everything is in the object frame, metres, z up, as in core/.
+// Optional drag handles at the wrist (widgets/wrist_handles.h) let a person move and turn it.
 #include <memory>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "core/hand/hand_model.h"
 #include "core/mesh/object_model.h"
 #include "widgets/vtk_gl_widget.h"
+#include "widgets/wrist_handles.h"
 
 class vtkActor;
 class vtkPolyData;
@@ -25,17 +27,45 @@ class SceneView : public VtkGlWidget {
   void setObject(const ObjectModel& object);  // replaces the object; camera framed on it
   void clearObject();
   void setHand(std::shared_ptr<const HandModel> hand);
-  void setHandState(const HandState& state);  // moves the link actors: no geometry rebuilt
+  void setHandState(const HandState& state);  // moves the link actors (and the wrist handles)
   void setHandVisible(bool visible);
   // Contacts as points with friction cones of half-angle atan(mu), pointing into the object.
   void setContacts(const std::vector<Contact>& contacts, double mu);
   void setPartsVisible(bool visible);
   void resetCamera();  // a three-quarter view of the object from the front, +z up
 
+  // Wrist drag handles, hidden by default and shown only with a hand set. Arrows move the wrist
+  // along its own x (red), y (green) and z (blue, for the Barrett the approach axis towards the
+  // palm); rings turn it about those axes through the wrist origin. Shift snaps to 5 mm or 5
+  // degrees; Escape during a drag puts the wrist back. A left press off the handles turns the
+  // camera as usual. The view never moves the hand itself: its owner answers wristDragged with
+  // setHandState. The handles are sized from the object (arrows 3 to 6 cm).
+  void setWristHandlesVisible(bool visible);
+  bool wristHandlesVisible() const;
+  const WristHandles& wristHandles() const;  // pose, picking and grab points (tests, tooltips)
+
   int objectTriangles() const { return objectTriangles_; }
   size_t contactCount() const { return contactCount_; }
 
+ signals:
+  // While a handle is dragged, on every mouse move: the wrist pose it asks for (object frame,
+  // metres, object-from-root-link as HandState::wrist).
+  void wristDragged(const Eigen::Isometry3d& wrist);
+  void wristDragFinished();  // the button was released (or the drag cancelled with Escape)
+
+ protected:
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void leaveEvent(QEvent* e) override;
+
  private:
+  Eigen::Vector2d displayOf(const QPointF& p) const;  // Qt widget position -> VTK display pixels
+  bool beginWristDrag(QMouseEvent* e);
+  void hoverWristHandles(const Eigen::Vector2d& display);
+  void updateWristHandlesVisibility();
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int objectTriangles_ = 0;

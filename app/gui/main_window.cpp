@@ -206,6 +206,11 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(partsAction_, &QAction::toggled, scene_, &widgets::SceneView::setPartsVisible);
   connect(partsAction_, &QAction::toggled, compare_, &widgets::SceneView::setPartsVisible);
   view->addAction("Reset camera", scene_, &widgets::SceneView::resetCamera);
+  wristAction_ = view->addAction("Wrist handles");
+  wristAction_->setCheckable(true);
+  wristAction_->setChecked(true);
+  connect(wristAction_, &QAction::toggled, scene_, &widgets::SceneView::setWristHandlesVisible);
+  scene_->setWristHandlesVisible(true);
   compareAction_ = view->addAction("Plan counterpart beside the view");
   compareAction_->setCheckable(true);
   compareAction_->setChecked(true);
@@ -225,6 +230,12 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
     setHandState(hand_->stateFromDofs(state_.wrist, dofs));
   });
   connect(handPanel_, &widgets::HandPanel::wristChanged, this, [this](const Eigen::Isometry3d& wrist) {
+    HandState s = state_;
+    s.wrist = wrist;
+    setHandState(s);
+  });
+  // Dragging a wrist handle in the 3-D view moves the hand like the wrist fields do.
+  connect(scene_, &widgets::SceneView::wristDragged, this, [this](const Eigen::Isometry3d& wrist) {
     HandState s = state_;
     s.wrist = wrist;
     setHandState(s);

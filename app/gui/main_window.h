@@ -169,6 +169,7 @@ class MainWindow : public QMainWindow {
   void noteDialogFile(const QString& file);
   QAction* partsAction_ = nullptr;
   QAction* compareAction_ = nullptr;
+  QAction* wristAction_ = nullptr;
   QMenu* recentMenu_ = nullptr;
 
   std::shared_ptr<const HandModel> hand_;

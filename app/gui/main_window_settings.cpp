@@ -63,6 +63,7 @@ void MainWindow::restoreSettings() {
   if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
   partsAction_->setChecked(s.value("view/parts", true).toBool());
   compareAction_->setChecked(s.value("view/compare", true).toBool());
+  wristAction_->setChecked(s.value("view/wristHandles", true).toBool());
   const QString db = s.value("database/path").toString();
   if (!db.isEmpty()) setDatabasePath(db);
   rebuildRecentMenu();
@@ -74,6 +75,7 @@ void MainWindow::saveSettings() const {
   s.setValue("window/state", saveState());
   s.setValue("view/parts", partsAction_->isChecked());
   s.setValue("view/compare", compareAction_->isChecked());
+  s.setValue("view/wristHandles", wristAction_->isChecked());
   s.setValue("database/path", databasePath_);
 }
 

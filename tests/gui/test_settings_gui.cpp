@@ -66,7 +66,7 @@ TEST(SettingsGui, LayoutTogglesAndDatabaseComeBack) {
   {
     app::MainWindow w(barrett());
     w.show();
-    w.resize(1100, 780);
+    w.resize(1240, 900);  // above the window's minimum, within a 1280 x 1024 screen
     QTest::qWait(50);
     QAction* parts = findAction(w, "Part regions");
     ASSERT_NE(parts, nullptr);
@@ -77,7 +77,7 @@ TEST(SettingsGui, LayoutTogglesAndDatabaseComeBack) {
   app::MainWindow again(barrett());
   again.show();
   QTest::qWait(50);
-  EXPECT_EQ(again.size(), QSize(1100, 780));
+  EXPECT_EQ(again.size(), QSize(1240, 900));
   ASSERT_NE(findAction(again, "Part regions"), nullptr);
   EXPECT_FALSE(findAction(again, "Part regions")->isChecked());
   EXPECT_EQ(again.databasePath(), db);
