@@ -67,6 +67,7 @@ struct SceneView::Impl {
   std::shared_ptr<const HandModel> hand;
   std::unique_ptr<WristHandles> handles;
   bool handlesWanted = false;
+  bool cameraMoved = false;  // by the person since the last resetCamera
   Eigen::AlignedBox3d bounds{Eigen::Vector3d(-0.1, -0.1, 0.0), Eigen::Vector3d(0.1, 0.1, 0.1)};
 };
 
@@ -199,12 +200,26 @@ void SceneView::resetCamera() {
   cam->SetFocalPoint(c.x(), c.y(), c.z());
   // From the front-left and above, as the README's grasp pictures: lat 30, lon 240.
   // Far enough for the whole hand (about 30 cm across with its fingers out) beside the object.
-  const double lat = 30.0 * M_PI / 180.0, lon = 240.0 * M_PI / 180.0, d = 3.0 * (r + 0.12);
+  // The view angle is vertical: a view narrower than tall backs off (partly: the margin for the
+  // hand is generous) so the width fits too.
+  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+  const double lat = 30.0 * M_PI / 180.0, lon = 240.0 * M_PI / 180.0, d = 3.0 * (r + 0.12) / std::sqrt(std::clamp(aspect, 0.25, 1.0));
   cam->SetPosition(c.x() + d * std::cos(lat) * std::cos(lon), c.y() + d * std::cos(lat) * std::sin(lon), c.z() + d * std::sin(lat));
   cam->SetViewUp(0.0, 0.0, 1.0);
   cam->SetViewAngle(30.0);
   renderer()->ResetCameraClippingRange();
+  impl_->cameraMoved = false;
   requestRender();
+}
+
+void SceneView::resizeGL(int w, int h) {
+  VtkGlWidget::resizeGL(w, h);
+  if (!impl_->cameraMoved) resetCamera();
+}
+
+void SceneView::wheelEvent(QWheelEvent* e) {
+  impl_->cameraMoved = true;
+  VtkGlWidget::wheelEvent(e);
 }
 
 void SceneView::setWristHandlesVisible(bool visible) {
@@ -258,7 +273,9 @@ void SceneView::hoverWristHandles(const Eigen::Vector2d& display) {
 
 void SceneView::mousePressEvent(QMouseEvent* e) {
   if (impl_->handles->dragging()) return;  // other buttons during a drag do nothing
-  if (!beginWristDrag(e)) VtkGlWidget::mousePressEvent(e);
+  if (beginWristDrag(e)) return;
+  impl_->cameraMoved = true;
+  VtkGlWidget::mousePressEvent(e);
 }
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {

@@ -60,6 +60,8 @@ class SceneView : public VtkGlWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
   void leaveEvent(QEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void resizeGL(int w, int h) override;  // re-frames the object while the person has not moved the camera
 
  private:
   Eigen::Vector2d displayOf(const QPointF& p) const;  // Qt widget position -> VTK display pixels

@@ -395,6 +395,7 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
       selectEntry(static_cast<long>(e));
       break;
     }
+  updateCompare();  // the session object is now the source
   return true;
 }
 
@@ -478,6 +479,7 @@ bool MainWindow::authorCurrentGrasp(const QString& label) {
       return false;
     }
     undo_->push(new AddGraspCommand(map_, a.entry, trial.entries[a.entry].grasps[a.index], [this] { mapChanged(); }));
+    selectEntry(static_cast<long>(a.entry));  // where it went: its depth view and feature
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     return false;

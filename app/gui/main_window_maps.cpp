@@ -100,6 +100,7 @@ void MainWindow::finishMapBuild() {
   mapDiffersFromFile_ = true;  // nothing on disk yet
   mapChanged();
   detail_->setSource(map_, source_);
+  updateCompare();
   statusBar()->showMessage(QString("map of %1: %2 views in %3 s (File > Save map as to keep it)")
                                .arg(QString::fromStdString(map_->meta.objectName))
                                .arg(map_->entries.size())
