@@ -390,12 +390,8 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
   mapChanged();
   autosave_->stop();
   detail_->setSource(map_, source_);
-  for (size_t e = 0; e < map_->entries.size(); ++e)  // show where the first grasp is
-    if (!map_->entries[e].grasps.empty()) {
-      selectEntry(static_cast<long>(e));
-      break;
-    }
   updateCompare();  // the session object is now the source
+  if (!grasps_->grasps().empty()) showAuthoredGrasp(0);  // the first grasp, on the hand and the view sphere
   return true;
 }
 

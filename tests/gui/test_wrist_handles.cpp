@@ -104,6 +104,8 @@ TEST_F(WristHandles, ArrowDragMovesTheWristAlongItsAxis) {
     ASSERT_GT(pixels, 15.0) << "the arrow must be seen across, not end-on";
     ASSERT_EQ(under(a), h);
     QTest::mouseMove(view.get(), a);
+    // A plain move may reach the widget on a later turn of the event loop (seen under load).
+    for (int k = 0; k < 100 && view->wristHandles().highlight() != h; ++k) QTest::qWait(10);
     EXPECT_EQ(view->wristHandles().highlight(), h) << "the hovered handle lights up";
     dragged.clear();
     finished = 0;
