@@ -1,7 +1,7 @@
 // The app's responsiveness: one hand-slider move in the real main window, until the 3-D view,
 // contacts, tactile panel and epsilon all show the new state (evaluation + one rendered frame).
 // Needs an X display: run by hand as
-//   xvfb-run -a -s "-screen 0 1280x1024x24" build/release/tests/bench/semgrasp_gui_bench
+//   xvfb-run -a -s "-screen 0 1920x1200x24" build/release/tests/bench/semgrasp_gui_bench
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
@@ -64,6 +64,18 @@ void BM_SliderToFrame(benchmark::State& state) {
   state.counters["quality_ms"] = qualityMs / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SliderToFrame)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
+
+// The floor under the figures above: the same slider move with nothing drawn but the table (no
+// object, hand or handles). What is left is the evaluation, VTK's fixed cost per frame and Qt's
+// composition of the window, none of which the scene's content can remove.
+void BM_FrameFloor(benchmark::State& state) {
+  app::MainWindow& w = window();
+  w.sceneView()->clearObject();
+  w.sceneView()->setHandVisible(false);
+  w.sceneView()->setWristHandlesVisible(false);
+  BM_SliderToFrame(state);
+}
+BENCHMARK(BM_FrameFloor)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
 
 }  // namespace
 }  // namespace semgrasp
