@@ -189,7 +189,8 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
     else if (!saveMapFile()) QMessageBox::warning(this, "Save map", lastError_);
   });
   file->addAction("Save map &as…", QKeySequence::SaveAs, this, &MainWindow::chooseSaveMapAs);
-  file->addAction("Save &screenshot…", QKeySequence("Ctrl+Shift+S"), this, &MainWindow::chooseScreenshot);
+  file->addAction("Save &screenshot…", QKeySequence("Ctrl+Shift+S"), this, [this] { choosePicture(false); });
+  file->addAction("Save the 3-D &view as a picture…", QKeySequence("Ctrl+Shift+V"), this, [this] { choosePicture(true); });
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
   QMenu* mapMenu = menuBar()->addMenu("M&ap");
@@ -345,13 +346,16 @@ void MainWindow::closeHand() {
 
 void MainWindow::openHand() { setHandState(beforeClose_); }
 
-bool MainWindow::saveScreenshot(const QString& path) {
+bool MainWindow::saveScreenshot(const QString& path) { return savePng(grab().toImage(), path); }
+
+bool MainWindow::saveViewPicture(const QString& path) { return savePng(scene_->renderToImage(), path); }
+
+bool MainWindow::savePng(const QImage& image, const QString& path) {
   // Written beside the target and renamed over it (std::rename replaces atomically on POSIX).
-  const QImage image = grab().toImage();
   const QString tmp = path + ".tmp.png";
-  if (!image.save(tmp, "PNG") || std::rename(tmp.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
+  if (image.isNull() || !image.save(tmp, "PNG") || std::rename(tmp.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
     QFile::remove(tmp);
-    lastError_ = "cannot write the screenshot " + path;
+    lastError_ = "cannot write the picture " + path;
     return false;
   }
   return true;
@@ -593,9 +597,12 @@ void MainWindow::chooseObject() {
   if (openObject(file)) noteRecent(file);
 }
 
-void MainWindow::chooseScreenshot() {
-  const QString file = QFileDialog::getSaveFileName(this, "Save screenshot", dialogDir() + "/semgrasp.png", "PNG (*.png)");
-  if (!file.isEmpty() && !saveScreenshot(file)) QMessageBox::warning(this, "Screenshot", lastError_);
+void MainWindow::choosePicture(bool viewOnly) {
+  const QString file = QFileDialog::getSaveFileName(this, viewOnly ? "Save the 3-D view" : "Save a screenshot",
+                                                    dialogDir() + (viewOnly ? "/semgrasp-view.png" : "/semgrasp.png"), "PNG (*.png)");
+  if (file.isEmpty()) return;
+  noteDialogFile(file);
+  if (!(viewOnly ? saveViewPicture(file) : saveScreenshot(file))) QMessageBox::warning(this, "Picture", lastError_);
 }
 
 }  // namespace semgrasp::app

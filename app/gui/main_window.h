@@ -21,6 +21,7 @@
 #include "core/mesh/object_setup.h"
 
 class QAction;
+class QImage;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -59,7 +60,8 @@ class MainWindow : public QMainWindow {
   // A bundled object's name or a mesh file. On bad input: false, a message box unless `quiet`
   // (then the message is in lastError()), and the session as it was.
   bool openObject(const QString& nameOrPath, bool quiet = false);
-  bool saveScreenshot(const QString& path);  // the whole window, as a person sees it
+  bool saveScreenshot(const QString& path);   // the whole window, as a person sees it
+  bool saveViewPicture(const QString& path);  // the session's 3-D view alone, at its size
 
   // A map (.sgmap) and its source object. If an autosave newer than the map exists, it is loaded
   // instead when `recover` (a person is asked unless quiet). Same error rules as openObject.
@@ -159,7 +161,8 @@ class MainWindow : public QMainWindow {
   widgets::ObjectPanel* objectPanel_ = nullptr;
   void placeHandOn(const ViewDirection& dir);  // fingers open, moved in to contact along dir
   void chooseObject();
-  void chooseScreenshot();
+  void choosePicture(bool viewOnly);
+  bool savePng(const QImage& image, const QString& path);  // atomically
   void chooseMap();
   void mapChanged();     // after any edit: list, title, autosave timer
   void updateTitle();

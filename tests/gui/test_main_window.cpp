@@ -83,6 +83,13 @@ TEST(MainWindow, ScreenshotsFromTheWindowAndTheCommandLine) {
     const QImage shot(path);
     EXPECT_EQ(shot.size(), w.size() * w.devicePixelRatio());
     EXPECT_GT(test::bluishFraction(shot), 0.01) << "the hand shows in the saved window";
+    const QString view = QString::fromStdString(dir + "/view.png");
+    ASSERT_TRUE(w.saveViewPicture(view)) << w.lastError().toStdString();
+    const QImage viewShot(view);
+    EXPECT_EQ(viewShot.size(), w.sceneView()->size() * w.sceneView()->devicePixelRatio()) << "the 3-D view alone";
+    EXPECT_GT(test::bluishFraction(viewShot), 0.03) << "the hand fills more of the view than of the window";
+    EXPECT_FALSE(w.saveViewPicture("/nonexistent/dir/view.png"));
+    EXPECT_TRUE(w.lastError().contains("/nonexistent/dir/view.png")) << w.lastError().toStdString();
   }
   const std::string png = dir + "/app_screenshot.png";
   std::filesystem::remove(png);
