@@ -81,7 +81,8 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   auto* tactileDock = new QDockWidget("Tactile", this);
   tactileDock->setObjectName("tactile");
   tactileDock->setWidget(tactile_);
-  addDockWidget(Qt::BottomDockWidgetArea, tactileDock);
+  // Below the hand and its grasps on the right, so the 3-D views keep the window's full height.
+  addDockWidget(Qt::RightDockWidgetArea, tactileDock);
 
   grasps_ = new widgets::GraspListPanel(this);
   auto* graspDock = new QDockWidget("Semantic grasps", this);
