@@ -17,6 +17,7 @@ semgrasp_warnings(semgrasp)
 if(SEMGRASP_BUILD_GUI)
   add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/main_window_planning.cpp
               gui/main_window_maps.cpp gui/main_window_compare.cpp gui/main_window_settings.cpp gui/main_window_object.cpp
+              gui/main_window_authoring.cpp
               gui/worker_job.h
               gui/map_commands.cpp gui/map_commands.h)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)

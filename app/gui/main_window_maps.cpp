@@ -1,6 +1,5 @@
-// The main window's maps: building one of the session object in the background (progress and
-// Cancel in the status bar; the window stays usable), saving it under a new name, and showing
-// an authored grasp from the list on the source.
+// The main window's map building: a map of the session object in the background (progress and
+// Cancel in the status bar; the window stays usable), and saving a map under a new name.
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDialog>
@@ -173,28 +172,6 @@ void MainWindow::chooseSaveMapAs() {
   noteDialogFile(file);
   if (saveMapAs(file)) noteRecent(file);
   else QMessageBox::warning(this, "Save map", lastError_);
-}
-
-bool MainWindow::showAuthoredGrasp(int row) {
-  const auto& rows = grasps_->grasps();
-  if (!map_ || !source_ || row < 0 || row >= static_cast<int>(rows.size())) return false;
-  const auto& r = rows[static_cast<size_t>(row)];
-  try {
-    const SemanticGrasp g =
-        fromRecord(map_->entries[static_cast<size_t>(r.entry)].grasps[static_cast<size_t>(r.index)].record, "map");
-    if (!object_ || object_->info.name != source_->info.name)
-      if (!openObject(QString::fromStdString(source_->info.name), true)) return false;
-    const HandState s = hand_->stateFromJoints(g.wrist, g.joints);
-    beforeClose_ = s;
-    setHandState(s);
-  } catch (const std::exception& e) {
-    lastError_ = QString::fromStdString(e.what());
-    statusBar()->showMessage(lastError_);
-    return false;
-  }
-  selectEntry(r.entry);
-  statusBar()->showMessage(QString("%1 at lat %2°, lon %3°").arg(r.label).arg(r.latDeg).arg(r.lonDeg));
-  return true;
 }
 
 }  // namespace semgrasp::app

@@ -135,4 +135,30 @@ bool MainWindow::acceptResult(int rank) {
   return true;
 }
 
+bool MainWindow::previewGrasp(const DbGrasp& g) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(g.grasp);
+    const auto& w = j.at("wrist");
+    const auto& p = w.at("position");
+    const auto& q = w.at("quaternion_wxyz");
+    Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+    wrist.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
+                         .normalized()
+                         .toRotationMatrix();
+    wrist.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    std::vector<double> joints;
+    for (int ji : hand_->reportedJoints()) joints.push_back(j.at("joints").at(hand_->joints()[static_cast<size_t>(ji)].name).get<double>());
+    if (!object_ || object_->info.name != g.object)
+      if (!openObject(QString::fromStdString(g.object), true)) return false;
+    const HandState s = hand_->stateFromJoints(wrist, joints);
+    beforeClose_ = s;
+    setHandState(s);
+  } catch (const std::exception& e) {
+    lastError_ = QString("grasp %1 in %2: %3").arg(g.id).arg(databasePath_, QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(QString("grasp %1: %2, %3").arg(g.id).arg(QString::fromStdString(g.object), QString::fromStdString(g.label)));
+  return true;
+}
+
 }  // namespace semgrasp::app
