@@ -46,7 +46,9 @@ if(SEMGRASP_BUILD_GUI)
       SEMGRASP_APP_BIN="$<TARGET_FILE:semgrasp-app>")
     add_dependencies(semgrasp_gui_tests semgrasp-app)
     semgrasp_warnings(semgrasp_gui_tests)
-    gtest_discover_tests(semgrasp_gui_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+    # One X server serves the whole run, and it has one pointer: GUI tests run one at a time
+    # (beside the other labels), so no test's pointer moves land in another's window.
+    gtest_discover_tests(semgrasp_gui_tests PROPERTIES LABELS gui RESOURCE_LOCK x_display DISCOVERY_TIMEOUT 60)
   endif()
 endif()
 

@@ -98,6 +98,8 @@ HandPanel::HandPanel(std::shared_ptr<const HandModel> hand, QWidget* parent)
 
   quality_ = new QLabel;
   quality_->setObjectName("qualityLabel");
+  quality_->setWordWrap(true);  // a long reason (why epsilon is 0) must not widen the dock
+  quality_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   setQuality(std::nan(""), std::nan(""));
 
   auto* column = new QVBoxLayout(this);

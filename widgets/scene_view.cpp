@@ -68,6 +68,7 @@ struct SceneView::Impl {
   std::unique_ptr<WristHandles> handles;
   bool handlesWanted = false;
   bool cameraMoved = false;  // by the person since the last resetCamera
+  bool partsVisible = true;
   Eigen::AlignedBox3d bounds{Eigen::Vector3d(-0.1, -0.1, 0.0), Eigen::Vector3d(0.1, 0.1, 0.1)};
 };
 
@@ -97,8 +98,19 @@ void SceneView::setObject(const ObjectModel& object) {
   clearObject();
   impl_->object = actorOf(toPolyData(object.mesh), 0.87, 0.80, 0.66, 0.55);
   renderer()->AddActor(impl_->object);
+  setParts(object.info.parts);
+  impl_->bounds = object.mesh.bounds();
+  // A few cm: big enough to grab beside a mug, small enough not to hide a small part.
+  impl_->handles->setSize(std::clamp(0.3 * impl_->bounds.diagonal().norm(), 0.03, 0.06));
+  objectTriangles_ = static_cast<int>(object.mesh.triangles.size());
+  resetCamera();
+}
+
+void SceneView::setParts(const std::vector<PartRegion>& parts) {
+  for (auto& a : impl_->parts) renderer()->RemoveActor(a);
+  impl_->parts.clear();
   size_t k = 0;
-  for (const PartRegion& part : object.info.parts) {
+  for (const PartRegion& part : parts) {
     vtkNew<vtkOutlineSource> box;
     box->SetBounds(part.box.min().x(), part.box.max().x(), part.box.min().y(), part.box.max().y(), part.box.min().z(),
                    part.box.max().z());
@@ -106,14 +118,11 @@ void SceneView::setObject(const ObjectModel& object) {
     const double* c = kPartColours[k++ % (sizeof kPartColours / sizeof kPartColours[0])];
     auto actor = actorOf(box->GetOutput(), c[0], c[1], c[2]);
     actor->GetProperty()->SetLineWidth(2.0f);
+    actor->SetVisibility(impl_->partsVisible ? 1 : 0);
     impl_->parts.push_back(actor);
     renderer()->AddActor(actor);
   }
-  impl_->bounds = object.mesh.bounds();
-  // A few cm: big enough to grab beside a mug, small enough not to hide a small part.
-  impl_->handles->setSize(std::clamp(0.3 * impl_->bounds.diagonal().norm(), 0.03, 0.06));
-  objectTriangles_ = static_cast<int>(object.mesh.triangles.size());
-  resetCamera();
+  requestRender();
 }
 
 void SceneView::clearObject() {
@@ -189,6 +198,7 @@ void SceneView::setContacts(const std::vector<Contact>& contacts, double mu) {
 }
 
 void SceneView::setPartsVisible(bool visible) {
+  impl_->partsVisible = visible;
   for (auto& a : impl_->parts) a->SetVisibility(visible ? 1 : 0);
   requestRender();
 }
@@ -325,6 +335,12 @@ void SceneView::keyPressEvent(QKeyEvent* e) {
   requestRender();
   emit wristDragged(start);
   emit wristDragFinished();
+}
+
+void SceneView::enterEvent(QEnterEvent* e) {
+  // Entering straight onto a handle lights it: the first motion may arrive as the enter alone.
+  if (!impl_->handles->dragging()) hoverWristHandles(displayOf(e->position()));
+  VtkGlWidget::enterEvent(e);
 }
 
 void SceneView::leaveEvent(QEvent* e) {

@@ -31,6 +31,7 @@ class SceneView : public VtkGlWidget {
   void setHandVisible(bool visible);
   // Contacts as points with friction cones of half-angle atan(mu), pointing into the object.
   void setContacts(const std::vector<Contact>& contacts, double mu);
+  void setParts(const std::vector<PartRegion>& parts);  // the part outlines only, camera kept
   void setPartsVisible(bool visible);
   void resetCamera();  // a three-quarter view of the object from the front, +z up
 
@@ -59,6 +60,7 @@ class SceneView : public VtkGlWidget {
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
+  void enterEvent(QEnterEvent* e) override;
   void leaveEvent(QEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void resizeGL(int w, int h) override;  // re-frames the object while the person has not moved the camera

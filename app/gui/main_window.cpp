@@ -32,6 +32,7 @@
 #include "widgets/grasp_list_panel.h"
 #include "widgets/hand_panel.h"
 #include "widgets/object_panel.h"
+#include "widgets/parts_editor.h"
 #include "widgets/planning_panel.h"
 #include "widgets/view_detail.h"
 #include "widgets/view_sphere_browser.h"
@@ -123,10 +124,18 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
     if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
   });
-  objectPanel_ = new widgets::ObjectPanel(this);
+  auto* objectBox = new QWidget(this);
+  objectPanel_ = new widgets::ObjectPanel(objectBox);
+  partsEditor_ = new widgets::PartsEditor(objectBox);
+  auto* objectLayout = new QVBoxLayout(objectBox);
+  objectLayout->addWidget(objectPanel_);
+  objectLayout->addWidget(partsEditor_, 1);
   auto* objectDock = new QDockWidget("Object", this);
   objectDock->setObjectName("object");
-  objectDock->setWidget(objectPanel_);
+  objectDock->setWidget(objectBox);
+  connect(partsEditor_, &widgets::PartsEditor::partsChanged, this, [this](const std::vector<PartRegion>& parts) {
+    if (!setObjectParts(parts)) QMessageBox::warning(this, "Parts", lastError_);
+  });
   addDockWidget(Qt::LeftDockWidgetArea, objectDock);
   tabifyDockWidget(dbDock, objectDock);
   sphereDock->raise();

@@ -36,6 +36,7 @@ struct PlanReport;
 namespace semgrasp::widgets {
 class DatabasePanel;
 class ObjectPanel;
+class PartsEditor;
 class GraspListPanel;
 class PlanningPanel;
 class ViewDetail;
@@ -87,6 +88,9 @@ class MainWindow : public QMainWindow {
   bool applyObjectSetup(const ObjectSetup& setup);
   bool saveObjectTo(const QString& modelsDir);  // as modelsDir/objects/<name>/object.json
   widgets::ObjectPanel* objectPanel() const { return objectPanel_; }
+  // The person's own object's part regions (kept when it is saved); bundled objects refuse.
+  bool setObjectParts(const std::vector<PartRegion>& parts);
+  widgets::PartsEditor* partsEditor() const { return partsEditor_; }
 
   // Settings (main_window_settings.cpp): restored on construction, saved on close.
   QStringList recentFiles() const;             // newest first: maps and meshes by absolute path, bundled names
@@ -159,6 +163,8 @@ class MainWindow : public QMainWindow {
   bool openMeshInOtherUnits(const QString& path);
   void chooseSaveObject();
   widgets::ObjectPanel* objectPanel_ = nullptr;
+  widgets::PartsEditor* partsEditor_ = nullptr;
+  bool objectBundled() const;  // as its object.json in the models folder says: not to be changed
   void placeHandOn(const ViewDirection& dir);  // fingers open, moved in to contact along dir
   void chooseObject();
   void choosePicture(bool viewOnly);

@@ -13,6 +13,7 @@
 #include "core/planning/task_constraints.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/object_panel.h"
+#include "widgets/parts_editor.h"
 #include "widgets/scene_view.h"
 
 namespace semgrasp::app {
@@ -33,8 +34,9 @@ void MainWindow::adoptObject(ObjectModel o) {
   world_ = std::move(world);
   scene_->setObject(*object_);
   // Bundled objects are as their object.json says; the person's own may be set up again.
-  const bool bundled = object_->info.meshPath.rfind(defaultModelsDir(), 0) == 0;
-  objectPanel_->setObject(*object_, !bundled);
+  objectPanel_->setObject(*object_, !objectBundled());
+  partsEditor_->setParts(object_->info.parts, !objectBundled());
+  partsEditor_->setNewPartBox(object_->mesh.bounds());
   QStringList tasks;
   for (const auto& t : tasksOfClass(object_->info.objectClass)) tasks << QString::fromStdString(t);
   grasps_->setTasks(tasks);
@@ -45,6 +47,22 @@ void MainWindow::adoptObject(ObjectModel o) {
                                .arg(QString::fromStdString(object_->info.name))
                                .arg(object_->mesh.triangles.size())
                                .arg(QString::fromStdString(object_->info.objectClass.empty() ? "none" : object_->info.objectClass)));
+}
+
+bool MainWindow::objectBundled() const { return object_ && object_->info.meshPath.rfind(defaultModelsDir(), 0) == 0; }
+
+bool MainWindow::setObjectParts(const std::vector<PartRegion>& parts) {
+  if (!object_ || objectBundled()) {
+    lastError_ = "the parts of a bundled object are as its object.json says";
+    return false;
+  }
+  object_->info.parts = parts;  // not the mesh: the content hash, the world and the maps stay valid
+  if (source_ && source_->info.name == object_->info.name) source_ = std::make_shared<const ObjectModel>(*object_);
+  scene_->setParts(parts);
+  statusBar()->showMessage(QString("%1 parts on %2: Save (Object panel) keeps them")
+                               .arg(parts.size())
+                               .arg(QString::fromStdString(object_->info.name)));
+  return true;
 }
 
 bool MainWindow::openMeshInOtherUnits(const QString& path) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 
 #include "app/gui/main_window.h"
 #include "core/contact/grasp_placement.h"
@@ -10,6 +11,15 @@
 #include "tests/support/test_support.h"
 
 namespace semgrasp::test {
+
+std::string lyingBoxObj(const std::string& dir) {
+  const std::string path = dir + "/lying_box.obj";
+  std::ofstream f(path);
+  for (int i = 0; i < 8; ++i) f << "v " << (i & 1 ? 120 : 0) << ' ' << (i & 2 ? 40 : 0) << ' ' << (i & 4 ? 40 : 0) << '\n';
+  const int q[6][4] = {{1, 3, 4, 2}, {5, 6, 8, 7}, {1, 2, 6, 5}, {3, 7, 8, 4}, {1, 5, 7, 3}, {2, 4, 8, 6}};
+  for (const auto& v : q) f << "f " << v[0] << ' ' << v[1] << ' ' << v[2] << "\nf " << v[0] << ' ' << v[2] << ' ' << v[3] << '\n';
+  return path;
+}
 
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg, int pixels) {
   MapBuildParams p;

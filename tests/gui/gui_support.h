@@ -28,6 +28,9 @@ double changedFraction(const QImage& a, const QImage& b, int tol = 24);
 // exemplar (approach 5, 270, roll 90), authored in the window and saved; returns its path.
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg = 10.0, int pixels = 64);
 
+// Writes dir/lying_box.obj: a 120 x 40 x 40 mm box along x, a "mug" drawn on its side in mm.
+std::string lyingBoxObj(const std::string& dir);
+
 // Fraction of pixels that are the hand's blue (b well above r and g).
 double bluishFraction(const QImage& image);
 

@@ -1,6 +1,7 @@
 // A person's own mesh in the main window: open a mesh file drawn lying down in millimetres (it
-// opens as millimetres), say in the object panel that it is a mug turned upright; apply; save it as an object; find
-// it by name and as a planning target of the mug map. Bundled objects cannot be changed.
+// opens as millimetres), say in the object panel that it is a mug turned upright, apply, draw
+// its opening as a part region, save it as an object, and find it by name and as a planning
+// target of the mug map. Bundled objects cannot be changed.
 #include <gtest/gtest.h>
 
 #include <QComboBox>
@@ -9,28 +10,18 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTest>
-#include <fstream>
 
 #include "app/gui/main_window.h"
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"
 #include "widgets/object_panel.h"
+#include "widgets/parts_editor.h"
 #include "widgets/planning_panel.h"
 
 namespace semgrasp {
 namespace {
 
 using test::barrett;
-
-// A 120 x 40 x 40 mm box along x: a "mug" drawn lying on its side, in millimetres.
-std::string lyingBoxObj(const std::string& dir) {
-  const std::string path = dir + "/lying_box.obj";
-  std::ofstream f(path);
-  for (int i = 0; i < 8; ++i) f << "v " << (i & 1 ? 120 : 0) << ' ' << (i & 2 ? 40 : 0) << ' ' << (i & 4 ? 40 : 0) << '\n';
-  const int q[6][4] = {{1, 3, 4, 2}, {5, 6, 8, 7}, {1, 2, 6, 5}, {3, 7, 8, 4}, {1, 5, 7, 3}, {2, 4, 8, 6}};
-  for (const auto& v : q) f << "f " << v[0] << ' ' << v[1] << ' ' << v[2] << "\nf " << v[0] << ' ' << v[2] << ' ' << v[3] << '\n';
-  return path;
-}
 
 template <class T>
 T* child(QWidget* w, const char* name) {
@@ -43,7 +34,7 @@ TEST(ObjectSetupGui, SetUpAMeshSaveItAndPlanOnIt) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
   w.show();
-  const std::string mesh = lyingBoxObj(test::tempDir("gui-object-setup"));
+  const std::string mesh = test::lyingBoxObj(test::tempDir("gui-object-setup"));
   ASSERT_TRUE(w.openObject(QString::fromStdString(mesh), true)) << w.lastError().toStdString();
   widgets::ObjectPanel* panel = w.objectPanel();
   ASSERT_TRUE(panel->editable()) << "a bare mesh can be set up";
@@ -69,14 +60,22 @@ TEST(ObjectSetupGui, SetUpAMeshSaveItAndPlanOnIt) {
   EXPECT_FALSE(w.applyObjectSetup(bad));
   EXPECT_TRUE(w.lastError().contains("lying_box.obj")) << w.lastError().toStdString();
   EXPECT_NEAR(w.object()->mesh.bounds().sizes().z(), 0.120, 1e-9);
+  // Its opening drawn as a part (the pour-water constraint looks it up by name), kept by Save.
+  const Eigen::AlignedBox3d top(Eigen::Vector3d(-0.02, -0.02, 0.11), Eigen::Vector3d(0.02, 0.02, 0.14));
+  w.partsEditor()->addPart("opening", top);
+  ASSERT_EQ(w.object()->info.parts.size(), 1u);
+  EXPECT_EQ(w.object()->info.parts[0].name, "opening");
   // Saved among the person's objects: reopened by name, offered as a target of the mug map.
   ASSERT_TRUE(w.saveObjectTo(app::MainWindow::userModelsDir())) << w.lastError().toStdString();
   EXPECT_TRUE(QFile::exists(app::MainWindow::userModelsDir() + "/objects/my_box_mug/object.json"));
   const std::string hash = w.object()->contentHash;
   ASSERT_TRUE(w.openObject("ycb_025_mug", true));
   EXPECT_FALSE(w.objectPanel()->editable()) << "bundled objects are as their object.json says";
+  EXPECT_FALSE(w.setObjectParts({}));
   ASSERT_TRUE(w.openObject("my_box_mug", true)) << w.lastError().toStdString();
   EXPECT_EQ(w.object()->contentHash, hash);
+  ASSERT_NE(w.object()->part("opening"), nullptr) << "the part came back with the object";
+  EXPECT_TRUE(w.object()->part("opening")->box.isApprox(top, 1e-12));
   test::mugMapWithExemplar(w, "object-setup");
   EXPECT_GE(w.planningPanel()->targetBox()->findText("my_box_mug"), 0) << "the person's own mug is a planning target";
   // The map's source cannot be set up again under it.

@@ -1,6 +1,7 @@
 // The README's pictures of the app, taken as a person would see each main view: authoring on
 // the source (hand closed, tactile cells lit), the view sphere with an entry's depth view and
-// feature, a plan's best result beside its exemplar (Fig. 14), and the grasp database. They are
+// feature, a plan's best result beside its exemplar (Fig. 14), the grasp database, and a
+// person's own mesh set up as an object with a part region. They are
 // written to test-output/readme/; scripts/update-readme-shots.sh copies them into the README.
 #include <gtest/gtest.h>
 
@@ -14,6 +15,8 @@
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"
 #include "widgets/database_panel.h"
+#include "widgets/object_panel.h"
+#include "widgets/parts_editor.h"
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
 #include "widgets/tactile_panel.h"
@@ -80,6 +83,17 @@ TEST(ReadmeShots, EachMainView) {
   w.databasePanel()->selectRow(0);
   ASSERT_EQ(w.databasePanel()->shown().size(), 1u);
   shoot(&w, "app_database.png");
+
+  // A person's own mesh, set up as an upright mug with its opening drawn as a part.
+  ASSERT_TRUE(w.openObject(QString::fromStdString(test::lyingBoxObj(test::tempDir("gui-readme-object"))), true));
+  ObjectSetup setup = w.objectPanel()->setup();
+  setup.name = "my_box_mug";
+  setup.objectClass = "mug";
+  setup.rpyDeg = Eigen::Vector3d(0.0, 90.0, 0.0);
+  ASSERT_TRUE(w.applyObjectSetup(setup)) << w.lastError().toStdString();
+  w.partsEditor()->addPart("opening", Eigen::AlignedBox3d(Eigen::Vector3d(-0.02, -0.02, 0.11), Eigen::Vector3d(0.02, 0.02, 0.14)));
+  raiseDock(w, "object");
+  shoot(&w, "app_object.png");
   raiseDock(w, "viewSphere");
 }
 

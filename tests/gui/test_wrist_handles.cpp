@@ -103,9 +103,10 @@ TEST_F(WristHandles, ArrowDragMovesTheWristAlongItsAxis) {
     const double pixels = std::hypot(b.x() - a.x(), b.y() - a.y());
     ASSERT_GT(pixels, 15.0) << "the arrow must be seen across, not end-on";
     ASSERT_EQ(under(a), h);
-    QTest::mouseMove(view.get(), a);
-    // A plain move may reach the widget on a later turn of the event loop (seen under load).
-    for (int k = 0; k < 100 && view->wristHandles().highlight() != h; ++k) QTest::qWait(10);
+    // A hover sent straight to the view: QTest::mouseMove without a button was seen not to
+    // arrive at all in a fresh X server under CTest.
+    QMouseEvent hover(QEvent::MouseMove, QPointF(a), QPointF(view->mapToGlobal(a)), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(view.get(), &hover);
     EXPECT_EQ(view->wristHandles().highlight(), h) << "the hovered handle lights up";
     dragged.clear();
     finished = 0;
