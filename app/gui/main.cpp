@@ -48,7 +48,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "semgrasp-app: %s\n", window.lastError().toLocal8Bit().constData());
       if (headless) return 1;
     }
-  if (cli.isSet(target)) window.setPlanTarget(cli.value(target));
+  if (cli.isSet(target) && !window.setPlanTarget(cli.value(target))) {
+    std::fprintf(stderr, "semgrasp-app: --target: %s\n", window.lastError().toLocal8Bit().constData());
+    if (headless) return 1;
+  }
   window.show();
   if (cli.isSet(closeHand)) window.closeHand();
   if (cli.isSet(plan)) {

@@ -139,7 +139,8 @@ class MainWindow : public QMainWindow {
   bool waitForPlanning(int timeoutMs);  // for scripts and tests: processes events meanwhile
   const cli::PlanReport* planReport() const { return report_.get(); }
   bool showResult(int rank);
-  void setPlanTarget(const QString& name);  // chosen in the planning panel and shown beside the source
+  // Chosen in the planning panel and shown beside the source; false (lastError) when it cannot be loaded.
+  bool setPlanTarget(const QString& name);
   widgets::SceneView* compareView() const { return compare_; }
   QString compareCaption() const;
   bool acceptResult(int rank);

@@ -14,18 +14,22 @@
 
 namespace semgrasp::app {
 
-void MainWindow::setPlanTarget(const QString& name) {
-  planTargetName_ = name;
-  if (planning_->targetBox()->currentText() != name) planning_->targetBox()->setCurrentText(name);
+bool MainWindow::setPlanTarget(const QString& name) {
+  bool ok = true;
   if (!name.isEmpty() && (!compareTarget_ || compareTarget_->info.name != name.toStdString())) {
     try {
       compareTarget_ = std::make_shared<const ObjectModel>(loadAnyObject(name.toStdString()));
     } catch (const std::exception& e) {
-      compareTarget_.reset();
       lastError_ = QString::fromStdString(e.what());
+      ok = false;
     }
   }
+  if (ok) {
+    planTargetName_ = name;
+    if (planning_->targetBox()->currentText() != name) planning_->targetBox()->setCurrentText(name);
+  }
   updateCompare();
+  return ok;
 }
 
 QString MainWindow::compareCaption() const {

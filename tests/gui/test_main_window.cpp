@@ -101,6 +101,8 @@ TEST(MainWindow, ScreenshotsFromTheWindowAndTheCommandLine) {
   EXPECT_EQ(std::system((std::string(SEMGRASP_APP_BIN) + " no_such_object --screenshot " + dir + "/x.png 2>/dev/null").c_str()) == 0,
             false)
       << "a bad file on the command line fails the screenshot run";
+  EXPECT_NE(std::system((std::string(SEMGRASP_APP_BIN) + " ycb_025_mug --target no_such_target --screenshot " + dir + "/y.png 2>/dev/null").c_str()), 0)
+      << "so does a target that does not exist";
 }
 
 }  // namespace
