@@ -14,6 +14,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/mesh/object_model.h"
+
 namespace semgrasp::widgets {
 namespace {
 
@@ -148,18 +150,9 @@ void HandPanel::setWrist(const Eigen::Isometry3d& wrist) {
     qWarning() << "HandPanel: setWrist needs a finite pose; ignored";
     return;
   }
-  // R = Rz(yaw) Ry(pitch) Rx(roll); at pitch +-90 degrees roll and yaw share an axis: roll := 0.
-  const Eigen::Matrix3d r = wrist.linear();
-  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
-  double roll = 0, yaw = 0;
-  if (std::hypot(r(2, 1), r(2, 2)) > 1e-9) {
-    roll = std::atan2(r(2, 1), r(2, 2));
-    yaw = std::atan2(r(1, 0), r(0, 0));
-  } else {
-    yaw = std::atan2(-r(0, 1), r(1, 1));
-  }
+  const Eigen::Vector3d rpy = rpyFromRotation(wrist.linear());  // R = Rz(yaw) Ry(pitch) Rx(roll)
   const Eigen::Vector3d p = wrist.translation();
-  pose_ = {p.x(), p.y(), p.z(), roll, pitch, yaw};
+  pose_ = {p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z()};
   for (int i = 0; i < 6; ++i) {
     const QSignalBlocker block(wristFields_[i]);
     wristFields_[i]->setValue(i < 3 ? pose_[i] * 1000.0 : pose_[i] / kDeg);

@@ -9,6 +9,7 @@
 #include <QMainWindow>
 #include <QThreadPool>
 #include <QTimer>
+#include <functional>
 #include <memory>
 
 #include "core/contact/grasp_world.h"
@@ -211,6 +212,7 @@ class MainWindow : public QMainWindow {
   QPushButton* mapCancel_ = nullptr;
   QTimer* jobPoll_ = nullptr;
   void pollJobs();  // progress bars, and the results of finished jobs
+  bool waitForJobs(const std::function<bool()>& busy, int timeoutMs);  // polls while busy() and time is left
   void finishMapBuild();
   void chooseMapBuild();
   void chooseSaveMapAs();

@@ -53,13 +53,17 @@ void MainWindow::cancelMapBuild() {
 }
 
 bool MainWindow::waitForMapBuild(int timeoutMs) {
+  return waitForJobs([this] { return mapJob_ != nullptr; }, timeoutMs);
+}
+
+bool MainWindow::waitForJobs(const std::function<bool()>& busy, int timeoutMs) {
   QElapsedTimer t;
   t.start();
-  while (mapJob_ && t.elapsed() < timeoutMs) {
+  while (busy() && t.elapsed() < timeoutMs) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     pollJobs();
   }
-  return mapJob_ == nullptr;
+  return !busy();
 }
 
 void MainWindow::pollJobs() {

@@ -1,9 +1,7 @@
 // The main window's planning: the planner runs on a worker thread over a copy of the map (the
 // person may keep editing); a timer shows its progress; Cancel stops it at its next progress
 // report. Results are checked against the task from the target's part regions, as eval-plan does.
-#include <QCoreApplication>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QStatusBar>
 
@@ -51,13 +49,7 @@ void MainWindow::cancelPlanning() {
 }
 
 bool MainWindow::waitForPlanning(int timeoutMs) {
-  QElapsedTimer t;
-  t.start();
-  while (planJob_ && t.elapsed() < timeoutMs) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    pollJobs();
-  }
-  return planJob_ == nullptr;
+  return waitForJobs([this] { return planJob_ != nullptr; }, timeoutMs);
 }
 
 void MainWindow::finishPlanning() {

@@ -136,6 +136,12 @@ std::string defaultModelsDir() {
   return SEMGRASP_MODEL_DIR;
 }
 
+Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& r) {
+  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
+  if (std::hypot(r(2, 1), r(2, 2)) > 1e-9) return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+  return {0.0, pitch, std::atan2(-r(0, 1), r(1, 1))};
+}
+
 Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpyDeg) {
   const Eigen::Vector3d r = rpyDeg * M_PI / 180.0;
   return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *

@@ -55,4 +55,8 @@ std::string defaultModelsDir();
 // Rotation from roll, pitch, yaw in degrees: R = Rz(yaw) * Ry(pitch) * Rx(roll).
 Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpyDeg);
 
+// Roll, pitch, yaw in radians with R = Rz(yaw) * Ry(pitch) * Rx(roll); at pitch +-90 degrees
+// roll and yaw share an axis and roll is 0.
+Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& r);
+
 }  // namespace semgrasp

@@ -111,15 +111,7 @@ bool isSafeObjectName(const std::string& name) {
 }
 
 Eigen::Vector3d rpyDegFromRotation(const Eigen::Matrix3d& r) {
-  const double pitch = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
-  double roll = 0, yaw = 0;
-  if (std::hypot(r(2, 1), r(2, 2)) > 1e-9) {
-    roll = std::atan2(r(2, 1), r(2, 2));
-    yaw = std::atan2(r(1, 0), r(0, 0));
-  } else {
-    yaw = std::atan2(-r(0, 1), r(1, 1));
-  }
-  const Eigen::Vector3d raw = Eigen::Vector3d(roll, pitch, yaw) * 180.0 / M_PI;
+  const Eigen::Vector3d raw = rpyFromRotation(r) * 180.0 / M_PI;
   // Typed angles come back as typed (90, not 89.99999999999999), so a saved object reloads with
   // bitwise the same rotation: the shortest decimal rounding that rebuilds `r` exactly wins.
   for (int digits = 0; digits <= 12; ++digits) {
