@@ -69,22 +69,13 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   compare_->parentWidget()->hide();  // until there is a counterpart to show
   setCentralWidget(views_);
   handPanel_ = new widgets::HandPanel(hand_, this);
-  auto* handDock = new QDockWidget("Hand", this);
-  handDock->setObjectName("hand");
-  handDock->setWidget(handPanel_);
-  addDockWidget(Qt::RightDockWidgetArea, handDock);
+  auto* handDock = addDock("Hand", "hand", handPanel_, Qt::RightDockWidgetArea);
   tactile_ = new widgets::TactilePanel(hand_, this);
-  auto* tactileDock = new QDockWidget("Tactile", this);
-  tactileDock->setObjectName("tactile");
-  tactileDock->setWidget(tactile_);
   // Below the hand and its grasps on the right, so the 3-D views keep the window's full height.
-  addDockWidget(Qt::RightDockWidgetArea, tactileDock);
+  auto* tactileDock = addDock("Tactile", "tactile", tactile_, Qt::RightDockWidgetArea);
 
   grasps_ = new widgets::GraspListPanel(this);
-  auto* graspDock = new QDockWidget("Semantic grasps", this);
-  graspDock->setObjectName("grasps");
-  graspDock->setWidget(grasps_);
-  addDockWidget(Qt::RightDockWidgetArea, graspDock);
+  auto* graspDock = addDock("Semantic grasps", "grasps", grasps_, Qt::RightDockWidgetArea);
   auto* sphereBox = new QWidget(this);
   sphere_ = new widgets::ViewSphereBrowser(sphereBox);
   detail_ = new widgets::ViewDetail(sphereBox);
@@ -94,19 +85,12 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   sphereLayout->addWidget(sphere_, 1);
   sphereLayout->addWidget(detail_);
   sphereLayout->addWidget(snap);
-  auto* sphereDock = new QDockWidget("View sphere", this);
-  sphereDock->setObjectName("viewSphere");
-  sphereDock->setWidget(sphereBox);
-  addDockWidget(Qt::LeftDockWidgetArea, sphereDock);
+  auto* sphereDock = addDock("View sphere", "viewSphere", sphereBox, Qt::LeftDockWidgetArea);
   connect(sphere_, &widgets::ViewSphereBrowser::entryClicked, this, &MainWindow::selectEntry);
   connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
   planning_ = new widgets::PlanningPanel(this);
-  auto* planDock = new QDockWidget("Planning", this);
-  planDock->setObjectName("planning");
-  planDock->setWidget(planning_);
-  addDockWidget(Qt::LeftDockWidgetArea, planDock);
+  auto* planDock = addDock("Planning", "planning", planning_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(sphereDock, planDock);
-  sphereDock->raise();
   connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
   connect(planning_->targetBox(), &QComboBox::textActivated, this, &MainWindow::setPlanTarget);
   connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
@@ -115,12 +99,8 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
     if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);
   });
   database_ = new widgets::DatabasePanel(this);
-  auto* dbDock = new QDockWidget("Database", this);
-  dbDock->setObjectName("database");
-  dbDock->setWidget(database_);
-  addDockWidget(Qt::LeftDockWidgetArea, dbDock);
+  auto* dbDock = addDock("Database", "database", database_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(planDock, dbDock);
-  sphereDock->raise();
   connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
     if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
   });
@@ -130,15 +110,12 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   auto* objectLayout = new QVBoxLayout(objectBox);
   objectLayout->addWidget(objectPanel_);
   objectLayout->addWidget(partsEditor_, 1);
-  auto* objectDock = new QDockWidget("Object", this);
-  objectDock->setObjectName("object");
-  objectDock->setWidget(objectBox);
+  auto* objectDock = addDock("Object", "object", objectBox, Qt::LeftDockWidgetArea);
   connect(partsEditor_, &widgets::PartsEditor::partsChanged, this, [this](const std::vector<PartRegion>& parts) {
     if (!setObjectParts(parts)) QMessageBox::warning(this, "Parts", lastError_);
   });
-  addDockWidget(Qt::LeftDockWidgetArea, objectDock);
   tabifyDockWidget(dbDock, objectDock);
-  sphereDock->raise();
+  sphereDock->raise();  // the view sphere's tab in front
   connect(objectPanel_, &widgets::ObjectPanel::applyRequested, this, [this](const ObjectSetup& setup) {
     if (!applyObjectSetup(setup)) QMessageBox::warning(this, "Object", lastError_);
   });
@@ -255,6 +232,14 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   resize(std::min(1600, screenRect.width()), std::min(1000, screenRect.height()));
   resizeDocks({sphereDock, handDock}, {340, 430}, Qt::Horizontal);  // the 3-D view keeps the most room
   restoreSettings();
+}
+
+QDockWidget* MainWindow::addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);  // saveState and the tests find docks by name
+  dock->setWidget(widget);
+  addDockWidget(area, dock);
+  return dock;
 }
 
 MainWindow::~MainWindow() {

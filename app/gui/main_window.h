@@ -22,6 +22,7 @@
 #include "core/mesh/object_setup.h"
 
 class QAction;
+class QDockWidget;
 class QImage;
 class QLabel;
 class QMenu;
@@ -174,6 +175,7 @@ class MainWindow : public QMainWindow {
   void chooseMap();
   void mapChanged();     // after any edit: list, title, autosave timer
   void updateTitle();
+  QDockWidget* addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area);
   void restoreSettings();
   void rebuildRecentMenu();
   QString dialogDir() const;  // where file dialogs start: the folder of the last file chosen
