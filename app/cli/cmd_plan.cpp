@@ -17,15 +17,15 @@ namespace semgrasp::cli {
 namespace {
 
 int run(const Argv& argv) {
-  const Args args(argv, {"no-table"});
-  args.allowOnly({"map", "target", "task", "yaw", "top", "seed", "initial", "iterations", "chains", "method", "alpha", "offset-weight", "mu",
-                  "json", "image", "models", "hand", "no-table", "db"});
+  const Args args(argv, {"no-table", "target-parts", "no-parts"});
+  args.allowOnly({"map", "target", "task", "yaw", "top", "seed", "initial", "iterations", "chains", "threads", "samples", "method",
+                  "alpha", "offset-weight", "part-weight", "mu", "json", "image", "models", "hand", "no-table", "db",
+                  "target-parts", "no-parts"});
   const std::string mapPath = args.required("map");
   const AffordanceMap map = loadMap(mapPath);
-  const ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
-  if (!target.info.objectClass.empty() && target.info.objectClass != map.meta.objectClass)
-    throw InvalidArgument("the map is of class '" + map.meta.objectClass + "' (" + map.meta.objectName + ") but " +
-                          target.info.name + " is a '" + target.info.objectClass + "'");
+  ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
+  adoptMapClass(target, map);
+  if (args.flag("target-parts") && args.flag("no-parts")) throw InvalidArgument("give at most one of --target-parts and --no-parts");
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   PlannerParams p;
@@ -34,6 +34,9 @@ int run(const Argv& argv) {
   p.top = args.integer("top", 2);
   p.iterations = args.integer("iterations", p.iterations);
   p.chains = args.integer("chains", p.chains);
+  p.threads = args.integer("threads", p.threads);
+  p.samples = args.integer("samples", p.samples);
+  p.partWeight = args.number("part-weight", p.partWeight);
   p.alpha = args.number("alpha", p.alpha);
   p.offsetWeight = args.number("offset-weight", p.offsetWeight);
   p.table = !args.flag("no-table");
@@ -44,9 +47,13 @@ int run(const Argv& argv) {
   }
   const double yaw = args.number("yaw", 0.0);
   const std::string method = args.str("method", kDefaultPlanMethod);
-  ProgressBar bar("plan " + target.info.name + " " + task);
-  const PlanReport rep = planAndReport(map, mapPath, hand, target, task, yaw, p, method, bar.callback(),
-                                       {args.str("image")});
+  const PriorChoice prior = partPriorFor(map, target, yaw, args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : "source",
+                                         modelsDirFrom(args));
+  PlanReport rep;
+  {
+    ProgressBar bar("plan " + target.info.name + " " + task);
+    rep = planAndReport(map, mapPath, hand, target, task, yaw, p, method, bar.callback(), {args.str("image")}, prior);
+  }
   printPlan(rep, target, task, yaw, p);
   if (args.has("db") && !rep.rows.empty()) {
     GraspDatabase db(args.str("db"));
@@ -60,9 +67,12 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 12000] [--chains 2] [--method orbit] [--alpha 0.05] [--offset-weight 2]\n"
-    "              [--no-table] [--db DB]\n"
-    "              [--json FILE] [--image PNG]",
+    "              [--iterations 12000] [--chains 2] [--samples 400] [--threads 0] [--method orbit] [--alpha 0.05]\n"
+    "              [--offset-weight 2] [--part-weight 1] [--target-parts | --no-parts] [--no-table] [--db DB]\n"
+    "              [--json FILE] [--image PNG]\n"
+    "  --target: a bundled name, an object folder, an object.json or a bare mesh (a bare mesh takes the map's class;\n"
+    "  its task fit is then reported as not checkable). The planner reads the source's part regions carried over to\n"
+    "  the target (the default), the target's own (--target-parts), or none (--no-parts).",
     run});
 
 }  // namespace

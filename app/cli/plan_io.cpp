@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli/grasp_io.h"
+#include "core/common/error.h"
 #include "core/map/approach_eval.h"
 #include "core/planning/task_constraints.h"
 
@@ -18,12 +19,55 @@ nlohmann::json exemplarsJson(const PlanResult& r) {
 }
 }  // namespace
 
+void adoptMapClass(ObjectModel& target, const AffordanceMap& map) {
+  if (target.info.objectClass.empty()) {
+    target.info.objectClass = map.meta.objectClass;
+    return;
+  }
+  if (target.info.objectClass != map.meta.objectClass)
+    throw InvalidArgument("the map is of class '" + map.meta.objectClass + "' (" + map.meta.objectName + ") but " +
+                          target.info.name + " is a '" + target.info.objectClass + "'");
+}
+
+PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, double yawDeg, const std::string& mode,
+                         const std::string& modelsDir) {
+  PriorChoice c;
+  c.mode = mode;
+  if (mode == "none") {
+    c.note = "no part prior: ranked by eq. 1 alone";
+  } else if (mode == "target") {
+    if (target.info.parts.empty()) throw InvalidArgument("--target-parts: " + target.info.name + " has no part regions");
+    c.prior.parts = target.info.parts;
+    c.prior.bounds = target.mesh.bounds();
+    c.prior.onTarget = true;
+    c.prior.frame = Eigen::Isometry3d(Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+    c.note = "the target's own " + std::to_string(target.info.parts.size()) + " part regions";
+  } else if (mode == "source") {
+    try {
+      const ObjectModel source = loadObject(map.meta.objectName, modelsDir);
+      if (source.mesh.contentHash() != map.meta.objectHash) {
+        c.note = "the source object " + map.meta.objectName + " found is not the one the map was built on: no part prior";
+      } else {
+        c.prior = sourcePartPrior(source);
+        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions";
+      }
+    } catch (const Error& e) {
+      c.note = std::string("the source object could not be loaded (") + e.what() + "): no part prior";
+    }
+  } else {
+    throw InvalidArgument("part prior '" + mode + "': use source, target or none");
+  }
+  return c;
+}
+
 PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
                          const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& p,
-                         const std::string& method, const Progress& progress, const std::vector<std::string>& imagePaths) {
+                         const std::string& method, const Progress& progress, const std::vector<std::string>& imagePaths,
+                         const PriorChoice& prior) {
   PlanReport rep;
   const TriangleMesh posed = yawedMesh(target.mesh, yawDeg);
-  rep.result = planSemanticGrasp(map, hand, posed, task, p, progress);
+  rep.result = planSemanticGrasp(map, hand, posed, task, p, progress, prior.prior);
+  rep.checkable = taskCheckable(task, target);
   const PlanResult& r = rep.result;
   // Constraint checks and stored grasps are in the target's own frame: undo the yaw.
   const Eigen::Isometry3d unyaw(Eigen::AngleAxisd(-yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
@@ -37,13 +81,23 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
       c.position = unyaw * c.position;
       c.normal = unyaw.linear() * c.normal;
     }
-    const ConstraintCheck c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
+    ConstraintCheck c;
+    if (rep.checkable)
+      c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
+    else
+      c.detail = "not checkable: " + target.info.name + " has no part regions for " + task;
     rep.constraintOk.push_back(c.ok);
     nlohmann::json j = graspJson(world, target, g.outcome, p.grasp);
     j["distance"] = g.distance;
     j["exemplar"] = {{"entry", r.exemplars[g.exemplar].entry}, {"index", r.exemplars[g.exemplar].index}};
     j["constraint_ok"] = c.ok;
     j["constraint"] = c.detail;
+    j["checkable"] = rep.checkable;
+    j["predicted_fit"] = g.predictable ? nlohmann::json(g.predictedFit) : nlohmann::json();
+    j["predicted"] = g.predicted;
+    j["part_offset"] = g.partOffset;
+    j["score"] = g.score;
+    j["found_by"] = g.chain < 0 ? "sample" : "annealing";
     j["pose"] = j["wrist"];
     grasps.push_back(j);
     DbGrasp row;
@@ -70,13 +124,18 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
                {{"initial", dirJson(p.initial)}, {"estimated", dirJson(r.estimate.direction)}, {"heading_deg", r.headingDeg},
                 {"adjusted", dirJson(r.adjusted)}}},
               {"stats",
-               {{"states", r.stats.states}, {"collisions", r.stats.collisions}, {"closed", r.stats.closed},
-                {"with_contacts", r.stats.withContacts}, {"stable", r.stats.stable}}},
+               {{"states", r.stats.states}, {"collisions", r.stats.collisions}, {"backed_off", r.stats.backedOff},
+                {"samples", r.stats.samples}, {"closed", r.stats.closed}, {"with_contacts", r.stats.withContacts},
+                {"stable", r.stats.stable}, {"predicted_fit", r.stats.predictedFit}}},
+              {"part_prior", {{"mode", prior.mode.empty() ? "none" : prior.mode}, {"note", prior.note}}},
+              {"checkable", rep.checkable},
               {"grasps", grasps},
               {"seconds", r.seconds}};
   if (r.grasps.empty()) rep.json["reason"] = r.reason;
   const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
                               {"offset_weight", p.offsetWeight}, {"max_exemplars", p.maxExemplars},
+                              {"samples", p.samples}, {"part_weight", p.partWeight}, {"fit_first", p.fitFirst},
+                              {"part_prior", prior.mode.empty() ? "none" : prior.mode},
                               {"method", method}, {"yaw_deg", yawDeg}, {"table", p.table},
                               {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction}};
   for (size_t i = 0; i < rep.rows.size(); ++i) {
@@ -97,12 +156,17 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
   std::printf("  from lat %g lon %g the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %g\n",
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);
-  std::printf("  %ld states, %ld collided, %ld closed, %ld with contacts, %ld stable; %.1f s\n", r.stats.states, r.stats.collisions,
-              r.stats.closed, r.stats.withContacts, r.stats.stable, r.seconds);
+  std::printf("  %ld sampled pre-grasps, %ld annealing states (%ld collided, %ld backed off free); %ld closed, %ld with contacts, "
+              "%ld stable, %ld predicted to fit; %.1f s\n",
+              r.stats.samples, r.stats.states, r.stats.collisions, r.stats.backedOff, r.stats.closed, r.stats.withContacts,
+              r.stats.stable, r.stats.predictedFit, r.seconds);
+  const std::string mode = rep.json.at("part_prior").at("mode").get<std::string>();
+  std::printf("  part prior: %s (%s)\n", mode.c_str(), rep.json.at("part_prior").at("note").get<std::string>().c_str());
   for (size_t i = 0; i < r.grasps.size(); ++i) {
     const auto& j = rep.json.at("grasps")[i];
     std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  task %s (%s)\n", i + 1, r.grasps[i].outcome.quality.epsilon,
-                r.grasps[i].outcome.quality.volume, r.grasps[i].distance, rep.constraintOk[i] ? "holds" : "FAILS",
+                r.grasps[i].outcome.quality.volume, r.grasps[i].distance,
+                !rep.checkable ? "not checkable" : rep.constraintOk[i] ? "holds" : "FAILS",
                 j.at("constraint").get<std::string>().c_str());
   }
   if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());

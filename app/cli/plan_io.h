@@ -21,12 +21,28 @@ struct PlanReport {
   nlohmann::json json;             // the keys `semgrasp plan --json` documents
   std::vector<DbGrasp> rows;       // in the target's own frame, for --db
   std::vector<bool> constraintOk;  // per grasp
+  bool checkable = true;           // the target has the task's parts (a bare scan does not)
 };
+
+// A target without a class (a bare scan) takes the map's; a target of another class is refused.
+void adoptMapClass(ObjectModel& target, const AffordanceMap& map);
+
+// Where the planner may read the task's parts: "source" (the default: the map's source object's
+// parts, carried over to the target), "target" (the target's own, --target-parts), or "none".
+// `note` says what was found, e.g. why a source prior is empty.
+struct PriorChoice {
+  PartPrior prior;
+  std::string mode;  // "source", "target" or "none"
+  std::string note;
+};
+PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, double yawDeg, const std::string& mode,
+                         const std::string& modelsDir);
 
 PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
                          const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& params,
                          const std::string& method, const Progress& progress = {},
-                         const std::vector<std::string>& imagePaths = {});  // picture of grasp #i+1 per path
+                         const std::vector<std::string>& imagePaths = {},  // picture of grasp #i+1 per path
+                         const PriorChoice& prior = {});
 
 void printPlan(const PlanReport& report, const ObjectModel& target, const std::string& task, double yawDeg,
                const PlannerParams& params);

@@ -27,9 +27,9 @@ std::vector<double> parseYawList(const std::string& text) {
 }
 
 std::string planTableHeader() {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%-22s %-15s %5s | %-34s | %-34s | %6s", "target", "task", "yaw", "#1 eps / dist / task",
-                "#2 eps / dist / task", "s");
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "%-22s %-15s %5s | %-34s | %-34s | %6s | %s", "target", "task", "yaw", "#1 eps / dist / task",
+                "#2 eps / dist / task", "s", "ceiling: fitting / stable / closed");
   return buf;
 }
 
@@ -56,7 +56,19 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
     for (const std::string& target : listObjects(modelsDir)) {
       const ObjectModel obj = loadObject(target, modelsDir);
       if (obj.info.objectClass != map.meta.objectClass || obj.info.role != "target") continue;
-      for (const std::string& task : tasksOfClass(obj.info.objectClass)) {
+      // The ceiling: one sweep of the target in its own frame, judged for every task of its class.
+      // The yaw turns target and table together about z, so one sweep serves every yaw.
+      SweepResult ceiling;
+      if (tp.ceiling) {
+        ceiling = sweepGrasps(hand, obj, tasksOfClass(obj.info.objectClass), tp.sweep);
+        table.ceilingSeconds += ceiling.seconds;
+      }
+      for (size_t ti = 0; ti < tasksOfClass(obj.info.objectClass).size(); ++ti) {
+        const std::string task = tasksOfClass(obj.info.objectClass)[ti];
+        const TaskSweep* cs = tp.ceiling ? &ceiling.tasks[ti] : nullptr;
+        char ceilingCell[96] = "";
+        if (cs) std::snprintf(ceilingCell, sizeof ceilingCell, "%ld / %ld / %ld", cs->fitting, ceiling.stable, ceiling.closed);
+        const PriorChoice prior = partPriorFor(map, obj, 0.0, tp.partsMode, modelsDir);
         for (double yaw : tp.yaws) {
           ++table.totalRows;
           nlohmann::json row{{"target", target}, {"task", task}, {"yaw_deg", yaw}, {"map", path}};
@@ -72,8 +84,9 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             if (!tp.imageDir.empty())
               for (int i = 1; i <= 2; ++i)
                 images.push_back(tp.imageDir + "/" + target + "_" + task + "_" + yawTag(yaw) + "_" + std::to_string(i) + ".png");
-            const PlanReport rep =
-                planAndReport(map, path, hand, obj, task, yaw, planner, tp.method, {}, images);
+            const PriorChoice yawed = tp.partsMode == "target" ? partPriorFor(map, obj, yaw, tp.partsMode, modelsDir) : prior;
+            const PlanReport rep = planAndReport(map, path, hand, obj, task, yaw, planner, tp.method, {}, images, yawed);
+            table.planSeconds += rep.result.seconds;
             nlohmann::json gs = nlohmann::json::array();
             std::string cells[2];
             bool ok = static_cast<int>(rep.result.grasps.size()) >= std::min(2, tp.planner.top);
@@ -93,15 +106,27 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             }
             ok = ok && rep.result.seconds < tp.barSeconds;
             table.fullRows += ok;
+            if (cs && cs->fitting >= 2) {
+              ++table.servableRows;
+              table.servedRows += ok;
+            }
             row["grasps"] = gs;
             row["seconds"] = rep.result.seconds;
             row["heading_error_deg"] = std::abs(wrapLongitudeDeg(rep.result.headingDeg - yaw + 180.0) - 180.0);
             row["all_ok"] = ok;
             if (rep.result.grasps.empty()) row["reason"] = rep.result.reason;
-            std::snprintf(line, sizeof line, "%-22s %-15s %5g | %-34s | %-34s | %6.1f", target.c_str(), task.c_str(), yaw,
+            std::snprintf(line, sizeof line, "%-22s %-15s %5g | %-34s | %-34s | %6.1f | %s", target.c_str(), task.c_str(), yaw,
                           cells[0].empty() ? "none" : cells[0].c_str(), cells[1].empty() ? "none" : cells[1].c_str(),
-                          rep.result.seconds);
+                          rep.result.seconds, ceilingCell);
           }
+          if (cs) {
+            row["ceiling"] = {{"closed", ceiling.closed}, {"stable", ceiling.stable}, {"fitting", cs->fitting},
+                              {"seconds", ceiling.seconds}, {"total", ceiling.total}};
+            if (cs->fitting == 0)
+              row["ceiling"]["reason"] = "the sweep closed " + std::to_string(ceiling.closed) + " pre-grasps on " + target + ": " +
+                                         std::to_string(ceiling.stable) + " stable, none of them fitting " + task;
+          }
+          row["part_prior"] = tp.partsMode;
           std::printf("%s\n", line);
           std::fflush(stdout);
           table.lines.push_back(line);

@@ -8,6 +8,7 @@
 
 #include "app/cli/plan_io.h"
 #include "core/hand/hand_model.h"
+#include "core/planning/grasp_sweep.h"
 #include "core/planning/semantic_planner.h"
 
 namespace semgrasp::cli {
@@ -18,12 +19,17 @@ struct PlanTableParams {
   std::string method = kDefaultPlanMethod;
   std::string imageDir;   // when set: IMAGE_DIR/TARGET_TASK_yawY_N.png for grasps 1 and 2 of every row
   double barSeconds = 10.0;
+  std::string partsMode = "source";  // the planner's part prior: source, target or none
+  bool ceiling = true;               // sweep each target once (all its tasks) and print the ceiling beside its rows
+  SweepParams sweep;                 // the ceiling's grid
 };
 
 struct PlanTable {
   nlohmann::json rows = nlohmann::json::array();  // the keys eval-plan --json documents
   std::vector<std::string> lines;                 // printed rows
   int fullRows = 0, totalRows = 0;                // rows with both top grasps stable, fitting, in time
+  int servableRows = 0, servedRows = 0;           // rows whose ceiling holds >= 2 fitting grasps; of them, full rows
+  double ceilingSeconds = 0.0, planSeconds = 0.0;
 };
 
 std::vector<double> parseYawList(const std::string& text);  // "0,90,200"; InvalidArgument if not

@@ -23,7 +23,9 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   if (planJob_ || !map_) return;
   std::shared_ptr<const ObjectModel> object;
   try {
-    object = std::make_shared<const ObjectModel>(loadAnyObject(target.toStdString()));
+    ObjectModel o = loadAnyObject(target.toStdString());
+    cli::adoptMapClass(o, *map_);  // a bare scan takes the map's class
+    object = std::make_shared<const ObjectModel>(std::move(o));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     planning_->setResults({}, lastError_);
@@ -37,9 +39,11 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   p.estimator = approachMethod(cli::kDefaultPlanMethod, map->meta.sphere.stepDeg);
   pendingPlanTarget_ = object;
   pendingPlanMap_ = map;
+  // As Table 1 is measured: the source's part regions carried over to the target.
   planJob_ = std::make_unique<WorkerJob<cli::PlanReport>>(
       [map, object, p, hand = hand_, mapPath = mapPath_.toStdString(), taskName = task.toStdString()](const Progress& progress) {
-        return cli::planAndReport(*map, mapPath, hand, *object, taskName, 0.0, p, cli::kDefaultPlanMethod, progress);
+        const cli::PriorChoice prior = cli::partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
+        return cli::planAndReport(*map, mapPath, hand, *object, taskName, 0.0, p, cli::kDefaultPlanMethod, progress, {}, prior);
       });
   jobPoll_->start();
 }

@@ -10,8 +10,10 @@
 #include <thread>
 
 #include "core/common/error.h"
+#include "core/common/thread_pool.h"
 #include "core/contact/grasp_placement.h"
 #include "core/planning/grasp_distance.h"
+#include "core/planning/task_constraints.h"
 
 namespace semgrasp {
 
@@ -55,6 +57,69 @@ std::vector<int> freePadCells(const HandModel& hand, const std::vector<double>& 
   return cells;
 }
 
+constexpr double kBackOffStepM = 0.005;  // a colliding state backs off along its approach by this much at a time
+
+// What the part prior says of a closed grasp: whether it fits the task, and how far its mean
+// contact is from the centre of the task's part.
+struct Judge {
+  const HandModel& hand;
+  std::string task;
+  ObjectModel predicted;  // the class and the placed parts; no mesh
+  Eigen::Isometry3d partsFromWorld = Eigen::Isometry3d::Identity();
+  bool usable = false;
+  bool hasCentre = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world
+
+  void apply(PlannedGrasp& g) const {
+    const auto& contacts = g.outcome.grasp.contacts;
+    if (hasCentre && !contacts.empty()) {
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (const Contact& c : contacts) m += c.position;
+      g.partOffset = (m / static_cast<double>(contacts.size()) - centre).norm();
+    }
+    if (!usable) return;
+    const ConstraintCheck c = checkTaskConstraintIn(task, predicted, hand, partsFromWorld, g.outcome.grasp.state, contacts);
+    g.predictable = true;
+    g.predictedFit = c.ok;
+    g.predicted = c.detail;
+  }
+};
+
+// The prior's parts are estimates, so its prediction is conservative: a part the grasp must be
+// on is shortened at both ends of its long axis by `margin` of its length. (A part to keep clear
+// of, the opening, is left as it is: widened, it would rule out the wraps just below the rim
+// that the exemplars are.)
+std::vector<PartRegion> conservativeParts(const std::vector<PartRegion>& parts, const std::string& task, double margin) {
+  std::vector<PartRegion> out = parts;
+  const auto needed = partsOfTask(task);
+  for (PartRegion& r : out) {
+    if (std::find(needed.begin(), needed.end(), r.name) == needed.end()) continue;
+    if (task == "pour-water") continue;
+    const Eigen::Vector3d size = r.box.sizes();
+    Eigen::Index axis = 0;
+    size.maxCoeff(&axis);
+    Eigen::Vector3d cut = Eigen::Vector3d::Zero();
+    cut[axis] = margin * size[axis];
+    r.box = Eigen::AlignedBox3d(r.box.min() + cut, r.box.max() - cut);
+  }
+  return out;
+}
+
+Judge makeJudge(const HandModel& hand, const std::string& task, const std::string& objectClass, const PlacedParts& placed,
+                double margin) {
+  Judge j{hand, task, {}, placed.frame.inverse(), false, false, {}};
+  j.predicted.info.name = "the target (parts from the prior)";
+  j.predicted.info.objectClass = objectClass;
+  j.predicted.info.parts = conservativeParts(placed.parts, task, margin);
+  const auto tasks = tasksOfClass(objectClass);
+  j.usable = !placed.parts.empty() && std::find(tasks.begin(), tasks.end(), task) != tasks.end() && taskCheckable(task, j.predicted);
+  if (const PartRegion* part = j.predicted.part(taskTargetPart(task))) {
+    j.hasCentre = true;
+    j.centre = placed.frame * part->box.center();
+  }
+  return j;
+}
+
 struct Search {
   const GraspWorld& world;
   const HandModel& hand;
@@ -88,6 +153,17 @@ struct Search {
     const auto poses = hand.linkPoses(s);
     for (size_t l = 0; l < poses.size(); ++l)
       if (world.linkTouches(static_cast<int>(l), poses[l])) return true;
+    return false;
+  }
+
+  // A colliding state backs off along the approach axis (the offset's z) until it is free; false
+  // when the offset range ends first.
+  bool backOff(Vec8& y, HandState& sy) const {
+    while (y[7] - kBackOffStepM >= -range[7]) {
+      y[7] -= kBackOffStepM;
+      sy = stateOf(y);
+      if (!collides(sy)) return true;
+    }
     return false;
   }
 
@@ -155,10 +231,11 @@ void runChain(const Search& S, int chain, std::atomic<long>& done, const std::at
     }
     const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);  // drawn every step: keeps the stream fixed
     ++out.stats.states;
-    const HandState sy = S.stateOf(y);
+    HandState sy = S.stateOf(y);
     if (S.collides(sy)) {
       ++out.stats.collisions;
-      continue;
+      if (!S.backOff(y, sy)) continue;
+      ++out.stats.backedOff;
     }
     const double ey = S.energy(y);
     if (ey <= e || u < std::exp(-(ey - e) / t)) {
@@ -180,25 +257,27 @@ void runChain(const Search& S, int chain, std::atomic<long>& done, const std::at
   if (out.stats.closed == (chain == 0 ? 1 : 0) && !cancel.load()) closeState(S, S.stateOf(best), bestE, chain, S.p.iterations, gp, out);
 }
 
+// A closed grasp is kept when it is stable, with its eq. 1 distance to the exemplar.
+void keepIfStable(const Search& S, GraspOutcome g, double e, int chain, int k, ChainOutput& out) {
+  ++out.stats.closed;
+  if (!g.grasp.contacts.empty()) ++out.stats.withContacts;
+  if (!(g.quality.epsilon > 0.0)) return;
+  ++out.stats.stable;
+  std::vector<Eigen::Vector3d> tc;
+  for (const auto& c : g.tactileContacts) tc.push_back(c.position);
+  std::vector<double> joints;
+  for (int ji : S.hand.reportedJoints()) joints.push_back(g.grasp.state.joints[S.hand.joints()[static_cast<size_t>(ji)].stateIndex]);
+  PlannedGrasp pg;
+  pg.distance = graspDistance(tc, joints, S.exemplarContacts, S.exemplar.joints, S.p.alpha);
+  pg.energy = e;
+  pg.chain = chain;
+  pg.iteration = k;
+  pg.outcome = std::move(g);
+  out.grasps.push_back(std::move(pg));
+}
+
 void closeState(const Search& S, const HandState& s, double e, int chain, int k, const GraspEvalParams& gp, ChainOutput& out) {
-  {
-    ++out.stats.closed;
-    GraspOutcome g = closeAndEvaluate(S.world, s, gp);
-    if (!g.grasp.contacts.empty()) ++out.stats.withContacts;
-    if (!(g.quality.epsilon > 0.0)) return;
-    ++out.stats.stable;
-    std::vector<Eigen::Vector3d> tc;
-    for (const auto& c : g.tactileContacts) tc.push_back(c.position);
-    std::vector<double> joints;
-    for (int ji : S.hand.reportedJoints()) joints.push_back(g.grasp.state.joints[S.hand.joints()[static_cast<size_t>(ji)].stateIndex]);
-    PlannedGrasp pg;
-    pg.distance = graspDistance(tc, joints, S.exemplarContacts, S.exemplar.joints, S.p.alpha);
-    pg.energy = e;
-    pg.chain = chain;
-    pg.iteration = k;
-    pg.outcome = std::move(g);
-    out.grasps.push_back(std::move(pg));
-  }
+  keepIfStable(S, closeAndEvaluate(S.world, s, gp), e, chain, k, out);
 }
 
 bool nearlySame(const HandModel& hand, const PlannedGrasp& a, const PlannedGrasp& b) {
@@ -235,21 +314,62 @@ std::vector<std::pair<size_t, size_t>> findExemplars(const AffordanceMap& map, c
 namespace {
 
 // Step 3 around one exemplar: place the hand at the exemplar's direction on the target (the
-// adjusted pose), move in to contact, and run the chains in parallel. Grasps carry the exemplar.
+// adjusted pose), move in to contact; close the sampled pre-grasps, then run the chains. Grasps
+// carry the exemplar.
 struct ExemplarSearch {
   ExemplarUse use;
   std::vector<PlannedGrasp> grasps;
   PlanStats stats;
 };
 
+struct Budget {
+  int samples = 0, iterations = 0;  // per exemplar
+};
+
+// The centre of the samples: the exemplar's approach on the target, aimed at the task's part
+// when the prior places one, else at the exemplar's own contacts carried over by proportions,
+// else where its approach line passes the target's centre.
+SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const Eigen::Isometry3d& palm, const Judge& judge,
+                          const PlacedParts& placed, const PartPrior& prior, const Eigen::AlignedBox3d& box) {
+  SampleCentre c;
+  approachOfPalm(palm, &c.pose.direction, &c.pose.rollDeg);
+  for (size_t d = 0; d < S.hand.dofs().size(); ++d) {
+    if (!S.hand.dofs()[d].closes) {
+      c.pose.spreadRad = exemplar.dofs[d];
+    } else {
+      c.pose.flexRad = S.preshape(d);  // the closing DOFs share one pre-flexion in a sample
+    }
+  }
+  const Eigen::Vector3d axis = palm.linear().col(2);
+  const Eigen::Vector3d onLine = palm.translation() + axis * axis.dot(box.center() - palm.translation());
+  c.pose.aim = onLine;
+  c.aimHalf = 0.1 * box.sizes();
+  const PartRegion* part = judge.predicted.part(taskTargetPart(judge.task));
+  if (part != nullptr) {
+    c.pose.aim = placed.frame * part->box.center();
+    c.aimAxes = placed.frame.linear();
+    c.aimHalf = 0.35 * part->box.sizes();
+  } else if (!placed.parts.empty() && !exemplar.tactileContacts.empty() && !prior.onTarget) {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (const auto& t : exemplar.tactileContacts) m += exemplar.wrist * t.position;
+    m /= static_cast<double>(exemplar.tactileContacts.size());
+    c.pose.aim = placed.frame * mapByProportions(m, prior.bounds, placed.bounds);
+    c.aimAxes = placed.frame.linear();
+    c.aimHalf = 0.1 * placed.bounds.sizes();
+  }
+  return c;
+}
+
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
-                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg, const PlannerParams& p,
-                                    int iterations, std::atomic<long>& done, std::atomic<bool>& cancel) {
+                                    const SemanticGrasp& exemplar, size_t exemplarIndex, ExemplarUse use, double headingDeg,
+                                    const PlannerParams& p, const Budget& budget, const Judge& judge, const PlacedParts& placed,
+                                    const PartPrior& prior, std::atomic<long>& done, std::atomic<bool>& cancel) {
   ExemplarSearch out;
   use.adjusted = {exemplar.direction.latDeg, wrapLongitudeDeg(exemplar.direction.lonDeg + headingDeg)};
   const Eigen::AlignedBox3d box = posedTarget.bounds();
   const double radius = 0.5 * box.diagonal().norm();
-  Eigen::Isometry3d palm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
+  const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
+  Eigen::Isometry3d palm = placedPalm;
   const double back = radius + 0.05;
   palm.translation() -= palm.linear().col(2) * back;
   Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
@@ -259,46 +379,69 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   use.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
   approachToContact(world, use.start, back + radius, 2e-3, nullptr);
   PlannerParams q = p;
-  q.iterations = iterations;
+  q.iterations = budget.iterations;
   Search S{world, hand, q, exemplar, use.start, palmPose(hand, use.start), virtualContacts(hand, exemplar.tactile), {}, {}, {}};
   for (const auto& c : exemplar.tactileContacts) S.exemplarContacts.push_back(c.position);
   S.freeCells = freePadCells(hand, exemplar.tactile);
   S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
-  std::vector<ChainOutput> outs(static_cast<size_t>(p.chains));
-  std::vector<std::thread> threads;
-  std::exception_ptr failure;
-  std::mutex failureMutex;
-  for (int c = 0; c < p.chains; ++c)
-    threads.emplace_back([&, c] {
-      try {
-        runChain(S, c, done, cancel, outs[static_cast<size_t>(c)]);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) failure = std::current_exception();
-        cancel = true;
-      }
-    });
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
-  for (auto& o : outs) {
-    out.stats.states += o.stats.states;
-    out.stats.collisions += o.stats.collisions;
-    out.stats.closed += o.stats.closed;
-    out.stats.withContacts += o.stats.withContacts;
-    out.stats.stable += o.stats.stable;
-    for (auto& g : o.grasps) out.grasps.push_back(std::move(g));
+  const int threads = resolveThreadCount(p.threads);
+  auto keepGoing = [&](size_t, size_t) { return !cancel.load(); };
+  // Part 1: the sampled pre-grasps, one output per worker, merged in sample order below.
+  const SampleCentre centre = sampleCentre(S, exemplar, placedPalm, judge, placed, prior, box);
+  SampleSpread spread = p.spread;
+  spread.table = p.table;
+  GraspEvalParams gp = p.grasp;
+  gp.quality.computeVolume = false;  // volume only for the kept grasps
+  std::vector<ChainOutput> sampled(static_cast<size_t>(std::max(1, threads)));
+  const uint64_t sampleSeed = p.seed + 0x632BE59BD9B4E019ull * (exemplarIndex + 1);
+  try {
+    parallelFor(static_cast<size_t>(budget.samples), threads, [&](size_t i, int worker) {
+      const SweepPose pose = localSample(centre, hand, spread, sampleSeed, i);
+      ChainOutput& o = sampled[static_cast<size_t>(worker)];
+      keepIfStable(S, closeSweepPose(world, pose, gp), 0.0, -1, static_cast<int>(i), o);
+      ++o.stats.samples;
+      done.fetch_add(1, std::memory_order_relaxed);
+    }, keepGoing);
+  } catch (const Cancelled&) {
+    return out;  // the caller sees `cancel` and throws
   }
+  // Part 2: the annealing chains; each chain is one task, whatever the thread count.
+  std::vector<ChainOutput> outs(static_cast<size_t>(p.chains));
+  parallelFor(static_cast<size_t>(p.chains), std::min(threads, p.chains), [&](size_t c, int) {
+    runChain(S, static_cast<int>(c), done, cancel, outs[c]);
+  });
+  for (auto* list : {&sampled, &outs})
+    for (auto& o : *list) {
+      out.stats.states += o.stats.states;
+      out.stats.collisions += o.stats.collisions;
+      out.stats.backedOff += o.stats.backedOff;
+      out.stats.closed += o.stats.closed;
+      out.stats.withContacts += o.stats.withContacts;
+      out.stats.stable += o.stats.stable;
+      out.stats.samples += o.stats.samples;
+      for (auto& g : o.grasps) out.grasps.push_back(std::move(g));
+    }
   out.use = use;
   return out;
+}
+
+// The ranking: predicted to fit first (when asked), then the score, then a fixed order.
+bool ranksBefore(const PlannedGrasp& a, const PlannedGrasp& b, bool fitFirst) {
+  if (fitFirst && a.predictedFit != b.predictedFit) return a.predictedFit;
+  if (a.score != b.score) return a.score < b.score;
+  if (a.exemplar != b.exemplar) return a.exemplar < b.exemplar;
+  if (a.chain != b.chain) return a.chain < b.chain;
+  return a.iteration < b.iteration;
 }
 
 }  // namespace
 
 PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> handPtr, const TriangleMesh& posedTarget,
-                             const std::string& task, const PlannerParams& p, const Progress& progress) {
+                             const std::string& task, const PlannerParams& p, const Progress& progress, const PartPrior& prior) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1)
-    throw InvalidArgument("planner: chains, iterations, top and max exemplars must be positive");
+  if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1 || p.samples < 0)
+    throw InvalidArgument("planner: chains, iterations, top and max exemplars must be positive, samples not negative");
+  if (!(p.partWeight >= 0.0) || !std::isfinite(p.partWeight)) throw InvalidArgument("planner: the part weight must be a non-negative number");
   const HandModel& hand = *handPtr;
   PlanResult r;
   // Step 1: the exemplars of the label, in map order (at most maxExemplars).
@@ -310,16 +453,21 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     if (exemplars.back().hand != hand.name())
       throw InvalidArgument("the exemplar was authored with the hand '" + exemplars.back().hand + "', not '" + hand.name() + "'");
   }
-  // Step 2: estimate the approach from the initial view, which fixes the heading.
+  // Step 2: estimate the approach from the initial view, which fixes the heading; the part prior
+  // is placed with that heading.
   auto renderer = makeDepthRenderer(p.estimator.renderer, posedTarget);
   r.estimate = estimateFromView(map, *renderer, posedTarget, p.initial, p.estimator);
   r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
+  if (!prior.empty()) r.parts = placeParts(prior, posedTarget, r.headingDeg);
+  r.partsOnTarget = prior.onTarget && !prior.empty();
+  const Judge judge = makeJudge(hand, task, map.meta.objectClass, r.parts, prior.onTarget ? 0.0 : p.predictMargin);
   WorldOptions wo;
   wo.table = p.table;
   const GraspWorld world(handPtr, posedTarget, wo);
-  // Step 3 around each exemplar in turn; the annealing budget is shared between them.
-  const int perExemplar = std::max(1, p.iterations / static_cast<int>(exemplars.size()));
-  const long total = static_cast<long>(p.chains) * perExemplar * static_cast<long>(exemplars.size());
+  // Step 3 around each exemplar in turn; the samples and the annealing are shared between them.
+  const int n = static_cast<int>(exemplars.size());
+  const Budget budget{p.samples / n, std::max(1, p.iterations / n)};
+  const long total = (static_cast<long>(p.chains) * budget.iterations + budget.samples) * n;
   std::atomic<long> done{0};
   std::atomic<bool> cancel{false}, finished{false};
   bool cancelled = false;
@@ -328,15 +476,15 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   std::thread worker([&] {
     try {
       for (size_t e = 0; e < exemplars.size() && !cancel.load(); ++e)
-        searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], {ex[e].first, ex[e].second, {}, {}},
-                                                r.headingDeg, p, perExemplar, done, cancel));
+        searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], e, {ex[e].first, ex[e].second, {}, {}},
+                                                r.headingDeg, p, budget, judge, r.parts, prior, done, cancel));
     } catch (...) {
       failure = std::current_exception();
     }
     finished = true;
   });
   while (!finished.load()) {
-    if (progress && !progress(static_cast<size_t>(std::min(done.load(), total)), static_cast<size_t>(total))) {
+    if (progress && !cancelled && !progress(static_cast<size_t>(std::min(done.load(), total)), static_cast<size_t>(total))) {
       cancel = true;
       cancelled = true;
     }
@@ -344,28 +492,31 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   }
   worker.join();
   if (failure) std::rethrow_exception(failure);
-  if (cancelled) throw Cancelled();
-  // Merge in a fixed order (distance, then exemplar, chain and iteration), drop near-duplicates.
+  if (cancelled) {
+    progress(static_cast<size_t>(std::min(done.load(), total)), static_cast<size_t>(total));  // the work actually done
+    throw Cancelled();
+  }
+  // Judge, score and merge in a fixed order; drop near-duplicates.
   std::vector<PlannedGrasp> all;
   for (size_t e = 0; e < searches.size(); ++e) {
     const PlanStats& st = searches[e].stats;
     r.stats.states += st.states;
     r.stats.collisions += st.collisions;
+    r.stats.backedOff += st.backedOff;
     r.stats.closed += st.closed;
     r.stats.withContacts += st.withContacts;
     r.stats.stable += st.stable;
+    r.stats.samples += st.samples;
     r.exemplars.push_back(searches[e].use);
     for (auto& g : searches[e].grasps) {
       g.exemplar = e;
+      judge.apply(g);
+      g.score = g.distance + p.partWeight * g.partOffset;
+      r.stats.predictedFit += g.predictedFit;
       all.push_back(std::move(g));
     }
   }
-  std::sort(all.begin(), all.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    if (a.exemplar != b.exemplar) return a.exemplar < b.exemplar;
-    if (a.chain != b.chain) return a.chain < b.chain;
-    return a.iteration < b.iteration;
-  });
+  std::sort(all.begin(), all.end(), [&](const PlannedGrasp& a, const PlannedGrasp& b) { return ranksBefore(a, b, p.fitFirst); });
   for (auto& g : all) {
     if (static_cast<int>(r.grasps.size()) >= p.top) break;
     bool dup = false;
@@ -384,8 +535,9 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   if (r.grasps.empty()) {
     std::ostringstream os;
     os << "no stable grasp from " << exemplars.size() << (exemplars.size() == 1 ? " exemplar: " : " exemplars: ")
-       << r.stats.states << " states tried, " << r.stats.collisions << " collided, " << r.stats.closed << " closed, "
-       << r.stats.withContacts << " with contacts, " << r.stats.stable << " stable (epsilon > 0)";
+       << r.stats.samples << " sampled pre-grasps and " << r.stats.states << " annealing states tried, " << r.stats.collisions
+       << " collided (" << r.stats.backedOff << " backed off free), " << r.stats.closed << " closed, " << r.stats.withContacts
+       << " with contacts, " << r.stats.stable << " stable (epsilon > 0)";
     r.reason = os.str();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,7 +6,10 @@
 //     Algorithm 1, or another estimator method), and compute the wrist pose that puts the hand at
 //     the exemplar's ideal direction on the target: objects stand upright, so the estimate fixes
 //     the target's unknown heading psi = lon(initial) - lon(estimate);
-//  3. an eigengrasp simulated-annealing search in 8-D (spread and flexion amplitudes plus a 6-D
+//  3. a local search around that pose, in two parts sharing one budget: seeded pre-grasps sampled
+//     around the exemplar's approach (local_samples.h: direction, roll, spread and pre-flexion
+//     moved by Gaussian steps, aimed into the task's part as the part prior places it, moved in
+//     until they touch and closed), then an eigengrasp simulated-annealing search in 8-D (spread and flexion amplitudes plus a 6-D
 //     wrist offset) around that pose; promising states are closed (auto-grasp) and scored by
 //     epsilon; the stable ones are ranked by the paper's eq. 1 distance to the exemplar. The
 //     energy is a contact energy: with the wrist at the state and the fingers at the exemplar's
@@ -15,9 +18,12 @@
 //     near zero (the search is local, around the adjusted pose).
 // Annealing: T(k) = T0 exp(-cooling k / K) over K iterations per chain; a neighbour moves every
 // variable by a Gaussian step of (T / T0)^(1/2) of its range (at least 2 %); a state is accepted
-// with probability min(1, exp(-(E' - E) / T)); colliding states are rejected. One chain per core,
-// each with its own seeded RNG (seed + chain), so the same seed gives the same result on any
-// machine whatever the thread timing.
+// with probability min(1, exp(-(E' - E) / T)); a colliding state backs off along its approach
+// axis in 5 mm steps (within the offset range) until it is free, and is rejected only when it
+// cannot. Chains and samples each draw from their own seeded stream (seed + chain, seed + sample)
+// and are merged in a fixed order, so the same seed gives the same grasps with any thread count.
+// The planner's coordinate frames: everything in the posed target's world frame (z up, table
+// z = 0); the palm's approach axis is its +z (see hand_model.h).
 #include <atomic>
 #include <string>
 #include <vector>
@@ -25,6 +31,8 @@
 #include "core/grasp/grasp_outcome.h"
 #include "core/map/approach_eval.h"
 #include "core/map/map_builder.h"
+#include "core/planning/local_samples.h"
+#include "core/planning/part_prior.h"
 #include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp {
@@ -33,8 +41,14 @@ struct PlannerParams {
   ViewDirection initial{30.0, 45.0};  // the arbitrary initial hand direction (world, degrees)
   ApproachEvalParams estimator;       // method for step 2 (default: the paper's)
   uint64_t seed = 1;
-  int chains = 2;
-  int iterations = 12000;             // per chain
+  int chains = 2;                     // annealing chains (independent of the thread count)
+  int threads = 0;                    // worker threads; 0: all cores
+  int iterations = 6000;              // per chain, shared by the exemplars
+  int samples = 1200;                 // sampled pre-grasps, shared by the exemplars
+  SampleSpread spread;                // how far the samples reach from the exemplar's approach
+  double partWeight = 1.0;            // ranking: eq. 1 metres per metre of the mean contact off the task part's centre
+  bool fitFirst = true;               // grasps the part prior predicts to fit rank first
+  double predictMargin = 0.1;         // carried-over parts judged conservatively: this fraction of a part's size
   double t0 = 8.0;                    // energy units (mm-like)
   double cooling = 6.0;
   double maxShiftM = 0.03;            // wrist offset range, each axis
@@ -57,8 +71,13 @@ struct PlannedGrasp {
   GraspOutcome outcome;  // in the target's (posed) frame
   double distance = 0.0;  // eq. 1 to the exemplar
   double energy = 0.0;
-  int chain = 0;
-  int iteration = 0;
+  double partOffset = 0.0;   // metres from the mean contact to the task part's centre (0 without one)
+  double score = 0.0;        // distance + partWeight * partOffset: the ranking key after the predicted fit
+  bool predictable = false;  // the part prior could judge the task
+  bool predictedFit = false; // ... and says it fits
+  std::string predicted;     // the prior's check detail
+  int chain = 0;             // annealing chain, or -1 for a sampled pre-grasp
+  int iteration = 0;         // iteration, or the sample's index
   size_t exemplar = 0;    // index into PlanResult::exemplars
 };
 
@@ -69,7 +88,9 @@ struct ExemplarUse {
 };
 
 struct PlanStats {
-  long states = 0, collisions = 0, closed = 0, withContacts = 0, stable = 0;
+  long states = 0, collisions = 0, backedOff = 0, closed = 0, withContacts = 0, stable = 0;
+  long samples = 0;          // sampled pre-grasps closed
+  long predictedFit = 0;     // stable grasps the part prior predicts to fit
 };
 
 struct PlanResult {
@@ -85,14 +106,19 @@ struct PlanResult {
   PlanStats stats;
   double seconds = 0.0;
   std::string reason;             // when no grasp was found
+  PlacedParts parts;              // the part prior on the posed target (empty without one)
+  bool partsOnTarget = false;     // the target's own parts were used (--target-parts)
 };
 
 // All exemplars with `label`; throws InvalidArgument listing the map's labels when there is none.
 std::vector<std::pair<size_t, size_t>> findExemplars(const AffordanceMap& map, const std::string& label);
 
-// `posedTarget`: the target mesh as it stands in the world (e.g. yawedMesh). `cancel`, when set,
-// stops the search (throws Cancelled); `progress` receives (iterations done, total).
+// `posedTarget`: the target mesh as it stands in the world (e.g. yawedMesh). `progress` receives
+// (work done, total): samples closed plus annealing iterations. When it returns false the search
+// stops; progress is then called once more with the work actually done (its answer ignored) and
+// Cancelled is thrown. `prior`: where the task's parts are (empty: the planner ranks by eq. 1 alone).
 PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> hand, const TriangleMesh& posedTarget,
-                             const std::string& task, const PlannerParams& params, const Progress& progress = {});
+                             const std::string& task, const PlannerParams& params, const Progress& progress = {},
+                             const PartPrior& prior = {});
 
 }  // namespace semgrasp

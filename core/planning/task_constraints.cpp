@@ -68,6 +68,24 @@ std::vector<std::string> tasksOfClass(const std::string& objectClass) {
   return {};
 }
 
+std::vector<std::string> partsOfTask(const std::string& task) {
+  if (task == "pour-water") return {"opening"};
+  if (task == "answer-call" || task == "hold-and-drill") return {"grip"};
+  if (task == "pull-push" || task == "push-sideways") return {"grip", "grip_mid"};
+  return {};
+}
+
+bool taskCheckable(const std::string& task, const ObjectModel& object) {
+  const auto parts = partsOfTask(task);
+  return !parts.empty() && std::all_of(parts.begin(), parts.end(), [&](const std::string& n) { return object.part(n) != nullptr; });
+}
+
+std::string taskTargetPart(const std::string& task) {
+  if (task == "answer-call" || task == "hold-and-drill") return "grip";
+  if (task == "pull-push" || task == "push-sideways") return "grip_mid";
+  return "";
+}
+
 ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& object, const HandModel& hand,
                                     const HandState& state, const std::vector<Contact>& contacts) {
   const auto tasks = tasksOfClass(object.info.objectClass);
@@ -128,6 +146,20 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
                " fingers touch (hook grasp: fingers, no palm)";
   }
   return r;
+}
+
+ConstraintCheck checkTaskConstraintIn(const std::string& task, const ObjectModel& object, const HandModel& hand,
+                                      const Eigen::Isometry3d& objectFromWorld, const HandState& state,
+                                      const std::vector<Contact>& contacts) {
+  HandState own = state;
+  own.wrist = objectFromWorld * state.wrist;
+  std::vector<Contact> ownContacts = contacts;
+  for (Contact& c : ownContacts) {
+    c.position = objectFromWorld * c.position;
+    c.normal = objectFromWorld.linear() * c.normal;
+    c.handPoint = objectFromWorld * c.handPoint;
+  }
+  return checkTaskConstraint(task, object, hand, own, ownContacts);
 }
 
 }  // namespace semgrasp

@@ -23,9 +23,25 @@ struct ConstraintCheck {
 // The tasks known for a class ("mug" -> {"pour-water"}), empty for an unknown class.
 std::vector<std::string> tasksOfClass(const std::string& objectClass);
 
+// The part regions a task's check reads ("pour-water" -> {"opening"}); empty for an unknown task.
+std::vector<std::string> partsOfTask(const std::string& task);
+
+// True when `object` has every part `task` needs: a bare mesh has none, so its fit is not checkable.
+bool taskCheckable(const std::string& task, const ObjectModel& object);
+
+// The part a grasp for `task` should be centred on ("grip_mid" for the handle tasks, "grip" for
+// answer-call and hold-and-drill), or "" when the task says where not to be (pour-water).
+std::string taskTargetPart(const std::string& task);
+
 // Throws InvalidArgument for a task this class does not have (listing the ones it has), or when
 // the object lacks the part the task needs.
 ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& object, const HandModel& hand,
                                     const HandState& state, const std::vector<Contact>& contacts);
+
+// The same check for a grasp expressed in another frame: `objectFromWorld` takes the state and
+// the contacts into the object's (parts') frame first, e.g. to undo the yaw of a posed target.
+ConstraintCheck checkTaskConstraintIn(const std::string& task, const ObjectModel& object, const HandModel& hand,
+                                      const Eigen::Isometry3d& objectFromWorld, const HandState& state,
+                                      const std::vector<Contact>& contacts);
 
 }  // namespace semgrasp

@@ -1,0 +1,80 @@
+// semgrasp search: the ceiling. Sweeps a grid of pre-grasps over an object, closes each, and
+// reports how many closed, how many were stable and how many fit the task by the object's own
+// part regions, with the best fitting ones. Ctrl-C stops the sweep and reports what it found.
+#include <csignal>
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/grasp_io.h"
+#include "app/cli/output.h"
+#include "app/cli/sweep_io.h"
+#include "core/common/error.h"
+
+namespace semgrasp::cli {
+namespace {
+
+volatile std::sig_atomic_t gInterrupted = 0;
+extern "C" void onInterrupt(int) { gInterrupted = 1; }
+
+int run(const Argv& argv) {
+  std::set<std::string> flags = kSweepFlags;
+  const Args args(argv, flags);
+  std::set<std::string> known = kSweepOptions;
+  known.insert(kSweepFlags.begin(), kSweepFlags.end());
+  known.insert({"object", "task", "json", "image", "models", "hand"});
+  args.allowOnly(known);
+  const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
+  const std::string task = args.required("task");
+  const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
+  const SweepParams p = sweepParams(args);
+  std::printf("search %s for %s: %s\n", object.info.name.c_str(), task.c_str(), describeSweepGrid(object, p).c_str());
+  std::fflush(stdout);
+  gInterrupted = 0;
+  auto* previous = std::signal(SIGINT, onInterrupt);
+  SweepResult r;
+  {
+    ProgressBar bar("search " + object.info.name);
+    r = sweepGrasps(hand, object, {task}, p, [&](size_t d, size_t t) { return bar.update(d, t) && gInterrupted == 0; });
+  }
+  std::signal(SIGINT, previous);
+  const TaskSweep& t = r.tasks.front();
+  std::printf("%s%ld of %ld closed, %ld stable (epsilon > 0), ", r.cancelled ? "interrupted: " : "", r.closed, r.total, r.stable);
+  if (t.checkable)
+    std::printf("%ld stable and fitting %s; %.1f s\n", t.fitting, task.c_str(), r.seconds);
+  else
+    std::printf("fit not checkable (%s has no part regions for %s); %.1f s\n", object.info.name.c_str(), task.c_str(), r.seconds);
+  for (size_t i = 0; i < t.best.size(); ++i) {
+    const SweptGrasp& g = t.best[i];
+    std::printf("  #%zu epsilon %.4f  --approach %.1f,%.1f --roll %.1f --spread %.2f --flex %.2f --aim %.4f,%.4f,%.4f  (%s)\n",
+                i + 1, g.outcome.quality.epsilon, g.pose.direction.latDeg, g.pose.direction.lonDeg, g.pose.rollDeg,
+                g.pose.spreadRad, g.pose.flexRad, g.pose.aim.x(), g.pose.aim.y(), g.pose.aim.z(), g.constraint.c_str());
+  }
+  WorldOptions wo;
+  wo.table = p.table;
+  const GraspWorld world(hand, object.mesh, wo);
+  if (args.has("json")) {
+    writeJson(args.str("json"), sweepJson(world, object, r, t, p));
+    std::printf("search -> %s\n", args.str("json").c_str());
+  }
+  if (args.has("image")) {
+    if (t.best.empty()) throw InvalidArgument("--image: no fitting grasp was found to picture");
+    saveGraspImage(world, t.best.front().outcome, args.str("image"));
+    std::printf("picture of #1 -> %s\n", args.str("image").c_str());
+  }
+  return r.cancelled ? 130 : 0;
+}
+
+SEMGRASP_COMMAND(CommandInfo{
+    "search", "the ceiling: sweep a grid of pre-grasps over an object; how many are stable and fit the task",
+    "semgrasp search --object OBJECT --task LABEL [--lats 0,15,30,45,60,75,88] [--lon-step 30]\n"
+    "                [--rolls 0,45,...,315] [--spreads 0,0.8] [--flexes 0,0.6,1.2] [--no-part-aims]\n"
+    "                [--jitter 0.3] [--seed 1] [--threads 0] [--keep 10] [--mu 0.5] [--no-table]\n"
+    "                [--json FILE] [--image PNG] [--hand SIDECAR.json]\n"
+    "  Every approach direction (lat x lon) x roll x spread x pre-flexion x aim point (the bounding-box centre,\n"
+    "  a quarter of the height above and below it, each part region's centre) is moved in to contact and closed.\n"
+    "  --jitter moves each grid point by up to that fraction of half a step, seeded by --seed. Fit is judged by the\n"
+    "  object's own part regions (not checkable on a bare mesh). Ctrl-C stops and reports (exit 130).",
+    run});
+
+}  // namespace
+}  // namespace semgrasp::cli

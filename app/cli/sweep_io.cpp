@@ -1,0 +1,95 @@
+#include "app/cli/sweep_io.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "app/cli/grasp_io.h"
+#include "core/common/error.h"
+
+namespace semgrasp::cli {
+
+const std::set<std::string> kSweepOptions = {"lats", "lon-step", "rolls", "spreads", "flexes", "jitter",
+                                             "seed", "threads",  "keep",  "mu"};
+const std::set<std::string> kSweepFlags = {"no-table", "no-part-aims"};
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v)) throw InvalidArgument(what + ": '" + item + "' is not a finite number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InvalidArgument(what + ": give at least one number");
+  return out;
+}
+
+SweepParams sweepParams(const Args& a) {
+  SweepParams p;
+  if (a.has("lats")) p.grid.latDeg = parseNumberList(a.str("lats"), "--lats");
+  p.grid.lonStepDeg = a.number("lon-step", p.grid.lonStepDeg);
+  if (a.has("rolls")) p.grid.rollDeg = parseNumberList(a.str("rolls"), "--rolls");
+  if (a.has("spreads")) p.grid.spreadRad = parseNumberList(a.str("spreads"), "--spreads");
+  if (a.has("flexes")) p.grid.flexRad = parseNumberList(a.str("flexes"), "--flexes");
+  p.grid.partAims = !a.flag("no-part-aims");
+  p.jitter = a.number("jitter", p.jitter);
+  const int seed = a.integer("seed", 1);
+  if (seed < 0) throw InvalidArgument("--seed must not be negative");
+  p.seed = static_cast<uint64_t>(seed);
+  p.threads = a.integer("threads", p.threads);
+  p.keep = a.integer("keep", p.keep);
+  if (p.keep < 0) throw InvalidArgument("--keep must not be negative");
+  p.grasp = graspEvalParams(a);
+  p.table = !a.flag("no-table");
+  return p;
+}
+
+std::string describeSweepGrid(const ObjectModel& object, const SweepParams& p) {
+  const size_t lons = static_cast<size_t>(std::max(1L, std::lround(360.0 / p.grid.lonStepDeg)));
+  const size_t aims = sweepAims(object, p.grid).size();
+  std::ostringstream os;
+  os << p.grid.latDeg.size() << " latitudes x " << lons << " longitudes x " << p.grid.rollDeg.size() << " rolls x "
+     << p.grid.spreadRad.size() << " spreads x " << p.grid.flexRad.size() << " flexions x " << aims << " aims = "
+     << p.grid.latDeg.size() * lons * p.grid.rollDeg.size() * p.grid.spreadRad.size() * p.grid.flexRad.size() * aims
+     << " pre-grasps";
+  return os.str();
+}
+
+nlohmann::json sweepJson(const GraspWorld& world, const ObjectModel& object, const SweepResult& r, const TaskSweep& t,
+                         const SweepParams& p) {
+  nlohmann::json grasps = nlohmann::json::array();
+  for (const SweptGrasp& g : t.best) {
+    nlohmann::json j = graspJson(world, object, g.outcome, p.grasp);
+    j["constraint_ok"] = g.constraintOk;
+    j["constraint"] = g.constraint;
+    j["pregrasp"] = {{"approach", {g.pose.direction.latDeg, g.pose.direction.lonDeg}},
+                     {"roll_deg", g.pose.rollDeg},
+                     {"spread", g.pose.spreadRad},
+                     {"flex", g.pose.flexRad},
+                     {"aim", {g.pose.aim.x(), g.pose.aim.y(), g.pose.aim.z()}},
+                     {"index", g.index}};
+    grasps.push_back(j);
+  }
+  return {{"object", object.info.name},
+          {"task", t.task},
+          {"checkable", t.checkable},
+          {"total", r.total},
+          {"closed", r.closed},
+          {"stable", r.stable},
+          {"fitting", t.fitting},
+          {"seconds", r.seconds},
+          {"cancelled", r.cancelled},
+          {"grid",
+           {{"lat_deg", p.grid.latDeg}, {"lon_step_deg", p.grid.lonStepDeg}, {"roll_deg", p.grid.rollDeg},
+            {"spread_rad", p.grid.spreadRad}, {"flex_rad", p.grid.flexRad}, {"part_aims", p.grid.partAims},
+            {"jitter", p.jitter}, {"seed", p.seed}, {"table", p.table}, {"friction", p.grasp.friction}}},
+          {"grasps", grasps}};
+}
+
+}  // namespace semgrasp::cli

@@ -1,0 +1,93 @@
+#pragma once
+// The ceiling: an exhaustive, seeded, multi-threaded sweep of pre-grasps over one object, each
+// closed with auto-grasp and judged stable (epsilon > 0) and fitting each task by the object's own
+// part regions. It answers "can this hand do this task on this object at all", and is the
+// measure the planner is held to (eval-plan prints it beside every row).
+//
+// The grid: every approach direction of `latDeg` x longitudes every `lonStepDeg`, every roll of
+// `rollDeg` about the approach, every spread of `spreadRad`, every pre-flexion of `flexRad`, and
+// every aim point (the bounding-box centre, points a quarter of the height above and below it,
+// and the centre of every part region; aims closer than 5 mm are merged). For each, the palm
+// starts on the approach line through the aim, outside the bounding sphere, moves in along the
+// approach axis until a link touches, and closes. With `jitter` > 0 each grid point is moved by up
+// to jitter x half a grid step (direction and roll), drawn from an RNG seeded by (seed, index), so
+// the same seed gives the same sweep with any thread count, and another seed another sample.
+// Cost: one auto-grasp with tactile readings and epsilon per grid point (see README, Benchmarks).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/grasp/grasp_outcome.h"
+#include "core/map/map_builder.h"
+#include "core/mesh/object_model.h"
+#include "core/render/view_sphere.h"
+
+namespace semgrasp {
+
+struct SweepGrid {
+  std::vector<double> latDeg{0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 88.0};
+  double lonStepDeg = 30.0;
+  std::vector<double> rollDeg{0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0};
+  std::vector<double> spreadRad{0.0, 0.8};
+  std::vector<double> flexRad{0.0, 0.6, 1.2};
+  bool partAims = true;  // aim at each part region's centre too
+};
+
+struct SweepParams {
+  SweepGrid grid;
+  GraspEvalParams grasp;
+  bool table = true;  // the object stands on z = 0
+  uint64_t seed = 1;
+  double jitter = 0.3;  // fraction of half a grid step
+  int threads = 0;      // 0: all cores
+  int keep = 10;        // fitting grasps kept per task, best epsilon first
+};
+
+// One pre-grasp of the sweep, in the object frame.
+struct SweepPose {
+  ViewDirection direction;  // palm on the view sphere around `aim`
+  double rollDeg = 0.0;
+  double spreadRad = 0.0, flexRad = 0.0;
+  Eigen::Vector3d aim = Eigen::Vector3d::Zero();
+};
+
+struct SweptGrasp {
+  SweepPose pose;
+  size_t index = 0;  // in the grid
+  GraspOutcome outcome;
+  bool constraintOk = false;
+  std::string constraint;  // the check's detail
+};
+
+struct TaskSweep {
+  std::string task;
+  bool checkable = true;  // false when the object lacks the task's parts (a bare mesh)
+  long fitting = 0;       // stable and fitting
+  std::vector<SweptGrasp> best;  // fitting, best epsilon first (at most `keep`)
+};
+
+struct SweepResult {
+  long total = 0;   // grid size
+  long closed = 0;  // closed before the end or a cancel
+  long stable = 0;
+  std::vector<TaskSweep> tasks;
+  double seconds = 0.0;
+  bool cancelled = false;
+};
+
+// The aim points the grid uses on `object` (deduplicated, in a fixed order).
+std::vector<Eigen::Vector3d> sweepAims(const ObjectModel& object, const SweepGrid& grid);
+// Every grid point, in index order.
+std::vector<SweepPose> sweepPoses(const ObjectModel& object, const SweepParams& params);
+
+// Places the hand for `pose` (open at its spread and pre-flexion, palm outside the bounding
+// sphere on the approach line), moves it in to contact and closes it.
+GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params);
+
+// Sweeps the grid on `object` in its own frame and judges every stable grasp against each of
+// `tasks` (InvalidArgument for a task the class does not have). A `progress` that returns false
+// stops the sweep: the result then holds what was closed so far, with `cancelled` set.
+SweepResult sweepGrasps(std::shared_ptr<const HandModel> hand, const ObjectModel& object, const std::vector<std::string>& tasks,
+                        const SweepParams& params, const Progress& progress = {});
+
+}  // namespace semgrasp

@@ -1,0 +1,134 @@
+// The planner at the core level (planSemanticGrasp): results come in the documented order and
+// `top` is honoured; a cancel stops the search before it has spent its budget; the same seed
+// gives the same grasps with 1 and with 2 threads; another seed gives another search. The map
+// and its exemplar are made with the CLI (build-map, author) on the YCB mug, planned on the
+// MuJoCo mug with the source's parts carried over, as Table 1 is.
+#include <gtest/gtest.h>
+
+#include "app/cli/commands.h"
+#include "app/cli/plan_io.h"
+#include "core/common/error.h"
+#include "core/map/approach_eval.h"
+#include "core/map/approach_methods.h"
+#include "core/map/map_io.h"
+#include "core/planning/semantic_planner.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+class PlannerCore : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string dir = test::tempDir("planner-core");
+    const std::string path = dir + "/mug.sgmap";
+    ASSERT_EQ(cli::runSemgrasp({"build-map", "ycb_025_mug", "-o", path, "--step-deg", "10", "--resolution", "64"}), 0);
+    ASSERT_EQ(cli::runSemgrasp({"author", "--map", path, "--label", "pour-water", "--approach", "5,270", "--roll", "90"}), 0);
+    map_ = new AffordanceMap(loadMap(path));
+    target_ = new ObjectModel(loadObject("mujoco_mug", test::modelsDir()));
+    prior_ = new PartPrior(cli::partPriorFor(*map_, *target_, 0.0, "source", test::modelsDir()).prior);
+  }
+  static void TearDownTestSuite() {
+    delete map_;
+    delete target_;
+    delete prior_;
+  }
+  static PlannerParams small() {
+    PlannerParams p;
+    p.estimator = approachMethod("orbit", map_->meta.sphere.stepDeg);
+    p.samples = 48;
+    p.iterations = 400;
+    p.top = 4;
+    return p;
+  }
+  static PlanResult plan(const PlannerParams& p, const Progress& progress = {}) {
+    return planSemanticGrasp(*map_, test::barrett(), yawedMesh(target_->mesh, 90.0), "pour-water", p, progress, *prior_);
+  }
+  static AffordanceMap* map_;
+  static ObjectModel* target_;
+  static PartPrior* prior_;
+};
+AffordanceMap* PlannerCore::map_ = nullptr;
+ObjectModel* PlannerCore::target_ = nullptr;
+PartPrior* PlannerCore::prior_ = nullptr;
+
+bool sameGrasp(const PlannedGrasp& a, const PlannedGrasp& b) {
+  return a.outcome.grasp.state.wrist.isApprox(b.outcome.grasp.state.wrist, 1e-12) &&
+         a.outcome.grasp.state.joints.isApprox(b.outcome.grasp.state.joints, 1e-12) && a.chain == b.chain &&
+         a.iteration == b.iteration;
+}
+
+}  // namespace
+
+TEST_F(PlannerCore, ResultsComeInTheDocumentedOrderAndTopIsHonoured) {
+  PlannerParams p = small();
+  const PlanResult r = plan(p);
+  ASSERT_GE(r.grasps.size(), 2u) << r.reason;
+  EXPECT_LE(r.grasps.size(), 4u);
+  EXPECT_FALSE(r.parts.parts.empty());  // the source's parts were carried over
+  for (size_t i = 0; i + 1 < r.grasps.size(); ++i) {
+    const PlannedGrasp& a = r.grasps[i];
+    const PlannedGrasp& b = r.grasps[i + 1];
+    EXPECT_GT(a.outcome.quality.epsilon, 0.0);
+    // Predicted to fit before predicted not to; then by score (eq. 1 + part term).
+    EXPECT_GE(a.predictedFit, b.predictedFit) << i;
+    if (a.predictedFit == b.predictedFit) {
+      EXPECT_LE(a.score, b.score) << i;
+    }
+    EXPECT_NEAR(a.score, a.distance + p.partWeight * a.partOffset, 1e-12);
+  }
+  p.top = 1;
+  const PlanResult one = plan(p);
+  ASSERT_EQ(one.grasps.size(), 1u);
+  EXPECT_TRUE(sameGrasp(one.grasps[0], r.grasps[0]));
+}
+
+TEST_F(PlannerCore, ACancelStopsTheSearchBeforeItsBudgetIsSpent) {
+  PlannerParams p = small();
+  p.samples = 400;
+  p.iterations = 20000;
+  size_t last = 0, total = 0, cancelAt = 0;
+  auto progress = [&](size_t done, size_t all) {
+    last = done;
+    total = all;
+    if (cancelAt == 0 && done >= 10) cancelAt = done;
+    return cancelAt == 0;
+  };
+  EXPECT_THROW(plan(p, progress), Cancelled);
+  ASSERT_GT(cancelAt, 0u);
+  EXPECT_GE(last, cancelAt);      // the final report counts what was done
+  EXPECT_LT(last, total / 2) << "iterations done " << last << " of " << total;
+}
+
+TEST_F(PlannerCore, TheSameSeedGivesTheSameGraspsWithOneAndTwoThreads) {
+  PlannerParams p = small();
+  p.threads = 1;
+  const PlanResult a = plan(p);
+  p.threads = 2;
+  const PlanResult b = plan(p);
+  ASSERT_GE(a.grasps.size(), 1u) << a.reason;
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_TRUE(sameGrasp(a.grasps[i], b.grasps[i])) << i;
+    EXPECT_EQ(a.grasps[i].outcome.quality.epsilon, b.grasps[i].outcome.quality.epsilon) << i;
+  }
+  EXPECT_EQ(a.stats.stable, b.stats.stable);
+  EXPECT_EQ(a.stats.closed, b.stats.closed);
+}
+
+TEST_F(PlannerCore, ADifferentSeedGivesADifferentSearch) {
+  PlannerParams p = small();
+  p.top = 6;
+  const PlanResult a = plan(p);
+  p.seed = 2;
+  const PlanResult b = plan(p);
+  ASSERT_GE(a.grasps.size(), 1u) << a.reason;
+  ASSERT_GE(b.grasps.size(), 1u) << b.reason;
+  // Same budget, same work counted; but the grasps found are not the same ones.
+  EXPECT_EQ(a.stats.samples, b.stats.samples);
+  bool differ = a.grasps.size() != b.grasps.size() || a.stats.stable != b.stats.stable;
+  for (size_t i = 0; !differ && i < a.grasps.size(); ++i) differ = !sameGrasp(a.grasps[i], b.grasps[i]);
+  EXPECT_TRUE(differ) << "seed 1 and seed 2 found the same " << a.grasps.size() << " grasps";
+}
+
+}  // namespace semgrasp
