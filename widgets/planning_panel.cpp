@@ -21,6 +21,9 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   task_->setObjectName("planTask");
   plan_ = new QPushButton("Plan", this);
   plan_->setObjectName("plan");
+  search_ = new QPushButton("Search", this);
+  search_->setObjectName("search");
+  search_->setToolTip("The ceiling: sweep a grid of pre-grasps over the target and keep the stable ones that fit the task");
   cancel_ = new QPushButton("Cancel", this);
   cancel_->setObjectName("cancelPlan");
   accept_ = new QPushButton("Accept into database", this);
@@ -36,6 +39,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("task", task_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(plan_);
+  buttons->addWidget(search_);
   buttons->addWidget(cancel_);
   buttons->addWidget(progress_, 1);
   auto* layout = new QVBoxLayout(this);
@@ -45,6 +49,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(summary_);
   layout->addWidget(accept_);
   connect(plan_, &QPushButton::clicked, this, [this] { emit planRequested(target(), task()); });
+  connect(search_, &QPushButton::clicked, this, [this] { emit searchRequested(target(), task()); });
   connect(cancel_, &QPushButton::clicked, this, [this] { emit cancelRequested(); });
   connect(accept_, &QPushButton::clicked, this, [this] {
     if (selectedResult() >= 0) emit acceptRequested(selectedResult());
@@ -106,6 +111,7 @@ void PlanningPanel::selectResult(int row) {
 
 void PlanningPanel::updateButtons() {
   plan_->setEnabled(!running_ && target_->count() > 0 && task_->count() > 0);
+  search_->setEnabled(plan_->isEnabled());
   cancel_->setEnabled(running_);
   accept_->setEnabled(!running_ && selectedResult() >= 0);
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Planning on a target: pick the target and the task, run, watch the progress, cancel; the ranked
+// Planning on a target: pick the target and the task, run (Plan) or sweep the ceiling (Search),
+// watch the progress, cancel; the ranked
 // results (rank, epsilon, eq. 1 distance, whether the task constraint holds) appear in a table.
 // The panel only shows and asks; its owner runs the planner off the GUI thread.
 #include <QStringList>
@@ -39,6 +40,7 @@ class PlanningPanel : public QWidget {
   QComboBox* targetBox() const { return target_; }
   QComboBox* taskBox() const { return task_; }
   QPushButton* planButton() const { return plan_; }
+  QPushButton* searchButton() const { return search_; }
   QPushButton* cancelButton() const { return cancel_; }
   QPushButton* acceptButton() const { return accept_; }
   QProgressBar* progressBar() const { return progress_; }
@@ -47,6 +49,7 @@ class PlanningPanel : public QWidget {
 
  signals:
   void planRequested(const QString& target, const QString& task);
+  void searchRequested(const QString& target, const QString& task);
   void cancelRequested();
   void resultSelected(int row);
   void acceptRequested(int row);
@@ -58,6 +61,7 @@ class PlanningPanel : public QWidget {
   QComboBox* target_ = nullptr;
   QComboBox* task_ = nullptr;
   QPushButton* plan_ = nullptr;
+  QPushButton* search_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QPushButton* accept_ = nullptr;
   QProgressBar* progress_ = nullptr;

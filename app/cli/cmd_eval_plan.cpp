@@ -54,7 +54,7 @@ int run(const Argv& argv) {
       if (args.has("ceiling-" + o)) sweepArgv.insert(sweepArgv.end(), {"--" + o, args.str("ceiling-" + o)});
     for (const auto& f : kSweepFlags)
       if (args.flag(f)) sweepArgv.push_back("--" + f);
-    tp.sweep = sweepParams(Args(sweepArgv, kSweepFlags));
+    tp.sweep = sweepParams(Args(sweepArgv, kSweepFlags), tableCeilingSweep());
   }
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   std::printf("%s\n", planTableHeader().c_str());
@@ -77,8 +77,8 @@ int run(const Argv& argv) {
 }
 
 SEMGRASP_COMMAND(CommandInfo{"eval-plan", "the paper's Table 1: plan every task on every bundled target at a few yaws",
-                             "semgrasp eval-plan [--maps build/maps] [--yaws 0,90,200] [--iterations 12000] [--seed 1]\n"
-                             "                   [--samples 400] [--method orbit] [--top 2] [--offset-weight 2] [--part-weight 1]\n"
+                             "semgrasp eval-plan [--maps build/maps] [--yaws 0,90,200] [--iterations 3000] [--seed 1]\n"
+                             "                   [--samples 1600] [--method orbit] [--top 2] [--offset-weight 2] [--part-weight 1]\n"
                              "                   [--target-parts | --no-parts] [--no-ceiling] [--ceiling-lats ...] [--ceiling-lon-step ...]\n"
                              "                   [--ceiling-rolls ...] [--ceiling-spreads ...] [--ceiling-flexes ...] [--json FILE]\n"
                              "  --maps: a folder of source maps with exemplars (scripts/make-maps.sh makes it)\n"

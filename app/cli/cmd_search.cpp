@@ -21,9 +21,14 @@ int run(const Argv& argv) {
   const Args args(argv, flags);
   std::set<std::string> known = kSweepOptions;
   known.insert(kSweepFlags.begin(), kSweepFlags.end());
-  known.insert({"object", "task", "json", "image", "models", "hand"});
+  known.insert({"object", "task", "class", "json", "image", "models", "hand"});
   args.allowOnly(known);
-  const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
+  ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
+  if (args.has("class")) {
+    if (!object.info.objectClass.empty() && object.info.objectClass != args.str("class"))
+      throw InvalidArgument(object.info.name + " is a '" + object.info.objectClass + "', not a '" + args.str("class") + "'");
+    object.info.objectClass = args.str("class");
+  }
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   const SweepParams p = sweepParams(args);
@@ -66,14 +71,16 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "search", "the ceiling: sweep a grid of pre-grasps over an object; how many are stable and fit the task",
-    "semgrasp search --object OBJECT --task LABEL [--lats 0,15,30,45,60,75,88] [--lon-step 30]\n"
+    "semgrasp search --object OBJECT --task LABEL [--class CLASS] [--lats 0,15,30,45,60,75,88] [--lon-step 30]\n"
     "                [--rolls 0,45,...,315] [--spreads 0,0.8] [--flexes 0,0.6,1.2] [--no-part-aims]\n"
     "                [--jitter 0.3] [--seed 1] [--threads 0] [--keep 10] [--mu 0.5] [--no-table]\n"
     "                [--json FILE] [--image PNG] [--hand SIDECAR.json]\n"
-    "  Every approach direction (lat x lon) x roll x spread x pre-flexion x aim point (the bounding-box centre,\n"
-    "  a quarter of the height above and below it, each part region's centre) is moved in to contact and closed.\n"
+    "  Every approach direction (lat x lon) x roll x spread x pre-flexion x aim point (the bounding-box centre and\n"
+    "  each part region's centre; without parts, a quarter of the height above and below the centre) is moved in\n"
+    "  to contact and closed.\n"
     "  --jitter moves each grid point by up to that fraction of half a step, seeded by --seed. Fit is judged by the\n"
-    "  object's own part regions (not checkable on a bare mesh). Ctrl-C stops and reports (exit 130).",
+    "  object's own part regions (not checkable on a bare mesh, which needs --class for its tasks).\n"
+    "  Ctrl-C stops and reports (exit 130).",
     run});
 
 }  // namespace

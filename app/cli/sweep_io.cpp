@@ -30,8 +30,15 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return out;
 }
 
-SweepParams sweepParams(const Args& a) {
+SweepParams tableCeilingSweep() {
   SweepParams p;
+  p.grid.latDeg = {0.0, 20.0, 40.0, 60.0, 85.0};
+  p.grid.flexRad = {0.0, 1.0};
+  return p;
+}
+
+SweepParams sweepParams(const Args& a, SweepParams base) {
+  SweepParams p = std::move(base);
   if (a.has("lats")) p.grid.latDeg = parseNumberList(a.str("lats"), "--lats");
   p.grid.lonStepDeg = a.number("lon-step", p.grid.lonStepDeg);
   if (a.has("rolls")) p.grid.rollDeg = parseNumberList(a.str("rolls"), "--rolls");

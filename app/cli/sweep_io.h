@@ -15,7 +15,12 @@ namespace semgrasp::cli {
 // --jitter 0.3 --seed 1 --threads 0 --keep 10 --mu 0.5 --no-table
 extern const std::set<std::string> kSweepOptions;
 extern const std::set<std::string> kSweepFlags;
-SweepParams sweepParams(const Args& args);
+SweepParams sweepParams(const Args& args, SweepParams base = {});
+
+// The ceiling grid eval-plan uses beside Table 1: coarser than search's default so that the whole
+// table, ceilings included, runs in minutes: latitudes 0, 20, 40, 60, 85 and pre-flexions 0 and
+// 1.0 rad; the same longitudes, rolls, spreads and aims.
+SweepParams tableCeilingSweep();
 
 // "0,15,30" -> numbers; InvalidArgument naming `what` if any item is not a finite number.
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);

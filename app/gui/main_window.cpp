@@ -23,6 +23,7 @@
 #include <cstdio>
 
 #include "app/cli/plan_io.h"
+#include "app/cli/sweep_io.h"
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
 #include "app/gui/map_commands.h"
@@ -44,6 +45,7 @@ namespace semgrasp::app {
 MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) : QMainWindow(parent), hand_(std::move(hand)) {
   setWindowTitle("SemGrasp");
   pool_.setMaxThreadCount(1);
+  searchParams_ = cli::tableCeilingSweep();
   // The session's view, and beside it the plan's counterpart (main_window_compare.cpp).
   views_ = new QSplitter(Qt::Horizontal, this);
   auto captioned = [this](QLabel*& label, const char* name) {
@@ -92,6 +94,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   auto* planDock = addDock("Planning", "planning", planning_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(sphereDock, planDock);
   connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
+  connect(planning_, &widgets::PlanningPanel::searchRequested, this, &MainWindow::startSearch);
   connect(planning_->targetBox(), &QComboBox::textActivated, this, &MainWindow::setPlanTarget);
   connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
   connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });

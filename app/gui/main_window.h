@@ -20,6 +20,7 @@
 #include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
 #include "core/mesh/object_setup.h"
+#include "core/planning/grasp_sweep.h"
 
 class QAction;
 class QDockWidget;
@@ -136,6 +137,10 @@ class MainWindow : public QMainWindow {
   // the ranked results. showResult puts the target and the grasp in the 3-D view; acceptResult
   // stores it in the grasp database (databasePath()).
   void startPlanning(const QString& target, const QString& task);
+  // The ceiling on the target (its own frame, eval-plan's grid unless setSearchParams said
+  // otherwise): its fitting grasps are reviewed and accepted like planned ones.
+  void startSearch(const QString& target, const QString& task);
+  void setSearchParams(const SweepParams& p) { searchParams_ = p; }
   void cancelPlanning();
   bool planning() const;
   bool waitForPlanning(int timeoutMs);  // for scripts and tests: processes events meanwhile
@@ -206,7 +211,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<cli::PlanReport> report_;
   std::shared_ptr<const ObjectModel> planTarget_;
   int shownResult_ = -1;
-  std::unique_ptr<WorkerJob<cli::PlanReport>> planJob_;
+  std::unique_ptr<WorkerJob<cli::PlanReport>> planJob_;  // a plan or a search
+  SweepParams searchParams_;  // set from cli::tableCeilingSweep() in the constructor
   std::shared_ptr<const ObjectModel> pendingPlanTarget_;
   std::shared_ptr<const AffordanceMap> pendingPlanMap_, planMap_;  // what the results refer to
   std::unique_ptr<WorkerJob<AffordanceMap>> mapJob_;

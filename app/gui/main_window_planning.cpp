@@ -6,6 +6,7 @@
 #include <QStatusBar>
 
 #include "app/cli/plan_io.h"
+#include "app/cli/search_report.h"
 #include "app/gui/main_window.h"
 #include "app/gui/worker_job.h"
 #include "core/common/error.h"
@@ -48,6 +49,29 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   jobPoll_->start();
 }
 
+void MainWindow::startSearch(const QString& target, const QString& task) {
+  if (planJob_) return;
+  std::shared_ptr<const ObjectModel> object;
+  try {
+    ObjectModel o = loadAnyObject(target.toStdString());
+    if (map_) cli::adoptMapClass(o, *map_);
+    object = std::make_shared<const ObjectModel>(std::move(o));
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    planning_->setResults({}, lastError_);
+    return;
+  }
+  planning_->setRunning(true);
+  planning_->setResults({}, QString("searching %1 for %2…").arg(target, task));
+  pendingPlanTarget_ = object;
+  pendingPlanMap_ = nullptr;  // a search has no exemplar to show beside its grasps
+  planJob_ = std::make_unique<WorkerJob<cli::PlanReport>>(
+      [object, hand = hand_, params = searchParams_, taskName = task.toStdString()](const Progress& progress) {
+        return cli::searchAndReport(hand, *object, taskName, params, progress);
+      });
+  jobPoll_->start();
+}
+
 void MainWindow::cancelPlanning() {
   if (planJob_) planJob_->cancel();
 }
@@ -80,8 +104,15 @@ void MainWindow::finishPlanning() {
     row.constraint = QString::fromStdString(report_->json.at("grasps")[i].at("constraint").get<std::string>());
     rows.push_back(row);
   }
+  const bool search = report_->json.contains("search");
   const QString summary =
       r.grasps.empty() ? QString::fromStdString(r.reason)
+      : search ? QString("search: %1 pre-grasps closed, %2 stable, %3 fitting in %4 s; the best %5 shown")
+                     .arg(report_->json.at("closed").get<long>())
+                     .arg(report_->json.at("stable").get<long>())
+                     .arg(report_->json.at("fitting").get<long>())
+                     .arg(r.seconds, 0, 'f', 1)
+                     .arg(r.grasps.size())
                        : QString("%1 grasps in %2 s; heading %3° from one view; %4 states, %5 closed, %6 stable")
                              .arg(r.grasps.size())
                              .arg(r.seconds, 0, 'f', 1)

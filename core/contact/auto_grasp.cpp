@@ -9,6 +9,8 @@ namespace semgrasp {
 
 namespace {
 
+constexpr double kFreeStepShare = 0.8;  // a free-space step spends at most this share of the distance bound
+
 // True when joint `j` is `link`'s parent joint or an ancestor of it.
 bool drives(const HandModel& hand, int j, int link) {
   for (int pj = hand.links()[static_cast<size_t>(link)].parentJoint; pj >= 0;
@@ -118,6 +120,19 @@ FingerOutcome closeDof(const GraspWorld& world, HandState& s, const HandDof& dof
     }
     // No point of a moving link travels more than maxStepMotion in one step.
     const double dv = std::min(room, p.maxStepMotion / speed);
+    // Far from everything, a longer step cannot touch: no point of link l moves more than
+    // speed_l * dv, and a lower bound on its distance (less a margin) bounds that. Such a step
+    // needs no collision test, so a finger closing on air reaches its limit in a few jumps.
+    double freeDv = std::numeric_limits<double>::infinity();
+    const auto posesNow = hand.linkPoses(s);
+    for (size_t k = 0; k < phase.links.size() && freeDv > dv; ++k) {
+      const int l = phase.links[k];
+      freeDv = std::min(freeDv, kFreeStepShare * world.distanceLowerBound(l, posesNow[static_cast<size_t>(l)]) / phase.speed[k]);
+    }
+    if (freeDv > dv) {
+      s = advanced(s, std::min(room, freeDv));
+      continue;
+    }
     const HandState trial = advanced(s, dv);
     int hit = touching(trial);
     if (hit < 0) {

@@ -158,15 +158,27 @@ GraspWorld::~GraspWorld() = default;
 
 double GraspWorld::tableDistance(int link, const Eigen::Isometry3d& pose, Eigen::Vector3d* lowest) const {
   const TriangleMesh& mesh = hand_->links()[static_cast<size_t>(link)].mesh;
+  // Only the height of each vertex is needed: one row of the pose.
+  const Eigen::RowVector3d up = pose.linear().row(2);
+  const double z0 = pose.translation().z();
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& v : mesh.vertices) {
-    const Eigen::Vector3d p = pose * v;
-    if (p.z() < best) {
-      best = p.z();
-      if (lowest) *lowest = p;
+  size_t at = 0;
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const double z = up.dot(mesh.vertices[i]) + z0;
+    if (z < best) {
+      best = z;
+      at = i;
     }
   }
+  if (lowest && !mesh.vertices.empty()) *lowest = pose * mesh.vertices[at];
   return best - options_.tableZ;
+}
+
+bool GraspWorld::belowTable(int link, const Eigen::Isometry3d& pose) const {
+  // The link's bounding sphere clear of the table settles it without visiting the vertices.
+  const auto& s = samples_[static_cast<size_t>(link)];
+  if ((pose * s.centre).z() - s.radius > options_.tableZ) return false;
+  return tableDistance(link, pose, nullptr) < 0.0;
 }
 
 LinkDistance GraspWorld::linkDistance(int link, const Eigen::Isometry3d& pose) const {
@@ -213,14 +225,13 @@ double GraspWorld::distanceLowerBound(int link, const Eigen::Isometry3d& pose) c
 }
 
 bool GraspWorld::linkBelowTable(int link, const Eigen::Isometry3d& pose) const {
-  return options_.table && !hand_->links()[static_cast<size_t>(link)].mesh.empty() &&
-         tableDistance(link, pose, nullptr) < 0.0;
+  return options_.table && !hand_->links()[static_cast<size_t>(link)].mesh.empty() && belowTable(link, pose);
 }
 
 bool GraspWorld::linkTouches(int link, const Eigen::Isometry3d& pose) const {
   const auto& bvh = fcl_->links[static_cast<size_t>(link)];
   if (!bvh) return false;
-  if (options_.table && tableDistance(link, pose, nullptr) < 0.0) return true;
+  if (options_.table && belowTable(link, pose)) return true;
   fcl::CollisionRequestd req;
   fcl::CollisionResultd res;
   fcl::collide(bvh.get(), pose, fcl_->object.get(), Eigen::Isometry3d::Identity(), req, res);

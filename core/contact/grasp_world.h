@@ -72,6 +72,7 @@ class GraspWorld {
 
  private:
   double tableDistance(int link, const Eigen::Isometry3d& pose, Eigen::Vector3d* lowest) const;
+  bool belowTable(int link, const Eigen::Isometry3d& pose) const;
   struct Fcl;
   std::shared_ptr<const HandModel> hand_;
   std::unique_ptr<MeshQuery> objectQuery_;

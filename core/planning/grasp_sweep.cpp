@@ -42,9 +42,15 @@ std::vector<Eigen::Vector3d> sweepAims(const ObjectModel& object, const SweepGri
   const Eigen::AlignedBox3d box = object.mesh.bounds();
   const Eigen::Vector3d c = box.center();
   const double h = box.sizes().z();
-  std::vector<Eigen::Vector3d> cand{c, c + Eigen::Vector3d(0, 0, 0.25 * h), c - Eigen::Vector3d(0, 0, 0.25 * h)};
-  if (grid.partAims)
+  // With part regions, their centres are where a task's grasp is aimed; without, a quarter of the
+  // height above and below the centre stand in for them.
+  std::vector<Eigen::Vector3d> cand{c};
+  if (grid.partAims && !object.info.parts.empty()) {
     for (const PartRegion& p : object.info.parts) cand.push_back(p.box.center());
+  } else {
+    cand.push_back(c + Eigen::Vector3d(0, 0, 0.25 * h));
+    cand.push_back(c - Eigen::Vector3d(0, 0, 0.25 * h));
+  }
   std::vector<Eigen::Vector3d> aims;
   for (const auto& a : cand)
     if (std::none_of(aims.begin(), aims.end(), [&](const Eigen::Vector3d& b) { return (a - b).norm() < kAimMergeM; }))

@@ -6,8 +6,9 @@
 //
 // The grid: every approach direction of `latDeg` x longitudes every `lonStepDeg`, every roll of
 // `rollDeg` about the approach, every spread of `spreadRad`, every pre-flexion of `flexRad`, and
-// every aim point (the bounding-box centre, points a quarter of the height above and below it,
-// and the centre of every part region; aims closer than 5 mm are merged). For each, the palm
+// every aim point (the bounding-box centre and the centre of every part region, or on an object
+// without parts points a quarter of the height above and below the centre; aims closer than 5 mm
+// are merged). For each, the palm
 // starts on the approach line through the aim, outside the bounding sphere, moves in along the
 // approach axis until a link touches, and closes. With `jitter` > 0 each grid point is moved by up
 // to jitter x half a grid step (direction and roll), drawn from an RNG seeded by (seed, index), so

@@ -82,31 +82,44 @@ struct Judge {
     g.predictable = true;
     g.predictedFit = c.ok;
     g.predicted = c.detail;
+    g.shortfall = c.shortfall;
   }
 };
 
-// The prior's parts are estimates, so its prediction is conservative: a part the grasp must be
-// on is shortened at both ends of its long axis by `margin` of its length. (A part to keep clear
-// of, the opening, is left as it is: widened, it would rule out the wraps just below the rim
-// that the exemplars are.)
-std::vector<PartRegion> conservativeParts(const std::vector<PartRegion>& parts, const std::string& task, double margin) {
+// The prior's parts are estimates, so its prediction is conservative, by as much as the mapping
+// is uncertain: per axis, the relative difference of the target's and the source's bounding-box
+// sizes (0 on the source itself), at most `cap`. A part the grasp must be on is shortened by that
+// fraction at both ends of its long axis; the opening it must keep clear of is widened by it.
+std::vector<PartRegion> conservativeParts(const std::vector<PartRegion>& parts, const std::string& task,
+                                          const Eigen::Vector3d& margin) {
   std::vector<PartRegion> out = parts;
   const auto needed = partsOfTask(task);
   for (PartRegion& r : out) {
     if (std::find(needed.begin(), needed.end(), r.name) == needed.end()) continue;
-    if (task == "pour-water") continue;
     const Eigen::Vector3d size = r.box.sizes();
-    Eigen::Index axis = 0;
-    size.maxCoeff(&axis);
-    Eigen::Vector3d cut = Eigen::Vector3d::Zero();
-    cut[axis] = margin * size[axis];
-    r.box = Eigen::AlignedBox3d(r.box.min() + cut, r.box.max() - cut);
+    Eigen::Vector3d grow = Eigen::Vector3d::Zero();
+    if (task == "pour-water") {
+      grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>());
+    } else {
+      Eigen::Index axis = 0;
+      size.maxCoeff(&axis);
+      grow[axis] = -margin[axis] * size[axis];
+    }
+    r.box = Eigen::AlignedBox3d(r.box.min() - grow, r.box.max() + grow);
   }
   return out;
 }
 
+Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed, double cap) {
+  if (prior.onTarget || prior.empty()) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d s = prior.bounds.sizes(), t = placed.bounds.sizes();
+  Eigen::Vector3d m;
+  for (int i = 0; i < 3; ++i) m[i] = s[i] > 1e-9 ? std::min(cap, std::abs(t[i] / s[i] - 1.0)) : cap;
+  return m;
+}
+
 Judge makeJudge(const HandModel& hand, const std::string& task, const std::string& objectClass, const PlacedParts& placed,
-                double margin) {
+                const Eigen::Vector3d& margin) {
   Judge j{hand, task, {}, placed.frame.inverse(), false, false, {}};
   j.predicted.info.name = "the target (parts from the prior)";
   j.predicted.info.objectClass = objectClass;
@@ -386,25 +399,69 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
   const int threads = resolveThreadCount(p.threads);
   auto keepGoing = [&](size_t, size_t) { return !cancel.load(); };
-  // Part 1: the sampled pre-grasps, one output per worker, merged in sample order below.
-  const SampleCentre centre = sampleCentre(S, exemplar, placedPalm, judge, placed, prior, box);
+  // Part 1: the sampled pre-grasps, in rounds. Each round's grasps are merged in sample order,
+  // judged, and the best so far centre the next round (so the thread count changes nothing).
+  const SampleCentre first = sampleCentre(S, exemplar, placedPalm, judge, placed, prior, box);
   SampleSpread spread = p.spread;
   spread.table = p.table;
   GraspEvalParams gp = p.grasp;
   gp.quality.computeVolume = false;  // volume only for the kept grasps
-  std::vector<ChainOutput> sampled(static_cast<size_t>(std::max(1, threads)));
+  std::vector<ChainOutput> sampled;
+  std::vector<PlannedGrasp> kept;  // stable samples so far, in sample order
+  std::vector<SweepPose> posesOf(static_cast<size_t>(budget.samples));
   const uint64_t sampleSeed = p.seed + 0x632BE59BD9B4E019ull * (exemplarIndex + 1);
-  try {
-    parallelFor(static_cast<size_t>(budget.samples), threads, [&](size_t i, int worker) {
-      const SweepPose pose = localSample(centre, hand, spread, sampleSeed, i);
-      ChainOutput& o = sampled[static_cast<size_t>(worker)];
-      keepIfStable(S, closeSweepPose(world, pose, gp), 0.0, -1, static_cast<int>(i), o);
-      ++o.stats.samples;
-      done.fetch_add(1, std::memory_order_relaxed);
-    }, keepGoing);
-  } catch (const Cancelled&) {
-    return out;  // the caller sees `cancel` and throws
+  const int rounds = std::max(1, std::min(p.sampleRounds, budget.samples));
+  std::vector<SampleCentre> centres{first};
+  for (int round = 0; round < rounds && !cancel.load(); ++round) {
+    const size_t from = static_cast<size_t>(budget.samples) * static_cast<size_t>(round) / static_cast<size_t>(rounds);
+    const size_t to = static_cast<size_t>(budget.samples) * static_cast<size_t>(round + 1) / static_cast<size_t>(rounds);
+    std::vector<ChainOutput> outs(static_cast<size_t>(std::max(1, threads)));
+    try {
+      parallelFor(to - from, threads, [&](size_t k, int worker) {
+        const size_t i = from + k;
+        const SampleCentre& c = centres[k % centres.size()];
+        // Sample 0 is the exemplar's approach itself; later rounds never re-close their centres (i > 0).
+        posesOf[i] = localSample(c, hand, spread, sampleSeed, i);
+        ChainOutput& o = outs[static_cast<size_t>(worker)];
+        keepIfStable(S, closeSweepPose(world, posesOf[i], gp), 0.0, -1, static_cast<int>(i), o);
+        ++o.stats.samples;
+        done.fetch_add(1, std::memory_order_relaxed);
+      }, keepGoing);
+    } catch (const Cancelled&) {
+      return out;  // the caller sees `cancel` and throws
+    }
+    std::vector<PlannedGrasp> fresh;
+    for (auto& o : outs) {
+      for (auto& g : o.grasps) fresh.push_back(std::move(g));
+      o.grasps.clear();
+      sampled.push_back(std::move(o));
+    }
+    std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
+    for (auto& g : fresh) {
+      judge.apply(g);
+      kept.push_back(std::move(g));
+    }
+    // The next round's centres: predicted to fit first, then nearest to fitting, then eq. 1.
+    std::vector<const PlannedGrasp*> order;
+    for (const auto& g : kept) order.push_back(&g);
+    std::sort(order.begin(), order.end(), [](const PlannedGrasp* a, const PlannedGrasp* b) {
+      if (a->predictedFit != b->predictedFit) return a->predictedFit;
+      if (a->shortfall != b->shortfall) return a->shortfall < b->shortfall;
+      if (a->distance != b->distance) return a->distance < b->distance;
+      return a->iteration < b->iteration;
+    });
+    if (order.empty()) continue;  // nothing stable yet: the next round is centred as this one
+    centres.clear();
+    for (size_t e = 0; e < order.size() && static_cast<int>(e) < std::max(1, p.elites); ++e) {
+      SampleCentre c = first;
+      c.pose = posesOf[static_cast<size_t>(order[e]->iteration)];
+      c.aimHalf *= 0.5;
+      centres.push_back(c);
+    }
   }
+  ChainOutput all;
+  all.grasps = std::move(kept);
+  sampled.push_back(std::move(all));
   // Part 2: the annealing chains; each chain is one task, whatever the thread count.
   std::vector<ChainOutput> outs(static_cast<size_t>(p.chains));
   parallelFor(static_cast<size_t>(p.chains), std::min(threads, p.chains), [&](size_t c, int) {
@@ -425,9 +482,11 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   return out;
 }
 
-// The ranking: predicted to fit first (when asked), then the score, then a fixed order.
+// The ranking: predicted to fit first (when asked), of the others the nearest to fitting, then the
+// score, then a fixed order.
 bool ranksBefore(const PlannedGrasp& a, const PlannedGrasp& b, bool fitFirst) {
   if (fitFirst && a.predictedFit != b.predictedFit) return a.predictedFit;
+  if (fitFirst && !a.predictedFit && a.shortfall != b.shortfall) return a.shortfall < b.shortfall;  // nearer to fitting first
   if (a.score != b.score) return a.score < b.score;
   if (a.exemplar != b.exemplar) return a.exemplar < b.exemplar;
   if (a.chain != b.chain) return a.chain < b.chain;
@@ -460,7 +519,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
   if (!prior.empty()) r.parts = placeParts(prior, posedTarget, r.headingDeg);
   r.partsOnTarget = prior.onTarget && !prior.empty();
-  const Judge judge = makeJudge(hand, task, map.meta.objectClass, r.parts, prior.onTarget ? 0.0 : p.predictMargin);
+  const Judge judge = makeJudge(hand, task, map.meta.objectClass, r.parts, mappingMargin(prior, r.parts, p.predictMargin));
   WorldOptions wo;
   wo.table = p.table;
   const GraspWorld world(handPtr, posedTarget, wo);
@@ -510,7 +569,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     r.exemplars.push_back(searches[e].use);
     for (auto& g : searches[e].grasps) {
       g.exemplar = e;
-      judge.apply(g);
+      if (g.chain >= 0) judge.apply(g);  // samples were judged during their rounds
       g.score = g.distance + p.partWeight * g.partOffset;
       r.stats.predictedFit += g.predictedFit;
       all.push_back(std::move(g));

@@ -9,7 +9,9 @@
 //  3. a local search around that pose, in two parts sharing one budget: seeded pre-grasps sampled
 //     around the exemplar's approach (local_samples.h: direction, roll, spread and pre-flexion
 //     moved by Gaussian steps, aimed into the task's part as the part prior places it, moved in
-//     until they touch and closed), then an eigengrasp simulated-annealing search in 8-D (spread and flexion amplitudes plus a 6-D
+//     until they touch and closed) in rounds, each after the first centred on the best grasps so
+//     far (predicted to fit first, then nearest to fitting: the prior's shortfall), then an
+//     eigengrasp simulated-annealing search in 8-D (spread and flexion amplitudes plus a 6-D
 //     wrist offset) around that pose; promising states are closed (auto-grasp) and scored by
 //     epsilon; the stable ones are ranked by the paper's eq. 1 distance to the exemplar. The
 //     energy is a contact energy: with the wrist at the state and the fingers at the exemplar's
@@ -43,12 +45,14 @@ struct PlannerParams {
   uint64_t seed = 1;
   int chains = 2;                     // annealing chains (independent of the thread count)
   int threads = 0;                    // worker threads; 0: all cores
-  int iterations = 6000;              // per chain, shared by the exemplars
-  int samples = 1200;                 // sampled pre-grasps, shared by the exemplars
+  int iterations = 3000;              // per chain, shared by the exemplars
+  int samples = 1600;                 // sampled pre-grasps, shared by the exemplars
   SampleSpread spread;                // how far the samples reach from the exemplar's approach
+  int sampleRounds = 3;               // the samples come in rounds; after the first, each round is centred on the best so far
+  int elites = 4;                     // ... that many of them
   double partWeight = 1.0;            // ranking: eq. 1 metres per metre of the mean contact off the task part's centre
   bool fitFirst = true;               // grasps the part prior predicts to fit rank first
-  double predictMargin = 0.1;         // carried-over parts judged conservatively: this fraction of a part's size
+  double predictMargin = 0.15;        // carried-over parts are judged conservatively, by up to this fraction of a part's size
   double t0 = 8.0;                    // energy units (mm-like)
   double cooling = 6.0;
   double maxShiftM = 0.03;            // wrist offset range, each axis
@@ -75,6 +79,7 @@ struct PlannedGrasp {
   double score = 0.0;        // distance + partWeight * partOffset: the ranking key after the predicted fit
   bool predictable = false;  // the part prior could judge the task
   bool predictedFit = false; // ... and says it fits
+  double shortfall = 0.0;    // ... or how far from fitting it is (ConstraintCheck::shortfall)
   std::string predicted;     // the prior's check detail
   int chain = 0;             // annealing chain, or -1 for a sampled pre-grasp
   int iteration = 0;         // iteration, or the sample's index

@@ -52,6 +52,7 @@ ConstraintCheck contactsOn(const PartRegion& part, const std::vector<Contact>& c
   int off = 0;
   for (const Contact& c : contacts) off += !inBox(part.box, c.position, kSlack);
   r.ok = off == 0;
+  r.shortfall = static_cast<double>(off) / static_cast<double>(contacts.size());
   std::ostringstream os;
   os << (contacts.size() - static_cast<size_t>(off)) << " of " << contacts.size() << " contacts on the " << part.name;
   r.detail = os.str();
@@ -111,6 +112,7 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
         }
     ConstraintCheck r;
     r.ok = inside == 0;
+    r.shortfall = static_cast<double>(inside) / static_cast<double>(std::max<size_t>(1, poses.size()));
     r.detail = r.ok ? "no hand link over the opening" : std::to_string(inside) + " links over the opening (" + first + ")";
     return r;
   }
@@ -130,6 +132,7 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
     centre /= static_cast<double>(contacts.size());
     const bool centred = inBox(mid.box, centre, kSlack);
     where.ok = where.ok && centred;
+    where.shortfall += centred ? 0.0 : 1.0;
     std::ostringstream os;
     os << ", centre (" << std::fixed << std::setprecision(3) << centre.x() << ", " << centre.y() << ", " << centre.z() << ") "
        << (centred ? "in" : "outside") << " the " << mid.name;
@@ -138,10 +141,12 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
   ConstraintCheck r;
   if (task == "pull-push") {
     r.ok = where.ok && palm && fingers.size() == 3;
+    r.shortfall = where.shortfall + (palm ? 0.0 : 1.0) + static_cast<double>(3 - std::min<size_t>(3, fingers.size())) / 3.0;
     r.detail = where.detail + (palm ? ", palm touches" : ", palm does not touch") + ", " + std::to_string(fingers.size()) +
                " fingers touch (power grasp needs the palm and 3)";
   } else {
     r.ok = where.ok && !palm && !fingers.empty();
+    r.shortfall = where.shortfall + (palm ? 1.0 : 0.0) + (fingers.empty() ? 1.0 : 0.0);
     r.detail = where.detail + (palm ? ", palm touches" : ", palm free") + ", " + std::to_string(fingers.size()) +
                " fingers touch (hook grasp: fingers, no palm)";
   }

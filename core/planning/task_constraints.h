@@ -17,7 +17,9 @@ namespace semgrasp {
 
 struct ConstraintCheck {
   bool ok = false;
-  std::string detail;  // why it fails, or what was checked
+  std::string detail;      // why it fails, or what was checked
+  double shortfall = 1.0;  // 0 when ok; else how far from holding: one per unmet condition, fractions
+                           // for contacts off the part or links over the opening (searches climb it)
 };
 
 // The tasks known for a class ("mug" -> {"pour-water"}), empty for an unknown class.

@@ -32,7 +32,7 @@ class PlanCli : public ::testing::Test {
   static json plan(const std::string& name, std::vector<std::string> extra = {}) {
     const std::string out = dir_ + "/" + name + ".json";
     std::vector<std::string> a{"plan", "--map", map_, "--target", "ycb_025_mug", "--task", "pour-water", "--iterations", "300",
-                               "--seed", "3", "--json", out};
+                               "--samples", "60", "--seed", "3", "--json", out};
     a.insert(a.end(), extra.begin(), extra.end());
     EXPECT_EQ(runSemgrasp(a), 0);
     return json::parse(readFileBytes(out));
@@ -80,7 +80,7 @@ TEST_F(PlanCli, StepTwoRecoversTheHeadingOfATurnedTarget) {
 TEST_F(PlanCli, TwoPlanProcessesShareOneDatabase) {
   const std::string db = dir_ + "/shared.db";
   auto cmd = [&](int seed) {
-    return std::string(SEMGRASP_BIN) + " plan --map " + map_ + " --target ycb_025_mug --task pour-water --iterations 300 --seed " +
+    return std::string(SEMGRASP_BIN) + " plan --map " + map_ + " --target ycb_025_mug --task pour-water --iterations 300 --samples 60 --seed " +
            std::to_string(seed) + " --db " + db + " --json " + dir_ + "/proc" + std::to_string(seed) + ".json > /dev/null";
   };
   const std::string both = cmd(5) + " & a=$!; " + cmd(6) + "; b=$?; wait $a; exit $(( $? | b ))";
@@ -105,6 +105,35 @@ TEST_F(PlanCli, SameSeedSameGrasps) {
     EXPECT_EQ(a.at("grasps")[i].at("pose"), b.at("grasps")[i].at("pose"));
   }
   EXPECT_EQ(a.at("stats"), b.at("stats"));
+}
+
+// The paper's target is a bare scan: a mesh file with no object.json takes the map's class, and
+// its task fit is reported as not checkable (it has no parts), never as failed or as an error.
+TEST_F(PlanCli, PlansOnABareScanWithTheMapsClass) {
+  const std::string out = dir_ + "/bare.json";
+  ASSERT_EQ(runSemgrasp({"plan", "--map", map_, "--target", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--task",
+                         "pour-water", "--iterations", "300", "--samples", "60", "--json", out}),
+            0);
+  const json j = json::parse(readFileBytes(out));
+  EXPECT_FALSE(j.at("checkable").get<bool>());
+  EXPECT_EQ(j.at("part_prior").at("mode"), "source");  // the source's parts still guide the search
+  ASSERT_GE(j.at("grasps").size(), 1u);
+  for (const auto& g : j.at("grasps")) {
+    EXPECT_FALSE(g.at("constraint_ok").get<bool>());
+    EXPECT_NE(g.at("constraint").get<std::string>().find("not checkable"), std::string::npos) << g.at("constraint");
+  }
+}
+
+// --target-parts: a person who labelled the target lets the planner read its own parts.
+TEST_F(PlanCli, TargetPartsAreUsedOnRequest) {
+  const json j = plan("target-parts", {"--target-parts"});
+  EXPECT_EQ(j.at("part_prior").at("mode"), "target");
+  const json s = plan("source-parts");
+  EXPECT_EQ(s.at("part_prior").at("mode"), "source");
+  // A bare mesh has no parts to read.
+  EXPECT_EQ(runSemgrasp({"plan", "--map", map_, "--target", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--task",
+                         "pour-water", "--target-parts"}),
+            2);
 }
 
 TEST_F(PlanCli, RefusesWhatItCannotPlan) {

@@ -126,5 +126,49 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   EXPECT_EQ(dbPanel->shown().size(), 1u);
 }
 
+// Search beside Plan: the ceiling on the target, with progress and Cancel; its fitting grasps are
+// listed, shown on the target and accepted into the database like planned ones.
+TEST(PlanningGui, SearchFindsFittingGraspsThatAreReviewedAndAcceptedLikePlannedOnes) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  mugMapWithExemplar(w, "search");
+  widgets::PlanningPanel* panel = w.planningPanel();
+  SweepParams small;  // a few side approaches, as the search CLI test uses
+  small.grid.latDeg = {15.0};
+  small.grid.lonStepDeg = 90.0;
+  small.grid.rollDeg = {90.0, 270.0};
+  small.grid.spreadRad = {0.0};
+  small.grid.flexRad = {0.0, 0.6};
+  w.setSearchParams(small);
+  panel->targetBox()->setCurrentText("mug_wide");
+  ASSERT_TRUE(panel->searchButton()->isEnabled());
+  // Cancel stops it and leaves no result.
+  QTest::mouseClick(panel->searchButton(), Qt::LeftButton);
+  EXPECT_TRUE(w.planning());
+  EXPECT_FALSE(panel->searchButton()->isEnabled());
+  QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForPlanning(60000));
+  EXPECT_EQ(panel->summary()->text(), "cancelled");
+  QTest::mouseClick(panel->searchButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
+  const size_t n = w.planReport()->result.grasps.size();
+  ASSERT_GE(n, 1u) << panel->summary()->text().toStdString();
+  EXPECT_EQ(panel->results()->rowCount(), static_cast<int>(n));
+  EXPECT_TRUE(panel->summary()->text().startsWith("search:")) << panel->summary()->text().toStdString();
+  for (size_t i = 0; i < n; ++i) EXPECT_TRUE(w.planReport()->constraintOk[i]) << i;
+  panel->selectResult(0);
+  ASSERT_NE(w.object(), nullptr);
+  EXPECT_EQ(w.object()->info.name, "mug_wide");
+  EXPECT_GT(w.outcome().quality.epsilon, 0.0);
+  const std::string db = test::tempDir("gui-search-db") + "/grasps.db";
+  w.setDatabasePath(QString::fromStdString(db));
+  QTest::mouseClick(panel->acceptButton(), Qt::LeftButton);
+  const auto rows = GraspDatabase(db).find("mug_wide", "pour-water");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planReport()->result.grasps[0].outcome.quality.epsilon);
+}
+
 }  // namespace
 }  // namespace semgrasp
