@@ -103,7 +103,7 @@ std::string authorExemplars(const AffordanceMap& map, const ObjectModel& source,
 int run(const Argv& argv) {
   const Args args(argv);
   auto known = kMapBuildOptions;
-  known.insert({"cache", "json", "models", "methods", "trials", "yaw", "out", "stages", "yaws", "iterations", "seed", "hand"});
+  known.insert({"cache", "json", "models", "methods", "trials", "yaw", "out", "stages", "yaws", "iterations", "samples", "seed", "hand"});
   args.allowOnly(known);
   const std::set<std::string> stages = stagesFrom(args);
   const std::string models = modelsDirFrom(args);
@@ -117,6 +117,8 @@ int run(const Argv& argv) {
   tp.yaws = parseYawList(args.str("yaws", "0,90,200"));
   tp.planner.seed = static_cast<uint64_t>(args.integer("seed", 1));
   tp.planner.iterations = args.integer("iterations", tp.planner.iterations);
+  tp.planner.samples = args.integer("samples", tp.planner.samples);
+  tp.ceiling = false;  // the ceilings are eval-plan's measure; the demo shows the plans
   const std::string out = args.str("out", "demo-report");
   for (const char* sub : {"", "/maps", "/images", "/exemplars"}) fs::create_directories(out + sub);
   tp.imageDir = out + "/images";
@@ -181,7 +183,7 @@ SEMGRASP_COMMAND(CommandInfo{
     "demo", "headless main job: maps, exemplars, approach accuracy and planned grasps on every bundled target",
     "semgrasp demo [--out demo-report] [--stages approach,plan]\n"
     "              approach: [--methods paper,multiview+gravity,orbit] [--trials 2025 (0: all 8100)] [--yaw DEG]\n"
-    "              plan:     [--yaws 0,90,200] [--seed 1] [--iterations 12000]\n"
+    "              plan:     [--yaws 0,90,200] [--seed 1] [--iterations 3000] [--samples 3200]\n"
     "              [--cache DIR] [--json FILE] [map options as build-map: --step-deg --resolution --renderer --threads ...]\n"
     "  Maps are cached in --cache (default ~/.cache/semgrasp/maps) and rebuilt when the mesh or parameters change.\n"
     "  Exemplars come from models/objects/SOURCE/exemplars.txt. The report (report.md, report.json, images/)\n"

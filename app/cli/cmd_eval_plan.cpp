@@ -78,7 +78,7 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{"eval-plan", "the paper's Table 1: plan every task on every bundled target at a few yaws",
                              "semgrasp eval-plan [--maps build/maps] [--yaws 0,90,200] [--iterations 3000] [--seed 1]\n"
-                             "                   [--samples 1600] [--method orbit] [--top 2] [--offset-weight 2] [--part-weight 1]\n"
+                             "                   [--samples 3200] [--method orbit] [--top 2] [--offset-weight 2] [--part-weight 3]\n"
                              "                   [--target-parts | --no-parts] [--no-ceiling] [--ceiling-lats ...] [--ceiling-lon-step ...]\n"
                              "                   [--ceiling-rolls ...] [--ceiling-spreads ...] [--ceiling-flexes ...] [--json FILE]\n"
                              "  --maps: a folder of source maps with exemplars (scripts/make-maps.sh makes it)\n"

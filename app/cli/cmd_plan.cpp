@@ -67,8 +67,8 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 3000] [--chains 2] [--samples 1600] [--threads 0] [--method orbit] [--alpha 0.05]\n"
-    "              [--offset-weight 2] [--part-weight 1] [--target-parts | --no-parts] [--no-table] [--db DB]\n"
+    "              [--iterations 3000] [--chains 2] [--samples 3200] [--threads 0] [--method orbit] [--alpha 0.05]\n"
+    "              [--offset-weight 2] [--part-weight 3] [--target-parts | --no-parts] [--no-table] [--db DB]\n"
     "              [--json FILE] [--image PNG]\n"
     "  --target: a bundled name, an object folder, an object.json or a bare mesh (a bare mesh takes the map's class;\n"
     "  its task fit is then reported as not checkable). The planner reads the source's part regions carried over to\n"

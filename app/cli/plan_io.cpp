@@ -85,7 +85,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
     if (rep.checkable)
       c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
     else
-      c.detail = "not checkable: " + target.info.name + " has no part regions for " + task;
+      c.detail = target.info.name + " has no part regions for " + task;
     rep.constraintOk.push_back(c.ok);
     nlohmann::json j = graspJson(world, target, g.outcome, p.grasp);
     j["distance"] = g.distance;
@@ -132,6 +132,12 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
               {"grasps", grasps},
               {"seconds", r.seconds}};
   if (r.grasps.empty()) rep.json["reason"] = r.reason;
+  nlohmann::json placed = nlohmann::json::array();  // where the planner thought the parts are (its parts frame)
+  for (const PartRegion& part : r.parts.parts)
+    placed.push_back({{"name", part.name},
+                      {"min", {part.box.min().x(), part.box.min().y(), part.box.min().z()}},
+                      {"max", {part.box.max().x(), part.box.max().y(), part.box.max().z()}}});
+  rep.json["part_prior"]["parts"] = placed;
   const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
                               {"offset_weight", p.offsetWeight}, {"max_exemplars", p.maxExemplars},
                               {"samples", p.samples}, {"part_weight", p.partWeight}, {"fit_first", p.fitFirst},

@@ -94,7 +94,9 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
               const auto& g = rep.result.grasps[i];
               nlohmann::json gj{{"epsilon", g.outcome.quality.epsilon}, {"volume", g.outcome.quality.volume},
                                 {"distance", g.distance}, {"constraint_ok", rep.constraintOk[i]},
-                                {"constraint", rep.json.at("grasps")[i].at("constraint")}};
+                                {"constraint", rep.json.at("grasps")[i].at("constraint")},
+                                {"predicted_fit", rep.json.at("grasps")[i].at("predicted_fit")},
+                                {"found_by", rep.json.at("grasps")[i].at("found_by")}};
               if (i < images.size()) gj["image"] = images[i];
               gs.push_back(gj);
               if (i >= 2) continue;
@@ -112,6 +114,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             }
             row["grasps"] = gs;
             row["seconds"] = rep.result.seconds;
+            row["stats"] = rep.json.at("stats");
             row["heading_error_deg"] = std::abs(wrapLongitudeDeg(rep.result.headingDeg - yaw + 180.0) - 180.0);
             row["all_ok"] = ok;
             if (rep.result.grasps.empty()) row["reason"] = rep.result.reason;

@@ -69,14 +69,14 @@ struct Judge {
   bool usable = false;
   bool hasCentre = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   // world: the part's long axis
 
   void apply(PlannedGrasp& g) const {
     const auto& contacts = g.outcome.grasp.contacts;
-    if (hasCentre && !contacts.empty()) {
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
-      for (const Contact& c : contacts) m += c.position;
-      g.partOffset = (m / static_cast<double>(contacts.size()) - centre).norm();
-    }
+    // How far along the part's long axis the grasp reaches from the part's centre: a grasp shifted
+    // along a grip, or spread to its ends, is less sure to stay on it than a centred one.
+    if (hasCentre)
+      for (const Contact& c : contacts) g.partOffset = std::max(g.partOffset, std::abs((c.position - centre).dot(axis)));
     if (!usable) return;
     const ConstraintCheck c = checkTaskConstraintIn(task, predicted, hand, partsFromWorld, g.outcome.grasp.state, contacts);
     g.predictable = true;
@@ -120,7 +120,7 @@ Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed,
 
 Judge makeJudge(const HandModel& hand, const std::string& task, const std::string& objectClass, const PlacedParts& placed,
                 const Eigen::Vector3d& margin) {
-  Judge j{hand, task, {}, placed.frame.inverse(), false, false, {}};
+  Judge j{hand, task, {}, placed.frame.inverse(), false, false, {}, Eigen::Vector3d::UnitX()};
   j.predicted.info.name = "the target (parts from the prior)";
   j.predicted.info.objectClass = objectClass;
   j.predicted.info.parts = conservativeParts(placed.parts, task, margin);
@@ -129,6 +129,11 @@ Judge makeJudge(const HandModel& hand, const std::string& task, const std::strin
   if (const PartRegion* part = j.predicted.part(taskTargetPart(task))) {
     j.hasCentre = true;
     j.centre = placed.frame * part->box.center();
+    // The long axis of the task's part (grip_mid is as wide as the grip: take the grip's).
+    const PartRegion* along = j.predicted.part("grip") ? j.predicted.part("grip") : part;
+    Eigen::Index a = 0;
+    along->box.sizes().maxCoeff(&a);
+    j.axis = placed.frame.linear() * Eigen::Vector3d::Unit(a);
   }
   return j;
 }
@@ -410,11 +415,15 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   std::vector<PlannedGrasp> kept;  // stable samples so far, in sample order
   std::vector<SweepPose> posesOf(static_cast<size_t>(budget.samples));
   const uint64_t sampleSeed = p.seed + 0x632BE59BD9B4E019ull * (exemplarIndex + 1);
-  const int rounds = std::max(1, std::min(p.sampleRounds, budget.samples));
+  const size_t roundSize = static_cast<size_t>(std::max(1, p.roundSize));
   std::vector<SampleCentre> centres{first};
-  for (int round = 0; round < rounds && !cancel.load(); ++round) {
-    const size_t from = static_cast<size_t>(budget.samples) * static_cast<size_t>(round) / static_cast<size_t>(rounds);
-    const size_t to = static_cast<size_t>(budget.samples) * static_cast<size_t>(round + 1) / static_cast<size_t>(rounds);
+  long predictedFit = 0;
+  for (size_t from = 0, round = 0; from < static_cast<size_t>(budget.samples) && !cancel.load(); from += roundSize, ++round) {
+    if (round >= 2 && predictedFit >= p.enoughFit) {
+      done.fetch_add(static_cast<long>(budget.samples) - static_cast<long>(from), std::memory_order_relaxed);  // skipped: the bar completes
+      break;
+    }
+    const size_t to = std::min(static_cast<size_t>(budget.samples), from + roundSize);
     std::vector<ChainOutput> outs(static_cast<size_t>(std::max(1, threads)));
     try {
       parallelFor(to - from, threads, [&](size_t k, int worker) {
@@ -439,6 +448,7 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
     std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
     for (auto& g : fresh) {
       judge.apply(g);
+      predictedFit += g.predictedFit;
       kept.push_back(std::move(g));
     }
     // The next round's centres: predicted to fit first, then nearest to fitting, then eq. 1.
@@ -498,8 +508,8 @@ bool ranksBefore(const PlannedGrasp& a, const PlannedGrasp& b, bool fitFirst) {
 PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> handPtr, const TriangleMesh& posedTarget,
                              const std::string& task, const PlannerParams& p, const Progress& progress, const PartPrior& prior) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1 || p.samples < 0)
-    throw InvalidArgument("planner: chains, iterations, top and max exemplars must be positive, samples not negative");
+  if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1 || p.samples < 0 || p.roundSize < 1)
+    throw InvalidArgument("planner: chains, iterations, top, max exemplars and the round size must be positive, samples not negative");
   if (!(p.partWeight >= 0.0) || !std::isfinite(p.partWeight)) throw InvalidArgument("planner: the part weight must be a non-negative number");
   const HandModel& hand = *handPtr;
   PlanResult r;

@@ -10,7 +10,8 @@
 //     around the exemplar's approach (local_samples.h: direction, roll, spread and pre-flexion
 //     moved by Gaussian steps, aimed into the task's part as the part prior places it, moved in
 //     until they touch and closed) in rounds, each after the first centred on the best grasps so
-//     far (predicted to fit first, then nearest to fitting: the prior's shortfall), then an
+//     far (predicted to fit first, then nearest to fitting: the prior's shortfall), until enough
+//     are predicted to fit or the samples are spent, then an
 //     eigengrasp simulated-annealing search in 8-D (spread and flexion amplitudes plus a 6-D
 //     wrist offset) around that pose; promising states are closed (auto-grasp) and scored by
 //     epsilon; the stable ones are ranked by the paper's eq. 1 distance to the exemplar. The
@@ -46,11 +47,12 @@ struct PlannerParams {
   int chains = 2;                     // annealing chains (independent of the thread count)
   int threads = 0;                    // worker threads; 0: all cores
   int iterations = 3000;              // per chain, shared by the exemplars
-  int samples = 1600;                 // sampled pre-grasps, shared by the exemplars
+  int samples = 3200;                 // sampled pre-grasps at most, shared by the exemplars
   SampleSpread spread;                // how far the samples reach from the exemplar's approach
-  int sampleRounds = 3;               // the samples come in rounds; after the first, each round is centred on the best so far
+  int roundSize = 400;                // the samples come in rounds of this many; after the first, each is centred on the best so far
   int elites = 4;                     // ... that many of them
-  double partWeight = 1.0;            // ranking: eq. 1 metres per metre of the mean contact off the task part's centre
+  int enoughFit = 8;                  // after two rounds, stop sampling once this many stable grasps are predicted to fit
+  double partWeight = 3.0;            // ranking: eq. 1 metres per metre of partOffset
   bool fitFirst = true;               // grasps the part prior predicts to fit rank first
   double predictMargin = 0.15;        // carried-over parts are judged conservatively, by up to this fraction of a part's size
   double t0 = 8.0;                    // energy units (mm-like)
@@ -75,7 +77,7 @@ struct PlannedGrasp {
   GraspOutcome outcome;  // in the target's (posed) frame
   double distance = 0.0;  // eq. 1 to the exemplar
   double energy = 0.0;
-  double partOffset = 0.0;   // metres from the mean contact to the task part's centre (0 without one)
+  double partOffset = 0.0;   // metres: the farthest contact from the task part's centre along its long axis (0 without one)
   double score = 0.0;        // distance + partWeight * partOffset: the ranking key after the predicted fit
   bool predictable = false;  // the part prior could judge the task
   bool predictedFit = false; // ... and says it fits

@@ -13,6 +13,7 @@ namespace semgrasp {
 namespace {
 
 constexpr double kSlack = 0.005;  // contacts this close to a part's box count as on it
+constexpr double kShortfallPerMetre = 10.0;  // shortfall: 1 per unmet condition, plus this per metre off
 
 const PartRegion& needPart(const ObjectModel& o, const std::string& name, const std::string& task) {
   const PartRegion* p = o.part(name);
@@ -50,9 +51,14 @@ ConstraintCheck contactsOn(const PartRegion& part, const std::vector<Contact>& c
     return r;
   }
   int off = 0;
-  for (const Contact& c : contacts) off += !inBox(part.box, c.position, kSlack);
+  double worst = 0.0;  // metres beyond the box (and its slack) of the farthest contact off it
+  for (const Contact& c : contacts) {
+    if (inBox(part.box, c.position, kSlack)) continue;
+    ++off;
+    worst = std::max(worst, part.box.exteriorDistance(c.position) - kSlack);
+  }
   r.ok = off == 0;
-  r.shortfall = static_cast<double>(off) / static_cast<double>(contacts.size());
+  r.shortfall = r.ok ? 0.0 : static_cast<double>(off) / static_cast<double>(contacts.size()) + kShortfallPerMetre * worst;
   std::ostringstream os;
   os << (contacts.size() - static_cast<size_t>(off)) << " of " << contacts.size() << " contacts on the " << part.name;
   r.detail = os.str();
@@ -103,16 +109,23 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
     column.max().z() = std::numeric_limits<double>::infinity();
     const auto poses = hand.linkPoses(state);
     int inside = 0;
+    double depth = 0.0;  // how far in from the column's side the deepest vertex is, metres
     std::string first;
-    for (size_t l = 0; l < poses.size(); ++l)
-      for (const auto& v : hand.links()[l].mesh.vertices)
-        if (inBox(column, poses[l] * v, 0.0)) {
-          if (inside++ == 0) first = hand.links()[l].name;
-          break;
-        }
+    for (size_t l = 0; l < poses.size(); ++l) {
+      bool over = false;
+      for (const auto& v : hand.links()[l].mesh.vertices) {
+        const Eigen::Vector3d p = poses[l] * v;
+        if (!inBox(column, p, 0.0)) continue;
+        over = true;
+        depth = std::max(depth, std::min({p.x() - column.min().x(), column.max().x() - p.x(), p.y() - column.min().y(),
+                                          column.max().y() - p.y()}));
+      }
+      if (over && inside++ == 0) first = hand.links()[l].name;
+    }
     ConstraintCheck r;
     r.ok = inside == 0;
-    r.shortfall = static_cast<double>(inside) / static_cast<double>(std::max<size_t>(1, poses.size()));
+    r.shortfall = r.ok ? 0.0 : static_cast<double>(inside) / static_cast<double>(std::max<size_t>(1, poses.size())) +
+                                   kShortfallPerMetre * depth;
     r.detail = r.ok ? "no hand link over the opening" : std::to_string(inside) + " links over the opening (" + first + ")";
     return r;
   }

@@ -1,8 +1,10 @@
-// Planning time per bundled target and planner throughput (annealing states, auto-grasps and
-// epsilon evaluations per second), with the default parameters: 2 chains on 2 cores, 12,000
-// iterations each, the orbit estimator. Run by hand after scripts/make-maps.sh:
+// Planning time per bundled target and planner throughput (sampled pre-grasps, annealing states,
+// auto-grasps with tactile readings and epsilon per second), with the defaults and the source's
+// part regions carried over, as Table 1 is planned; and beside each, the ceiling sweep's cost
+// (search's default grid) on the same target. Run by hand after scripts/make-maps.sh:
 //   build/release/tests/bench/semgrasp_planner_bench [--maps build/maps] [benchmark flags]
-// One benchmark per (target, task) whose source map holds an exemplar of the task.
+// One BM_Plan per (target, task) whose source map holds an exemplar of the task; one BM_Search
+// per target.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "core/map/approach_methods.h"
 #include "core/map/map_io.h"
 #include "core/mesh/object_model.h"
+#include "core/planning/grasp_sweep.h"
 #include "core/planning/semantic_planner.h"
 #include "core/planning/task_constraints.h"
 
@@ -23,21 +26,40 @@ void planOnce(benchmark::State& state, const AffordanceMap* map, const ObjectMod
   static const auto hand = HandModel::loadDefault();
   PlannerParams p;
   p.estimator = approachMethod("orbit", map->meta.sphere.stepDeg);
+  const PartPrior prior = sourcePartPrior(loadObject(map->meta.objectName, SEMGRASP_MODEL_DIR));
   PlanStats total;
   double seconds = 0.0;
   size_t found = 0;
   for (auto _ : state) {
-    const PlanResult r = planSemanticGrasp(*map, hand, target->mesh, task, p);
+    const PlanResult r = planSemanticGrasp(*map, hand, target->mesh, task, p, {}, prior);
     total.states += r.stats.states;
+    total.samples += r.stats.samples;
     total.closed += r.stats.closed;
     total.stable += r.stats.stable;
     seconds += r.seconds;
     found = r.grasps.size();
   }
+  state.counters["samples_per_s"] = static_cast<double>(total.samples) / seconds;
   state.counters["states_per_s"] = static_cast<double>(total.states) / seconds;
   state.counters["autograsps_per_s"] = static_cast<double>(total.closed) / seconds;  // each with tactile and epsilon
   state.counters["stable_pct"] = 100.0 * static_cast<double>(total.stable) / static_cast<double>(std::max<long>(1, total.closed));
   state.counters["grasps"] = static_cast<double>(found);
+}
+
+void searchOnce(benchmark::State& state, const ObjectModel* target) {
+  static const auto hand = HandModel::loadDefault();
+  const SweepParams p;  // search's default grid, all cores
+  long closed = 0, stable = 0;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const SweepResult r = sweepGrasps(hand, *target, tasksOfClass(target->info.objectClass), p);
+    closed += r.closed;
+    stable += r.stable;
+    seconds += r.seconds;
+  }
+  state.counters["closes_per_s"] = static_cast<double>(closed) / seconds;
+  state.counters["closed"] = static_cast<double>(closed) / static_cast<double>(state.iterations());
+  state.counters["stable_pct"] = 100.0 * static_cast<double>(stable) / static_cast<double>(std::max<long>(1, closed));
 }
 
 }  // namespace
@@ -75,6 +97,10 @@ int main(int argc, char** argv) {
               ->Unit(benchmark::kSecond)
               ->UseRealTime()
               ->Iterations(2);
+      benchmark::RegisterBenchmark(("BM_Search/" + name).c_str(), searchOnce, o.get())
+          ->Unit(benchmark::kSecond)
+          ->UseRealTime()
+          ->Iterations(1);
       targets.push_back(std::move(o));
     }
   }

@@ -133,7 +133,7 @@ TEST_F(Cli, DemoBuildsCachesAndReportsEveryTarget) {
 TEST_F(Cli, DemoPlansEveryTaskAndReportsWithPictures) {
   const std::string report = dir_ + "/report_plan";
   ASSERT_EQ(runSemgrasp(with({"demo", "--stages", "plan", "--out", report, "--cache", dir_ + "/cache", "--yaws", "0",
-                              "--iterations", "800"},
+                              "--iterations", "800", "--samples", "400"},
                              kCoarse)),
             0);
   const json j = readJson(report + "/report.json");

@@ -120,7 +120,7 @@ TEST_F(PlanCli, PlansOnABareScanWithTheMapsClass) {
   ASSERT_GE(j.at("grasps").size(), 1u);
   for (const auto& g : j.at("grasps")) {
     EXPECT_FALSE(g.at("constraint_ok").get<bool>());
-    EXPECT_NE(g.at("constraint").get<std::string>().find("not checkable"), std::string::npos) << g.at("constraint");
+    EXPECT_NE(g.at("constraint").get<std::string>().find("no part regions"), std::string::npos) << g.at("constraint");
   }
 }
 
