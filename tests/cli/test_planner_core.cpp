@@ -70,9 +70,12 @@ TEST_F(PlannerCore, ResultsComeInTheDocumentedOrderAndTopIsHonoured) {
     const PlannedGrasp& a = r.grasps[i];
     const PlannedGrasp& b = r.grasps[i + 1];
     EXPECT_GT(a.outcome.quality.epsilon, 0.0);
-    // Predicted to fit before predicted not to; then by score (eq. 1 + part term).
+    // Predicted to fit before predicted not to; of the others the nearer to fitting first; then
+    // by score (eq. 1 + part term).
     EXPECT_GE(a.predictedFit, b.predictedFit) << i;
-    if (a.predictedFit == b.predictedFit) {
+    if (a.predictedFit == b.predictedFit && !a.predictedFit && a.shortfall != b.shortfall) {
+      EXPECT_LT(a.shortfall, b.shortfall) << i;
+    } else if (a.predictedFit == b.predictedFit) {
       EXPECT_LE(a.score, b.score) << i;
     }
     EXPECT_NEAR(a.score, a.distance + p.partWeight * a.partOffset, 1e-12);
