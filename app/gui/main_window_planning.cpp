@@ -113,13 +113,16 @@ void MainWindow::finishPlanning() {
                      .arg(report_->json.at("fitting").get<long>())
                      .arg(r.seconds, 0, 'f', 1)
                      .arg(r.grasps.size())
-                       : QString("%1 grasps in %2 s; heading %3° from one view; %4 states, %5 closed, %6 stable")
+                       : QString("%1 grasps in %2 s; heading %3° from one view; %4 samples and %5 annealing states, "
+                                 "%6 closed, %7 stable, %8 predicted to fit by the source's parts")
                              .arg(r.grasps.size())
                              .arg(r.seconds, 0, 'f', 1)
                              .arg(r.headingDeg, 0, 'f', 0)
+                             .arg(r.stats.samples)
                              .arg(r.stats.states)
                              .arg(r.stats.closed)
-                             .arg(r.stats.stable);
+                             .arg(r.stats.stable)
+                             .arg(r.stats.predictedFit);
   planning_->setResults(rows, summary);
   statusBar()->showMessage(summary);
   if (rows.empty()) updateCompare();
