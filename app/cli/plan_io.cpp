@@ -19,6 +19,21 @@ nlohmann::json exemplarsJson(const PlanResult& r) {
 }
 }  // namespace
 
+DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::string& task, const GraspOutcome& g,
+                 const GraspEvalParams& params, double distance, bool constraintOk) {
+  DbGrasp row;
+  row.object = target.info.name;
+  row.objectHash = target.mesh.contentHash();
+  row.label = task;
+  row.epsilon = g.quality.epsilon;
+  row.volume = g.quality.volume;
+  row.distance = distance;
+  nlohmann::json j = graspJson(world, target, g, params);
+  j["constraint_ok"] = constraintOk;
+  row.grasp = j.dump();
+  return row;
+}
+
 void adoptMapClass(ObjectModel& target, const AffordanceMap& map) {
   if (target.info.objectClass.empty()) {
     target.info.objectClass = map.meta.objectClass;
@@ -100,17 +115,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
     j["found_by"] = g.chain < 0 ? "sample" : "annealing";
     j["pose"] = j["wrist"];
     grasps.push_back(j);
-    DbGrasp row;
-    row.object = target.info.name;
-    row.objectHash = target.mesh.contentHash();
-    row.label = task;
-    row.epsilon = g.outcome.quality.epsilon;
-    row.volume = g.outcome.quality.volume;
-    row.distance = g.distance;
-    nlohmann::json ownJson = graspJson(world, target, own, p.grasp);
-    ownJson["constraint_ok"] = c.ok;
-    row.grasp = ownJson.dump();
-    rep.rows.push_back(std::move(row));
+    rep.rows.push_back(graspRow(world, target, task, own, p.grasp, g.distance, c.ok));
     if (i < imagePaths.size() && !imagePaths[i].empty()) saveGraspImage(world, g.outcome, imagePaths[i]);
   }
   rep.json = {{"target", target.info.name},

@@ -24,6 +24,11 @@ struct PlanReport {
   bool checkable = true;           // the target has the task's parts (a bare scan does not)
 };
 
+// The database row of a grasp on `target` (its own frame): object, hash, label, quality, and the
+// grasp JSON as `grasp --json` writes it with constraint_ok. Source and params are the caller's.
+DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::string& task, const GraspOutcome& g,
+                 const GraspEvalParams& params, double distance, bool constraintOk);
+
 // A target without a class (a bare scan) takes the map's; a target of another class is refused.
 void adoptMapClass(ObjectModel& target, const AffordanceMap& map);
 

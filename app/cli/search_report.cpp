@@ -1,6 +1,5 @@
 #include "app/cli/search_report.h"
 
-#include "app/cli/grasp_io.h"
 #include "app/cli/sweep_io.h"
 #include "core/common/error.h"
 
@@ -25,15 +24,7 @@ PlanReport searchAndReport(std::shared_ptr<const HandModel> hand, const ObjectMo
     pg.iteration = static_cast<int>(g.index);
     rep.result.grasps.push_back(pg);
     rep.constraintOk.push_back(g.constraintOk);
-    DbGrasp row;
-    row.object = target.info.name;
-    row.objectHash = target.mesh.contentHash();
-    row.label = task;
-    row.epsilon = g.outcome.quality.epsilon;
-    row.volume = g.outcome.quality.volume;
-    nlohmann::json gj = graspJson(world, target, g.outcome, params.grasp);
-    gj["constraint_ok"] = g.constraintOk;
-    row.grasp = gj.dump();
+    DbGrasp row = graspRow(world, target, task, g.outcome, params.grasp, 0.0, g.constraintOk);
     row.source = nlohmann::json{{"search", rep.json.at("grid")}, {"pregrasp_index", g.index}}.dump();
     row.params = rep.json.at("grid").dump();
     rep.rows.push_back(std::move(row));

@@ -87,6 +87,9 @@ class MainWindow : public QMainWindow {
   // userModelsDir()/objects and are found by name after the bundled ones.
   static QString userModelsDir();
   static ObjectModel loadAnyObject(const std::string& nameOrPath);  // throws as loadObject
+  // A plan's or a search's target, with the map's class when it has none; null (the panel says
+  // why) when it cannot be loaded.
+  std::shared_ptr<const ObjectModel> loadJobTarget(const QString& target);
   // A bare mesh's class, scale and upright rotation: the session object is set up again.
   bool applyObjectSetup(const ObjectSetup& setup);
   bool saveObjectTo(const QString& modelsDir);  // as modelsDir/objects/<name>/object.json

@@ -20,18 +20,22 @@ namespace semgrasp::app {
 
 bool MainWindow::planning() const { return planJob_ != nullptr; }
 
-void MainWindow::startPlanning(const QString& target, const QString& task) {
-  if (planJob_ || !map_) return;
-  std::shared_ptr<const ObjectModel> object;
+std::shared_ptr<const ObjectModel> MainWindow::loadJobTarget(const QString& target) {
   try {
     ObjectModel o = loadAnyObject(target.toStdString());
-    cli::adoptMapClass(o, *map_);  // a bare scan takes the map's class
-    object = std::make_shared<const ObjectModel>(std::move(o));
+    if (map_) cli::adoptMapClass(o, *map_);  // a bare scan takes the map's class
+    return std::make_shared<const ObjectModel>(std::move(o));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     planning_->setResults({}, lastError_);
-    return;
+    return nullptr;
   }
+}
+
+void MainWindow::startPlanning(const QString& target, const QString& task) {
+  if (planJob_ || !map_) return;
+  const std::shared_ptr<const ObjectModel> object = loadJobTarget(target);
+  if (!object) return;
   planning_->setRunning(true);
   planning_->setResults({}, QString("planning %1 on %2…").arg(task, target));
   // A copy: the person may keep editing the map, and the results refer to this one's exemplars.
@@ -51,16 +55,8 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
 
 void MainWindow::startSearch(const QString& target, const QString& task) {
   if (planJob_) return;
-  std::shared_ptr<const ObjectModel> object;
-  try {
-    ObjectModel o = loadAnyObject(target.toStdString());
-    if (map_) cli::adoptMapClass(o, *map_);
-    object = std::make_shared<const ObjectModel>(std::move(o));
-  } catch (const std::exception& e) {
-    lastError_ = QString::fromStdString(e.what());
-    planning_->setResults({}, lastError_);
-    return;
-  }
+  const std::shared_ptr<const ObjectModel> object = loadJobTarget(target);
+  if (!object) return;
   planning_->setRunning(true);
   planning_->setResults({}, QString("searching %1 for %2…").arg(target, task));
   pendingPlanTarget_ = object;
