@@ -1,5 +1,6 @@
 // semgrasp plan: the paper's three steps on a target: retrieve the exemplar, estimate the approach
-// and move to the exemplar's direction, then anneal and rank stable grasps by eq. 1.
+// and move to the exemplar's direction, then search locally (sampled pre-grasps and annealing) and
+// rank the stable grasps by the carried-over parts and eq. 1.
 #include <cstdio>
 
 #include "app/cli/commands.h"
@@ -65,7 +66,7 @@ int run(const Argv& argv) {
 }
 
 SEMGRASP_COMMAND(CommandInfo{
-    "plan", "plan semantic grasps on a target: exemplar, approach estimate, annealing, ranking by eq. 1",
+    "plan", "plan semantic grasps on a target: exemplar, approach estimate, local search, ranking by parts and eq. 1",
     "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
     "              [--iterations 3000] [--chains 2] [--samples 3200] [--threads 0] [--method orbit] [--alpha 0.05]\n"
     "              [--offset-weight 2] [--part-weight 3] [--target-parts | --no-parts] [--no-table] [--db DB]\n"
