@@ -12,6 +12,7 @@
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
 #include "core/contact/grasp_placement.h"
+#include "core/planning/fit_prediction.h"
 #include "core/planning/grasp_distance.h"
 #include "core/planning/task_constraints.h"
 
@@ -59,83 +60,14 @@ std::vector<int> freePadCells(const HandModel& hand, const std::vector<double>& 
 
 constexpr double kBackOffStepM = 0.005;  // a colliding state backs off along its approach by this much at a time
 
-// What the part prior says of a closed grasp: whether it fits the task, and how far its mean
-// contact is from the centre of the task's part.
-struct Judge {
-  const HandModel& hand;
-  std::string task;
-  ObjectModel predicted;  // the class and the placed parts; no mesh
-  Eigen::Isometry3d partsFromWorld = Eigen::Isometry3d::Identity();
-  bool usable = false;
-  bool hasCentre = false;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   // world: the part's long axis
-
-  void apply(PlannedGrasp& g) const {
-    const auto& contacts = g.outcome.grasp.contacts;
-    // How far along the part's long axis the grasp reaches from the part's centre: a grasp shifted
-    // along a grip, or spread to its ends, is less sure to stay on it than a centred one.
-    if (hasCentre)
-      for (const Contact& c : contacts) g.partOffset = std::max(g.partOffset, std::abs((c.position - centre).dot(axis)));
-    if (!usable) return;
-    const ConstraintCheck c = checkTaskConstraintIn(task, predicted, hand, partsFromWorld, g.outcome.grasp.state, contacts);
-    g.predictable = true;
-    g.predictedFit = c.ok;
-    g.predicted = c.detail;
-    g.shortfall = c.shortfall;
-  }
-};
-
-// The prior's parts are estimates, so its prediction is conservative, by as much as the mapping
-// is uncertain: per axis, the relative difference of the target's and the source's bounding-box
-// sizes (0 on the source itself), at most `cap`. A part the grasp must be on is shortened by that
-// fraction at both ends of its long axis; the opening it must keep clear of is widened by it.
-std::vector<PartRegion> conservativeParts(const std::vector<PartRegion>& parts, const std::string& task,
-                                          const Eigen::Vector3d& margin) {
-  std::vector<PartRegion> out = parts;
-  const auto needed = partsOfTask(task);
-  for (PartRegion& r : out) {
-    if (std::find(needed.begin(), needed.end(), r.name) == needed.end()) continue;
-    const Eigen::Vector3d size = r.box.sizes();
-    Eigen::Vector3d grow = Eigen::Vector3d::Zero();
-    if (task == "pour-water") {
-      grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>());
-    } else {
-      Eigen::Index axis = 0;
-      size.maxCoeff(&axis);
-      grow[axis] = -margin[axis] * size[axis];
-    }
-    r.box = Eigen::AlignedBox3d(r.box.min() - grow, r.box.max() + grow);
-  }
-  return out;
-}
-
-Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed, double cap) {
-  if (prior.onTarget || prior.empty()) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d s = prior.bounds.sizes(), t = placed.bounds.sizes();
-  Eigen::Vector3d m;
-  for (int i = 0; i < 3; ++i) m[i] = s[i] > 1e-9 ? std::min(cap, std::abs(t[i] / s[i] - 1.0)) : cap;
-  return m;
-}
-
-Judge makeJudge(const HandModel& hand, const std::string& task, const std::string& objectClass, const PlacedParts& placed,
-                const Eigen::Vector3d& margin) {
-  Judge j{hand, task, {}, placed.frame.inverse(), false, false, {}, Eigen::Vector3d::UnitX()};
-  j.predicted.info.name = "the target (parts from the prior)";
-  j.predicted.info.objectClass = objectClass;
-  j.predicted.info.parts = conservativeParts(placed.parts, task, margin);
-  const auto tasks = tasksOfClass(objectClass);
-  j.usable = !placed.parts.empty() && std::find(tasks.begin(), tasks.end(), task) != tasks.end() && taskCheckable(task, j.predicted);
-  if (const PartRegion* part = j.predicted.part(taskTargetPart(task))) {
-    j.hasCentre = true;
-    j.centre = placed.frame * part->box.center();
-    // The long axis of the task's part (grip_mid is as wide as the grip: take the grip's).
-    const PartRegion* along = j.predicted.part("grip") ? j.predicted.part("grip") : part;
-    Eigen::Index a = 0;
-    along->box.sizes().maxCoeff(&a);
-    j.axis = placed.frame.linear() * Eigen::Vector3d::Unit(a);
-  }
-  return j;
+// The part prior's verdict on a kept grasp, in the grasp's own fields.
+void judge(const FitPrediction& fit, PlannedGrasp& g) {
+  const FitVerdict v = fit.judge(g.outcome.grasp.state, g.outcome.grasp.contacts);
+  g.partOffset = v.partOffset;
+  g.predictable = v.predictable;
+  g.predictedFit = v.fits;
+  g.predicted = v.detail;
+  g.shortfall = v.shortfall;
 }
 
 struct Search {
@@ -347,7 +279,7 @@ struct Budget {
 // The centre of the samples: the exemplar's approach on the target, aimed at the task's part
 // when the prior places one, else at the exemplar's own contacts carried over by proportions,
 // else where its approach line passes the target's centre.
-SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const Eigen::Isometry3d& palm, const Judge& judge,
+SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const Eigen::Isometry3d& palm, const FitPrediction& fit,
                           const PlacedParts& placed, const PartPrior& prior, const Eigen::AlignedBox3d& box) {
   SampleCentre c;
   approachOfPalm(palm, &c.pose.direction, &c.pose.rollDeg);
@@ -362,7 +294,7 @@ SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const 
   const Eigen::Vector3d onLine = palm.translation() + axis * axis.dot(box.center() - palm.translation());
   c.pose.aim = onLine;
   c.aimHalf = 0.1 * box.sizes();
-  const PartRegion* part = judge.predicted.part(taskTargetPart(judge.task));
+  const PartRegion* part = fit.part(taskTargetPart(fit.task()));
   if (part != nullptr) {
     c.pose.aim = placed.frame * part->box.center();
     c.aimAxes = placed.frame.linear();
@@ -380,7 +312,7 @@ SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const 
 
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
                                     const SemanticGrasp& exemplar, size_t exemplarIndex, ExemplarUse use, double headingDeg,
-                                    const PlannerParams& p, const Budget& budget, const Judge& judge, const PlacedParts& placed,
+                                    const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
                                     const PartPrior& prior, std::atomic<long>& done, std::atomic<bool>& cancel) {
   ExemplarSearch out;
   use.adjusted = {exemplar.direction.latDeg, wrapLongitudeDeg(exemplar.direction.lonDeg + headingDeg)};
@@ -406,7 +338,7 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   auto keepGoing = [&](size_t, size_t) { return !cancel.load(); };
   // Part 1: the sampled pre-grasps, in rounds. Each round's grasps are merged in sample order,
   // judged, and the best so far centre the next round (so the thread count changes nothing).
-  const SampleCentre first = sampleCentre(S, exemplar, placedPalm, judge, placed, prior, box);
+  const SampleCentre first = sampleCentre(S, exemplar, placedPalm, fit, placed, prior, box);
   SampleSpread spread = p.spread;
   spread.table = p.table;
   GraspEvalParams gp = p.grasp;
@@ -447,7 +379,7 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
     }
     std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
     for (auto& g : fresh) {
-      judge.apply(g);
+      judge(fit, g);
       predictedFit += g.predictedFit;
       kept.push_back(std::move(g));
     }
@@ -529,7 +461,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
   if (!prior.empty()) r.parts = placeParts(prior, posedTarget, r.headingDeg);
   r.partsOnTarget = prior.onTarget && !prior.empty();
-  const Judge judge = makeJudge(hand, task, map.meta.objectClass, r.parts, mappingMargin(prior, r.parts, p.predictMargin));
+  const FitPrediction fit(hand, task, map.meta.objectClass, r.parts, mappingMargin(prior, r.parts, p.predictMargin));
   WorldOptions wo;
   wo.table = p.table;
   const GraspWorld world(handPtr, posedTarget, wo);
@@ -546,7 +478,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     try {
       for (size_t e = 0; e < exemplars.size() && !cancel.load(); ++e)
         searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], e, {ex[e].first, ex[e].second, {}, {}},
-                                                r.headingDeg, p, budget, judge, r.parts, prior, done, cancel));
+                                                r.headingDeg, p, budget, fit, r.parts, prior, done, cancel));
     } catch (...) {
       failure = std::current_exception();
     }
@@ -579,7 +511,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     r.exemplars.push_back(searches[e].use);
     for (auto& g : searches[e].grasps) {
       g.exemplar = e;
-      if (g.chain >= 0) judge.apply(g);  // samples were judged during their rounds
+      if (g.chain >= 0) judge(fit, g);  // samples were judged during their rounds
       g.score = g.distance + p.partWeight * g.partOffset;
       r.stats.predictedFit += g.predictedFit;
       all.push_back(std::move(g));

@@ -1,0 +1,75 @@
+#include "core/planning/fit_prediction.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/planning/task_constraints.h"
+
+namespace semgrasp {
+
+namespace {
+
+std::vector<PartRegion> conservativeParts(const std::vector<PartRegion>& parts, const std::string& task,
+                                          const Eigen::Vector3d& margin) {
+  std::vector<PartRegion> out = parts;
+  const auto needed = partsOfTask(task);
+  for (PartRegion& r : out) {
+    if (std::find(needed.begin(), needed.end(), r.name) == needed.end()) continue;
+    const Eigen::Vector3d size = r.box.sizes();
+    Eigen::Vector3d grow = Eigen::Vector3d::Zero();
+    if (task == "pour-water") {  // the opening to keep clear of: wider
+      grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>());
+    } else {  // a part to be on: shorter at both ends of its long axis
+      Eigen::Index axis = 0;
+      size.maxCoeff(&axis);
+      grow[axis] = -margin[axis] * size[axis];
+    }
+    r.box = Eigen::AlignedBox3d(r.box.min() - grow, r.box.max() + grow);
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed, double cap) {
+  if (prior.onTarget || prior.empty()) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d s = prior.bounds.sizes(), t = placed.bounds.sizes();
+  Eigen::Vector3d m;
+  for (int i = 0; i < 3; ++i) m[i] = s[i] > 1e-9 ? std::min(cap, std::abs(t[i] / s[i] - 1.0)) : cap;
+  return m;
+}
+
+FitPrediction::FitPrediction(const HandModel& hand, const std::string& task, const std::string& objectClass,
+                             const PlacedParts& placed, const Eigen::Vector3d& margin)
+    : hand_(hand), task_(task), partsFromWorld_(placed.frame.inverse()) {
+  predicted_.info.name = "the target (parts from the prior)";
+  predicted_.info.objectClass = objectClass;
+  predicted_.info.parts = conservativeParts(placed.parts, task, margin);
+  const auto tasks = tasksOfClass(objectClass);
+  usable_ = !placed.parts.empty() && std::find(tasks.begin(), tasks.end(), task) != tasks.end() && taskCheckable(task, predicted_);
+  if (const PartRegion* p = predicted_.part(taskTargetPart(task))) {
+    hasCentre_ = true;
+    centre_ = placed.frame * p->box.center();
+    // The long axis of the task's part (grip_mid is as wide as the grip: take the grip's).
+    const PartRegion* along = predicted_.part("grip") ? predicted_.part("grip") : p;
+    Eigen::Index a = 0;
+    along->box.sizes().maxCoeff(&a);
+    axis_ = placed.frame.linear() * Eigen::Vector3d::Unit(a);
+  }
+}
+
+FitVerdict FitPrediction::judge(const HandState& state, const std::vector<Contact>& contacts) const {
+  FitVerdict v;
+  // A grasp shifted along a grip, or spread to its ends, is less sure to stay on it than a centred one.
+  if (hasCentre_)
+    for (const Contact& c : contacts) v.partOffset = std::max(v.partOffset, std::abs((c.position - centre_).dot(axis_)));
+  if (!usable_) return v;
+  const ConstraintCheck c = checkTaskConstraintIn(task_, predicted_, hand_, partsFromWorld_, state, contacts);
+  v.predictable = true;
+  v.fits = c.ok;
+  v.detail = c.detail;
+  v.shortfall = c.shortfall;
+  return v;
+}
+
+}  // namespace semgrasp
