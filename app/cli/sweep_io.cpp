@@ -58,7 +58,7 @@ SweepParams sweepParams(const Args& a, SweepParams base) {
 }
 
 std::string describeSweepGrid(const ObjectModel& object, const SweepParams& p) {
-  const size_t lons = static_cast<size_t>(std::max(1L, std::lround(360.0 / p.grid.lonStepDeg)));
+  const size_t lons = static_cast<size_t>(sweepLongitudes(p.grid));
   const size_t aims = sweepAims(object, p.grid).size();
   std::ostringstream os;
   os << p.grid.latDeg.size() << " latitudes x " << lons << " longitudes x " << p.grid.rollDeg.size() << " rolls x "

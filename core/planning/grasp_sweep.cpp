@@ -23,11 +23,6 @@ void requireFinite(const std::vector<double>& v, const char* what) {
     if (!std::isfinite(x)) throw InvalidArgument(std::string("sweep grid: ") + what + " holds a value that is not finite");
 }
 
-int lonCount(const SweepGrid& g) {
-  if (!(g.lonStepDeg > 0.0) || g.lonStepDeg > 360.0) throw InvalidArgument("sweep grid: the longitude step must be in (0, 360] degrees");
-  return std::max(1, static_cast<int>(std::lround(360.0 / g.lonStepDeg)));
-}
-
 // The step between neighbouring values of a sorted grid axis (for the jitter); 0 for one value.
 double axisStep(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -37,6 +32,11 @@ double axisStep(std::vector<double> v) {
 }
 
 }  // namespace
+
+int sweepLongitudes(const SweepGrid& g) {
+  if (!(g.lonStepDeg > 0.0) || g.lonStepDeg > 360.0) throw InvalidArgument("sweep grid: the longitude step must be in (0, 360] degrees");
+  return std::max(1, static_cast<int>(std::lround(360.0 / g.lonStepDeg)));
+}
 
 std::vector<Eigen::Vector3d> sweepAims(const ObjectModel& object, const SweepGrid& grid) {
   const Eigen::AlignedBox3d box = object.mesh.bounds();
@@ -67,7 +67,7 @@ std::vector<SweepPose> sweepPoses(const ObjectModel& object, const SweepParams& 
   for (double lat : g.latDeg)
     if (lat < -90.0 || lat > 90.0) throw InvalidArgument("sweep grid: latitudes must be within [-90, 90] degrees");
   if (!(p.jitter >= 0.0 && p.jitter <= 1.0)) throw InvalidArgument("sweep: jitter must be within [0, 1]");
-  const int lons = lonCount(g);
+  const int lons = sweepLongitudes(g);
   const auto aims = sweepAims(object, g);
   const double latHalf = 0.5 * axisStep(g.latDeg), rollHalf = 0.5 * axisStep(g.rollDeg), lonHalf = 0.5 * g.lonStepDeg;
   std::vector<SweepPose> poses;

@@ -76,6 +76,9 @@ struct SweepResult {
   bool cancelled = false;
 };
 
+// How many longitudes the grid has (360 / lonStepDeg, rounded); InvalidArgument for a bad step.
+int sweepLongitudes(const SweepGrid& grid);
+
 // The aim points the grid uses on `object` (deduplicated, in a fixed order).
 std::vector<Eigen::Vector3d> sweepAims(const ObjectModel& object, const SweepGrid& grid);
 // Every grid point, in index order.

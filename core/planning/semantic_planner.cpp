@@ -411,13 +411,7 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   });
   for (auto* list : {&sampled, &outs})
     for (auto& o : *list) {
-      out.stats.states += o.stats.states;
-      out.stats.collisions += o.stats.collisions;
-      out.stats.backedOff += o.stats.backedOff;
-      out.stats.closed += o.stats.closed;
-      out.stats.withContacts += o.stats.withContacts;
-      out.stats.stable += o.stats.stable;
-      out.stats.samples += o.stats.samples;
+      out.stats.add(o.stats);
       for (auto& g : o.grasps) out.grasps.push_back(std::move(g));
     }
   out.use = use;
@@ -500,14 +494,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   // Judge, score and merge in a fixed order; drop near-duplicates.
   std::vector<PlannedGrasp> all;
   for (size_t e = 0; e < searches.size(); ++e) {
-    const PlanStats& st = searches[e].stats;
-    r.stats.states += st.states;
-    r.stats.collisions += st.collisions;
-    r.stats.backedOff += st.backedOff;
-    r.stats.closed += st.closed;
-    r.stats.withContacts += st.withContacts;
-    r.stats.stable += st.stable;
-    r.stats.samples += st.samples;
+    r.stats.add(searches[e].stats);  // predictedFit is counted below, once every grasp is judged
     r.exemplars.push_back(searches[e].use);
     for (auto& g : searches[e].grasps) {
       g.exemplar = e;

@@ -98,6 +98,17 @@ struct PlanStats {
   long states = 0, collisions = 0, backedOff = 0, closed = 0, withContacts = 0, stable = 0;
   long samples = 0;          // sampled pre-grasps closed
   long predictedFit = 0;     // stable grasps the part prior predicts to fit
+
+  void add(const PlanStats& o) {
+    states += o.states;
+    collisions += o.collisions;
+    backedOff += o.backedOff;
+    closed += o.closed;
+    withContacts += o.withContacts;
+    stable += o.stable;
+    samples += o.samples;
+    predictedFit += o.predictedFit;
+  }
 };
 
 struct PlanResult {
