@@ -64,7 +64,7 @@ PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, do
         c.note = "the source object " + map.meta.objectName + " found is not the one the map was built on: no part prior";
       } else {
         c.prior = sourcePartPrior(source);
-        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions";
+        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions and the target's geometry (symmetry, ends)";
       }
     } catch (const Error& e) {
       c.note = std::string("the source object could not be loaded (") + e.what() + "): no part prior";
@@ -138,11 +138,15 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
               {"seconds", r.seconds}};
   if (r.grasps.empty()) rep.json["reason"] = r.reason;
   nlohmann::json placed = nlohmann::json::array();  // where the planner thought the parts are (its parts frame)
-  for (const PartRegion& part : r.parts.parts)
+  for (size_t i = 0; i < r.parts.parts.size(); ++i) {
+    const PartRegion& part = r.parts.parts[i];
     placed.push_back({{"name", part.name},
                       {"min", {part.box.min().x(), part.box.min().y(), part.box.min().z()}},
-                      {"max", {part.box.max().x(), part.box.max().y(), part.box.max().z()}}});
+                      {"max", {part.box.max().x(), part.box.max().y(), part.box.max().z()}},
+                      {"ends_measured", i < r.parts.measured.size() && r.parts.measured[i]}});
+  }
   rep.json["part_prior"]["parts"] = placed;
+  rep.json["part_prior"]["centred"] = {r.parts.centred[0], r.parts.centred[1]};
   const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
                               {"offset_weight", p.offsetWeight}, {"max_exemplars", p.maxExemplars},
                               {"samples", p.samples}, {"part_weight", p.partWeight}, {"fit_first", p.fitFirst},

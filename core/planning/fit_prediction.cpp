@@ -9,17 +9,19 @@ namespace semgrasp {
 
 namespace {
 
-std::vector<PartRegion> conservativeParts(const std::vector<PartRegion>& parts, const std::string& task,
-                                          const Eigen::Vector3d& margin) {
-  std::vector<PartRegion> out = parts;
+std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::string& task, const Eigen::Vector3d& margin) {
+  std::vector<PartRegion> out = placed.parts;
   const auto needed = partsOfTask(task);
-  for (PartRegion& r : out) {
+  for (size_t i = 0; i < out.size(); ++i) {
+    PartRegion& r = out[i];
     if (std::find(needed.begin(), needed.end(), r.name) == needed.end()) continue;
     const Eigen::Vector3d size = r.box.sizes();
     Eigen::Vector3d grow = Eigen::Vector3d::Zero();
     if (task == "pour-water") {  // the opening to keep clear of: wider
       grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>());
-    } else {  // a part to be on: shorter at both ends of its long axis
+    } else if (i >= placed.measured.size() || !placed.measured[i]) {
+      // A part to be on: shorter at both ends of its long axis, unless the target's surface
+      // gave those ends.
       Eigen::Index axis = 0;
       size.maxCoeff(&axis);
       grow[axis] = -margin[axis] * size[axis];
@@ -44,7 +46,7 @@ FitPrediction::FitPrediction(const HandModel& hand, const std::string& task, con
     : hand_(hand), task_(task), partsFromWorld_(placed.frame.inverse()) {
   predicted_.info.name = "the target (parts from the prior)";
   predicted_.info.objectClass = objectClass;
-  predicted_.info.parts = conservativeParts(placed.parts, task, margin);
+  predicted_.info.parts = conservativeParts(placed, task, margin);
   const auto tasks = tasksOfClass(objectClass);
   usable_ = !placed.parts.empty() && std::find(tasks.begin(), tasks.end(), task) != tasks.end() && taskCheckable(task, predicted_);
   if (const PartRegion* p = predicted_.part(taskTargetPart(task))) {

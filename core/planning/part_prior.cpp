@@ -1,13 +1,119 @@
 #include "core/planning/part_prior.h"
 
 #include <cmath>
+#include <functional>
+#include <optional>
+
+#include "core/geometry/solid_centroid.h"
+#include "core/mesh/mirror_symmetry.h"
+#include "core/mesh/surface_extent.h"
 
 namespace semgrasp {
+
+namespace {
+
+constexpr double kInsideSlack = 5e-4;  // metres: a part drawn flush with its parent is inside it
+constexpr double kBandGap = 1e-3;      // metres: the band under a part starts this far below it
+constexpr double kBandDepth = 0.3;     // ... and is this share of the part's height deep
+constexpr double kSupportShare = 0.5;  // a support is narrower than this share of the part's length
+
+// A part's side counts as the surface's end within this: labels are drawn by hand and rounded.
+double endTolerance(double size) { return std::max(2e-3, 0.03 * size); }
+
+bool inside(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return (a.min().array() >= b.min().array() - kInsideSlack).all() && (a.max().array() <= b.max().array() + kInsideSlack).all();
+}
+
+// The support beneath a lying part: the surface in a band under the part's bottom (its
+// footprint across `axis`), when it is narrow beside the part, as a lever's neck is beside its
+// arm. None for an upright part or where the band holds more than a support.
+std::optional<Extent> supportUnder(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, const Eigen::AlignedBox3d& part,
+                                   int axis) {
+  if (axis == 2) return std::nullopt;
+  Eigen::AlignedBox3d band = part;
+  band.max().z() = part.min().z() - kBandGap;
+  band.min().z() = part.min().z() - kBandDepth * part.sizes().z();
+  if (band.isEmpty()) return std::nullopt;
+  const auto e = surfaceExtent(mesh, frame, band, axis);
+  if (!e || e->max - e->min > kSupportShare * part.sizes()[axis]) return std::nullopt;
+  return e;
+}
+
+PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh& mesh) {
+  PartFit f;
+  const Eigen::AlignedBox3d& box = parts[i].box;
+  for (size_t j = 0; j < parts.size(); ++j) {  // the smallest part strictly holding this one
+    if (j == i || !inside(box, parts[j].box) || inside(parts[j].box, box)) continue;
+    if (f.parent < 0 || parts[j].box.volume() < parts[static_cast<size_t>(f.parent)].box.volume()) f.parent = static_cast<int>(j);
+  }
+  Eigen::Index a = 0;
+  box.sizes().maxCoeff(&a);
+  f.axis = static_cast<int>(a);
+  const double tol = endTolerance(box.sizes()[a]);
+  if (const auto e = surfaceExtent(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
+    f.toMin = std::abs(e->min - box.min()[a]) <= tol;
+    f.toMax = std::abs(e->max - box.max()[a]) <= tol;
+  }
+  if (const auto s = supportUnder(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
+    f.fromSupport = !f.toMin && std::abs(box.min()[a] - s->max) <= tol   ? -1
+                    : !f.toMax && std::abs(box.max()[a] - s->min) <= tol ? 1
+                                                                         : 0;
+  }
+  return f;
+}
+
+Eigen::AlignedBox3d mapBox(const Eigen::AlignedBox3d& box, const Eigen::AlignedBox3d& from, const Eigen::AlignedBox3d& to) {
+  Eigen::AlignedBox3d m;
+  m.extend(mapByProportions(box.min(), from, to));
+  m.extend(mapByProportions(box.max(), from, to));
+  return m;
+}
+
+// The ends rule on one placed box (see the header): each end the source's surface or support
+// gave is measured on the target's; on a centred axis (a symmetric target) a measured end
+// measures both. True when both ends were measured.
+bool carryEnds(const PartFit& f, bool bothEnds, const TriangleMesh& target, const Eigen::Isometry3d& frame,
+               Eigen::AlignedBox3d& box) {
+  const int a = f.axis;
+  double lo = box.min()[a], hi = box.max()[a];
+  bool loMeasured = false, hiMeasured = false;
+  if (f.toMin || f.toMax) {
+    if (const auto e = surfaceExtent(target, frame, box, a)) {
+      if (f.toMin || bothEnds) {
+        lo = e->min;
+        loMeasured = true;
+      }
+      if (f.toMax || bothEnds) {
+        hi = e->max;
+        hiMeasured = true;
+      }
+    }
+  }
+  if (f.fromSupport != 0 && !bothEnds) {
+    if (const auto s = supportUnder(target, frame, box, a)) {
+      if (f.fromSupport < 0) {
+        lo = s->max;
+        loMeasured = true;
+      } else {
+        hi = s->min;
+        hiMeasured = true;
+      }
+    }
+  }
+  if (!(lo < hi)) return false;
+  box.min()[a] = lo;
+  box.max()[a] = hi;
+  return loMeasured && hiMeasured;
+}
+
+}  // namespace
 
 PartPrior sourcePartPrior(const ObjectModel& source) {
   PartPrior p;
   p.parts = source.info.parts;
   p.bounds = source.mesh.bounds();
+  for (int a = 0; a < 2; ++a) p.symmetric[a] = mirrorAgreement(source.mesh, Eigen::Isometry3d::Identity(), a) >= kMirrorSymmetric;
+  for (size_t i = 0; i < p.parts.size(); ++i) p.fits.push_back(fitOf(p.parts, i, source.mesh));
   return p;
 }
 
@@ -28,16 +134,52 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
   const Eigen::Isometry3d back = out.frame.inverse();
   Eigen::AlignedBox3d& target = out.bounds;
   for (const auto& v : posedTarget.vertices) target.extend(back * v);
+  auto aimAtSolid = [&] {
+    const MeshQuery query(posedTarget);
+    for (const PartRegion& r : out.parts) {
+      Eigen::Vector3d aim = r.box.center();
+      Eigen::Index along = 0;
+      r.box.sizes().maxCoeff(&along);
+      if (along != 2) aim.z() = solidCentroidIn(query, out.frame, r.box).value_or(aim).z();
+      out.aims.push_back(aim);
+    }
+  };
   if (prior.onTarget) {
     out.parts = prior.parts;
+    aimAtSolid();
     return out;
   }
-  for (const PartRegion& r : prior.parts) {
-    PartRegion m{r.name, Eigen::AlignedBox3d()};
-    m.box.extend(mapByProportions(r.box.min(), prior.bounds, target));
-    m.box.extend(mapByProportions(r.box.max(), prior.bounds, target));
-    out.parts.push_back(m);
-  }
+  for (int a = 0; a < 2; ++a)
+    out.centred[a] = !prior.symmetric[a] && mirrorAgreement(posedTarget, back, a) >= kMirrorSymmetric;
+  const bool fitted = prior.fits.size() == prior.parts.size();
+  out.parts.resize(prior.parts.size());
+  out.measured.assign(prior.parts.size(), false);
+  std::vector<bool> placed(prior.parts.size(), false);
+  // Parents first (strict containment has no cycles).
+  std::function<void(size_t)> place = [&](size_t i) {
+    if (placed[i]) return;
+    const PartFit f = fitted ? prior.fits[i] : PartFit{};
+    PartRegion m{prior.parts[i].name, Eigen::AlignedBox3d()};
+    if (f.parent >= 0) {
+      const auto parent = static_cast<size_t>(f.parent);
+      place(parent);
+      m.box = mapBox(prior.parts[i].box, prior.parts[parent].box, out.parts[parent].box);
+      out.measured[i] = out.measured[parent];
+    } else {
+      m.box = mapBox(prior.parts[i].box, prior.bounds, target);
+      for (int a = 0; a < 2; ++a) {
+        if (!out.centred[a]) continue;
+        const double shift = target.center()[a] - m.box.center()[a];
+        m.box.min()[a] += shift;
+        m.box.max()[a] += shift;
+      }
+      out.measured[i] = carryEnds(f, f.axis < 2 && out.centred[static_cast<size_t>(f.axis)], posedTarget, back, m.box);
+    }
+    out.parts[i] = m;
+    placed[i] = true;
+  };
+  for (size_t i = 0; i < prior.parts.size(); ++i) place(i);
+  aimAtSolid();
   return out;
 }
 

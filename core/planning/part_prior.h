@@ -7,7 +7,19 @@
 // instead (onTarget: plan --target-parts). The planner uses the parts to aim its search, to
 // predict whether a grasp fits the task, and to rank; the independent check of a result always
 // reads the target's own parts, never these.
+//
+// Proportions alone cannot carry a lever's parts onto a bar: the lever has one post at one end,
+// the bar a post at each. Three rules, each read from the source's own geometry, do:
+//  - symmetry: on a target that is mirror-symmetric along x or y where the source is not, a part
+//    (one of a kind) must be symmetric itself: it is centred on the mirror plane;
+//  - ends: a part that runs to the end of the source's surface along its long axis (a grip to
+//    the lever's tip) runs to the end of the target's surface in the same slab (on a symmetric
+//    target, at both ends); a lying part that starts where the support beneath it ends (a
+//    lever's grip at its neck) starts where the target's support ends;
+//  - nesting: a part inside another (grip_mid inside grip) keeps its proportions within that
+//    part, not within the whole object.
 #include <Eigen/Geometry>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,27 +27,47 @@
 
 namespace semgrasp {
 
+// How one source part is carried over beyond its box's proportions.
+struct PartFit {
+  int parent = -1;     // the part it lies inside (index), or -1
+  int axis = 0;        // its long axis in the parts frame
+  bool toMin = false;  // it ends where the source's surface ends, at the low end of `axis`
+  bool toMax = false;  // ... at the high end
+  int fromSupport = 0;  // -1: its low end is the high edge of the support beneath it; +1: its high end the low edge
+};
+
 struct PartPrior {
   std::vector<PartRegion> parts;  // in the parts frame (canonical: z up, table z = 0)
+  std::vector<PartFit> fits;      // one per part for a source prior; empty: proportions alone
   Eigen::AlignedBox3d bounds;     // of the object the parts were drawn on, parts frame
+  std::array<bool, 2> symmetric{true, true};  // that object is mirror-symmetric along x, along y
   bool onTarget = false;          // the target's own parts: `frame` is known, nothing is mapped
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();  // world (posed target) from parts frame, when onTarget
 
   bool empty() const { return parts.empty(); }
 };
 
-// The source object's parts and bounds (an empty prior when it has no parts).
+// The source object's parts, bounds, symmetry and fits (an empty prior when it has no parts).
 PartPrior sourcePartPrior(const ObjectModel& source);
 
 // A point of the source's frame at the same bounding-box proportions in the target's.
 Eigen::Vector3d mapByProportions(const Eigen::Vector3d& p, const Eigen::AlignedBox3d& from, const Eigen::AlignedBox3d& to);
 
 // The parts on the posed target: `frame` is world-from-parts. For a source prior, `headingDeg` is
-// the estimated heading: the target is turned back by it, measured, and each part mapped.
+// the estimated heading: the target is turned back by it, measured, and each part carried over.
 struct PlacedParts {
   std::vector<PartRegion> parts;
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   Eigen::AlignedBox3d bounds;  // the target's bounding box in the parts frame
+  std::array<bool, 2> centred{false, false};  // parts were centred on x, on y (mirror-symmetric target)
+  // Per part: both its ends along its long axis were measured on the target (the ends rule), or
+  // it lies in a part whose were; empty for the target's own parts.
+  std::vector<bool> measured;
+  // Per part, where a search aimed at it aims (parts frame): its box's centre, except the height
+  // of a lying part (long axis horizontal), which is that of the target's solid in the box. Its
+  // box's height was sized by the source's part (a lever's arm with its curled tip), so may hold
+  // empty space on a thinner target part; the box centre's height where no solid is inside.
+  std::vector<Eigen::Vector3d> aims;
 };
 PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, double headingDeg);
 

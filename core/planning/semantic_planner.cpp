@@ -277,8 +277,8 @@ struct Budget {
 };
 
 // The centre of the samples: the exemplar's approach on the target, aimed at the task's part
-// when the prior places one, else at the exemplar's own contacts carried over by proportions,
-// else where its approach line passes the target's centre.
+// (PlacedParts::aims) when the prior places one, else at the exemplar's own contacts carried
+// over by proportions, else where its approach line passes the target's centre.
 SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const Eigen::Isometry3d& palm, const FitPrediction& fit,
                           const PlacedParts& placed, const PartPrior& prior, const Eigen::AlignedBox3d& box) {
   SampleCentre c;
@@ -297,6 +297,8 @@ SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const 
   const PartRegion* part = fit.part(taskTargetPart(fit.task()));
   if (part != nullptr) {
     c.pose.aim = placed.frame * part->box.center();
+    for (size_t i = 0; i < placed.parts.size() && i < placed.aims.size(); ++i)
+      if (placed.parts[i].name == part->name) c.pose.aim = placed.frame * placed.aims[i];
     c.aimAxes = placed.frame.linear();
     c.aimHalf = 0.35 * part->box.sizes();
   } else if (!placed.parts.empty() && !exemplar.tactileContacts.empty() && !prior.onTarget) {

@@ -1,0 +1,48 @@
+#include "core/mesh/surface_extent.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace semgrasp {
+
+namespace {
+
+// Sutherland-Hodgman against one half-space: keep sign * (p[a] - bound) >= 0.
+void clip(std::vector<Eigen::Vector3d>& poly, int a, double bound, double sign) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(poly.size() + 2);
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector3d& p = poly[i];
+    const Eigen::Vector3d& q = poly[(i + 1) % poly.size()];
+    const double dp = sign * (p[a] - bound), dq = sign * (q[a] - bound);
+    if (dp >= 0.0) out.push_back(p);
+    if ((dp >= 0.0) != (dq >= 0.0)) out.push_back(p + (q - p) * (dp / (dp - dq)));
+  }
+  poly.swap(out);
+}
+
+}  // namespace
+
+std::optional<Extent> surfaceExtent(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, const Eigen::AlignedBox3d& slab,
+                                    int axis) {
+  std::vector<Eigen::Vector3d> v(mesh.vertices.size());
+  for (size_t i = 0; i < v.size(); ++i) v[i] = frame * mesh.vertices[i];
+  std::optional<Extent> e;
+  std::vector<Eigen::Vector3d> poly;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    poly = {v[t[0]], v[t[1]], v[t[2]]};
+    for (int a = 0; a < 3 && !poly.empty(); ++a) {
+      if (a == axis) continue;
+      clip(poly, a, slab.min()[a], 1.0);
+      if (!poly.empty()) clip(poly, a, slab.max()[a], -1.0);
+    }
+    for (const Eigen::Vector3d& p : poly) {
+      if (!e) e = Extent{p[axis], p[axis]};
+      e->min = std::min(e->min, p[axis]);
+      e->max = std::max(e->max, p[axis]);
+    }
+  }
+  return e;
+}
+
+}  // namespace semgrasp

@@ -1,0 +1,143 @@
+// Carrying the source's parts over to a target the planner has not seen: the mirror test that
+// tells a bar from a lever, the surface extent that finds where a grip ends, the solid centroid
+// a search aims at, and the placed parts on generated handles with other dimensions than any
+// bundled one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <tuple>
+
+#include "core/geometry/solid_centroid.h"
+#include "core/mesh/mirror_symmetry.h"
+#include "core/mesh/object_model.h"
+#include "core/mesh/surface_extent.h"
+#include "core/planning/part_prior.h"
+#include "core/shapes/handle_builder.h"
+#include "core/shapes/mesh_ops.h"
+#include "core/shapes/primitives.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+const Eigen::Isometry3d kId = Eigen::Isometry3d::Identity();
+
+shapes::BarHandleParams unseenBar() {  // longer, thicker and higher than the bundled bar
+  shapes::BarHandleParams p;
+  p.barLength = 0.21;
+  p.postSpacing = 0.17;
+  p.barRadius = 0.012;
+  p.barHeight = 0.065;
+  return p;
+}
+
+Eigen::AlignedBox3d partBox(const std::vector<PartRegion>& parts, const std::string& name) {
+  for (const PartRegion& r : parts)
+    if (r.name == name) return r.box;
+  ADD_FAILURE() << "no part " << name;
+  return {};
+}
+
+}  // namespace
+
+TEST(MirrorSymmetry, TellsABarFromALeverAndAMug) {
+  const auto bar = shapes::buildBarHandle(unseenBar(), "bar", "target", "");
+  EXPECT_GE(mirrorAgreement(bar.mesh, kId, 0), kMirrorSymmetric);
+  EXPECT_GE(mirrorAgreement(bar.mesh, kId, 1), kMirrorSymmetric);
+  // A heading estimate a few degrees off still sees a symmetric bar.
+  const Eigen::Isometry3d off(Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  EXPECT_GE(mirrorAgreement(bar.mesh, off, 0), kMirrorSymmetric);
+  shapes::LeverHandleParams lp;
+  lp.armLength = 0.16;
+  const auto lever = shapes::buildLeverHandle(lp, "lever", "target", "");
+  EXPECT_LT(mirrorAgreement(lever.mesh, kId, 0), 0.8);  // one neck, at one end
+  EXPECT_GE(mirrorAgreement(lever.mesh, kId, 1), kMirrorSymmetric);
+  for (const char* mug : {"ycb_025_mug", "mujoco_mug", "mug_wide", "mug_thin_concave"})  // the handle
+    EXPECT_LT(mirrorAgreement(loadObject(mug, test::modelsDir()).mesh, kId, 0), kMirrorSymmetric) << mug;
+}
+
+TEST(SurfaceExtent, ClipsTrianglesToTheSlab) {
+  const TriangleMesh cube = shapes::transformed(shapes::roundedBox(Eigen::Vector3d::Ones()),
+                                                Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.5, 0.5)));
+  const auto e = surfaceExtent(cube, kId, Eigen::AlignedBox3d(Eigen::Vector3d(9, 0.2, 0.2), Eigen::Vector3d(9, 0.4, 0.4)), 0);
+  ASSERT_TRUE(e);  // the slab's range on x is ignored
+  EXPECT_NEAR(e->min, 0.0, 1e-12);
+  EXPECT_NEAR(e->max, 1.0, 1e-12);
+  const Eigen::Isometry3d up(Eigen::Translation3d(0, 0, 2));
+  EXPECT_FALSE(surfaceExtent(cube, up, Eigen::AlignedBox3d(Eigen::Vector3d(0, 0.2, 0.2), Eigen::Vector3d(1, 0.4, 0.4)), 0));
+}
+
+TEST(SolidCentroid, IsTheMeanOfTheGridPointsInside) {
+  const TriangleMesh cube = shapes::transformed(shapes::roundedBox(Eigen::Vector3d::Ones()),
+                                                Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.5, 0.5)));
+  const MeshQuery q(cube);
+  const auto all = solidCentroidIn(q, kId, Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(2)));
+  ASSERT_TRUE(all);
+  EXPECT_LT((*all - Eigen::Vector3d::Constant(0.5)).norm(), 1e-9);
+  // A box half over the cube: its solid is the cube's top half.
+  const auto top = solidCentroidIn(q, kId, Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(1, 1, 2.0)));
+  ASSERT_TRUE(top);
+  EXPECT_NEAR(top->z(), 0.75, 0.02);
+  EXPECT_FALSE(solidCentroidIn(q, kId, Eigen::AlignedBox3d(Eigen::Vector3d::Constant(3), Eigen::Vector3d::Constant(4))));
+}
+
+TEST(PartPrior, ALeversGripLandsOnAnUnseenBarWhereTheBarIs) {
+  const PartPrior prior = sourcePartPrior(loadObject("gazebo_door_handle", test::modelsDir()));
+  EXPECT_FALSE(prior.symmetric[0]);  // the lever: one neck at the -x end
+  const auto bar = shapes::buildBarHandle(unseenBar(), "bar", "target", "");
+  const double heading = 30.0;  // the target posed at 30 degrees, its heading estimated right
+  const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  const PlacedParts placed = placeParts(prior, shapes::transformed(bar.mesh, pose), heading);
+  EXPECT_TRUE(placed.centred[0]);
+  // Symmetry centres the grip; its ends are the bar's; grip_mid is its middle third, as on the lever.
+  for (const char* name : {"grip", "grip_mid"}) {
+    const Eigen::AlignedBox3d got = partBox(placed.parts, name), truth = partBox(bar.parts, name);
+    EXPECT_NEAR(got.min().x(), truth.min().x(), 1e-3) << name;
+    EXPECT_NEAR(got.max().x(), truth.max().x(), 1e-3) << name;
+  }
+  ASSERT_EQ(placed.aims.size(), placed.parts.size());
+  ASSERT_EQ(placed.measured.size(), placed.parts.size());
+  for (size_t i = 0; i < placed.parts.size(); ++i) {
+    if (placed.parts[i].name == "base") continue;
+    EXPECT_TRUE(placed.measured[i]) << placed.parts[i].name;
+    // The box's height came from the lever's; the search aims at the bar's.
+    EXPECT_NEAR(placed.aims[i].z(), unseenBar().barHeight, 0.5 * unseenBar().barRadius) << placed.parts[i].name;
+    EXPECT_NEAR(placed.aims[i].x(), 0.0, 1e-3);
+  }
+}
+
+TEST(PartPrior, ALeverStaysALever) {
+  const PartPrior prior = sourcePartPrior(loadObject("gazebo_door_handle", test::modelsDir()));
+  shapes::LeverHandleParams lp;
+  lp.armLength = 0.16;
+  lp.armHeight = 0.07;
+  const auto lever = shapes::buildLeverHandle(lp, "lever", "target", "");
+  const PlacedParts placed = placeParts(prior, lever.mesh, 0.0);
+  EXPECT_FALSE(placed.centred[0]);
+  const Eigen::AlignedBox3d grip = partBox(placed.parts, "grip"), mid = partBox(placed.parts, "grip_mid");
+  EXPECT_NEAR(grip.max().x(), lever.mesh.bounds().max().x(), 1e-3);  // to the tip, as on the source
+  // The grip starts where the neck ends, as on the source (proportions alone put this longer
+  // lever's middle 11 mm toward the tip).
+  for (const char* name : {"grip", "grip_mid"}) {
+    EXPECT_NEAR(partBox(placed.parts, name).min().x(), partBox(lever.parts, name).min().x(), 1e-3) << name;
+    EXPECT_NEAR(partBox(placed.parts, name).max().x(), partBox(lever.parts, name).max().x(), 1e-3) << name;
+  }
+  EXPECT_GT(mid.center().x(), 0.01);  // toward the free end, not centred
+}
+
+TEST(PartPrior, MugsAndDrillsKeepTheirProportions) {
+  // Neither class is mirror-symmetric along x, and no task part of theirs runs to the surface's
+  // end along its long axis: their parts are carried over by proportions alone.
+  for (const auto& [source, target, part] : {std::tuple{"ycb_025_mug", "mug_wide", "opening"},
+                                             std::tuple{"ycb_035_power_drill", "drill_compact", "grip"}}) {
+    const ObjectModel s = loadObject(source, test::modelsDir()), t = loadObject(target, test::modelsDir());
+    const PartPrior prior = sourcePartPrior(s);
+    const PlacedParts placed = placeParts(prior, t.mesh, 0.0);
+    EXPECT_FALSE(placed.centred[0]) << target;
+    const Eigen::AlignedBox3d got = partBox(placed.parts, part);
+    const Eigen::Vector3d expect = mapByProportions(partBox(s.info.parts, part).min(), prior.bounds, t.mesh.bounds());
+    EXPECT_LT((got.min() - expect).norm(), 1e-9) << target;
+  }
+}
+
+}  // namespace semgrasp
