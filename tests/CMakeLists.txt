@@ -14,7 +14,8 @@ function(semgrasp_test_suite folder label)
     return()
   endif()
   set(target semgrasp_${folder}_tests)
-  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_run.cpp)
   target_link_libraries(${target} PRIVATE semgrasp_cli GTest::gtest GTest::gtest_main SQLite::SQLite3)
   target_compile_definitions(${target} PRIVATE
     SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -37,7 +38,8 @@ if(SEMGRASP_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   if(gui_sources)
-    add_executable(semgrasp_gui_tests ${gui_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+    add_executable(semgrasp_gui_tests ${gui_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+      ${CMAKE_CURRENT_SOURCE_DIR}/support/cli_run.cpp)
     set_target_properties(semgrasp_gui_tests PROPERTIES AUTOMOC ON)
     target_link_libraries(semgrasp_gui_tests PRIVATE semgrasp_gui semgrasp_cli Qt6::Test GTest::gtest SQLite::SQLite3)
     target_compile_definitions(semgrasp_gui_tests PRIVATE

@@ -20,12 +20,12 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& fl
         flags_set_.insert(key);
         continue;
       } else {
-        if (i + 1 >= argv.size()) throw InvalidArgument("option --" + key + " needs a value");
+        if (i + 1 >= argv.size()) throw UsageError("option --" + key + " needs a value");
         value = argv[++i];
       }
       values_[key] = value;
     } else if (a == "-o") {
-      if (i + 1 >= argv.size()) throw InvalidArgument("option -o needs a value");
+      if (i + 1 >= argv.size()) throw UsageError("option -o needs a value");
       values_["output"] = argv[++i];
     } else {
       positionals_.push_back(a);
@@ -42,7 +42,7 @@ std::string Args::str(const std::string& key, const std::string& fallback) const
 
 std::string Args::required(const std::string& key) const {
   const auto it = values_.find(key);
-  if (it == values_.end()) throw InvalidArgument("missing required option --" + key);
+  if (it == values_.end()) throw UsageError("missing required option --" + key);
   return it->second;
 }
 
@@ -51,7 +51,7 @@ double parseNumber(const std::string& key, const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end == nullptr || *end != '\0' || !std::isfinite(v)) {
-    throw InvalidArgument("option --" + key + " expects a number, got \"" + s + "\"");
+    throw UsageError("option --" + key + " expects a number, got \"" + s + "\"");
   }
   return v;
 }
@@ -64,23 +64,23 @@ double Args::number(const std::string& key, double fallback) const {
 int Args::integer(const std::string& key, int fallback) const {
   if (!has(key)) return fallback;
   const double v = parseNumber(key, str(key));
-  if (v != std::floor(v) || std::abs(v) > 1e9) throw InvalidArgument("option --" + key + " expects a whole number");
+  if (v != std::floor(v) || std::abs(v) > 1e9) throw UsageError("option --" + key + " expects a whole number");
   return static_cast<int>(v);
 }
 
 std::pair<double, double> Args::pair(const std::string& key) const {
   const std::string s = required(key);
   const auto comma = s.find(',');
-  if (comma == std::string::npos) throw InvalidArgument("option --" + key + " expects two numbers as A,B, got \"" + s + "\"");
+  if (comma == std::string::npos) throw UsageError("option --" + key + " expects two numbers as A,B, got \"" + s + "\"");
   return {parseNumber(key, s.substr(0, comma)), parseNumber(key, s.substr(comma + 1))};
 }
 
 void Args::allowOnly(const std::set<std::string>& known) const {
   for (const auto& [k, v] : values_) {
-    if (known.count(k) == 0) throw InvalidArgument("unknown option --" + (k == "output" ? std::string("o / --output") : k));
+    if (known.count(k) == 0) throw UsageError("unknown option --" + (k == "output" ? std::string("o / --output") : k));
   }
   for (const auto& k : flags_set_) {
-    if (known.count(k) == 0) throw InvalidArgument("unknown option --" + k);
+    if (known.count(k) == 0) throw UsageError("unknown option --" + k);
   }
 }
 

@@ -16,7 +16,7 @@ int run(const Argv& argv) {
   auto known = kMapBuildOptions;
   known.insert({"output", "json", "models"});
   args.allowOnly(known);
-  if (args.positionals().size() != 1) throw InvalidArgument("build-map takes exactly one OBJECT (a bundled name or a mesh path)");
+  if (args.positionals().size() != 1) throw UsageError("build-map takes exactly one OBJECT (a bundled name or a mesh path)");
   const std::string out = args.required("output");
   const MapBuildParams params = mapBuildParams(args);
   const ObjectModel object = loadObject(args.positionals()[0], modelsDirFrom(args));

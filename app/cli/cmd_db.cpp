@@ -20,10 +20,10 @@ void printRow(const DbGrasp& g) {
 int run(const Argv& argv) {
   const Args args(argv);
   if (args.positionals().size() != 2)
-    throw InvalidArgument("usage: semgrasp db list DB | db show DB (--object O --label L | --id N) | db export DB --id N -o FILE");
+    throw UsageError("usage: semgrasp db list DB | db show DB (--object O --label L | --id N) | db export DB --id N -o FILE");
   const std::string& sub = args.positionals()[0];
   const std::string& path = args.positionals()[1];
-  if (sub != "list" && sub != "show" && sub != "export") throw InvalidArgument("unknown db subcommand '" + sub + "' (list, show, export)");
+  if (sub != "list" && sub != "show" && sub != "export") throw UsageError("unknown db subcommand '" + sub + "' (list, show, export)");
   if (!std::filesystem::exists(path)) throw FileError(path, "no such grasp database");
   const GraspDatabase db(path);
   if (sub == "list") {

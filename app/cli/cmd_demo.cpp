@@ -36,7 +36,7 @@ std::set<std::string> stagesFrom(const Args& args) {
     if (s != "approach" && s != "plan") throw InvalidArgument("--stages: unknown stage '" + s + "' (known: approach, plan)");
     stages.insert(s);
   }
-  if (stages.empty()) throw InvalidArgument("--stages: name at least one of approach, plan");
+  if (stages.empty()) throw UsageError("--stages: name at least one of approach, plan");
   return stages;
 }
 

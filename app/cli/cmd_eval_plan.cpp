@@ -34,7 +34,7 @@ int run(const Argv& argv) {
   known.insert(flags.begin(), flags.end());
   for (const auto& o : kSweepOptions) known.insert("ceiling-" + o);
   args.allowOnly(known);
-  if (args.flag("target-parts") && args.flag("no-parts")) throw InvalidArgument("give at most one of --target-parts and --no-parts");
+  if (args.flag("target-parts") && args.flag("no-parts")) throw UsageError("give at most one of --target-parts and --no-parts");
   const auto maps = mapsIn(args.str("maps", "build/maps"));
   PlanTableParams tp;
   tp.yaws = parseYawList(args.str("yaws", "0,90,200"));

@@ -41,7 +41,7 @@ int run(const Argv& argv) {
   if (args.has("image")) {
     int w = 900, h = 700;
     if (args.has("size") && (std::sscanf(args.str("size").c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16))
-      throw InvalidArgument("--size takes WIDTHxHEIGHT, e.g. 900x700");
+      throw UsageError("--size takes WIDTHxHEIGHT, e.g. 900x700");
     saveGraspImage(world, g, args.str("image"), w, h);
     std::printf("picture -> %s\n", args.str("image").c_str());
   }

@@ -16,7 +16,7 @@ int run(const Argv& argv) {
   const Args args(argv);
   args.allowOnly({"out", "only"});
   if (!args.positionals().empty()) {
-    throw InvalidArgument("unexpected argument \"" + args.positionals().front() + "\"");
+    throw UsageError("unexpected argument \"" + args.positionals().front() + "\"");
   }
   const std::string out = args.str("out", defaultModelsDir() + "/objects");
   std::vector<std::string> names = shapes::generatedObjectNames();

@@ -54,11 +54,11 @@ int removeGrasp(const Args& args, const std::string& path) {
 
 int run(const Argv& argv) {
   const Args args(argv);
-  if (args.positionals().size() != 2) throw InvalidArgument("usage: semgrasp map show MAP | semgrasp map remove-grasp MAP --entry I [--index K]");
+  if (args.positionals().size() != 2) throw UsageError("usage: semgrasp map show MAP | semgrasp map remove-grasp MAP --entry I [--index K]");
   const std::string& sub = args.positionals()[0];
   if (sub == "show") return show(args, args.positionals()[1]);
   if (sub == "remove-grasp") return removeGrasp(args, args.positionals()[1]);
-  throw InvalidArgument("unknown map subcommand '" + sub + "' (show, remove-grasp)");
+  throw UsageError("unknown map subcommand '" + sub + "' (show, remove-grasp)");
 }
 
 SEMGRASP_COMMAND(CommandInfo{"map", "list a map's semantic grasps, or remove one",

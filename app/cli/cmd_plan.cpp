@@ -26,7 +26,7 @@ int run(const Argv& argv) {
   const AffordanceMap map = loadMap(mapPath);
   ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
   adoptMapClass(target, map);
-  if (args.flag("target-parts") && args.flag("no-parts")) throw InvalidArgument("give at most one of --target-parts and --no-parts");
+  if (args.flag("target-parts") && args.flag("no-parts")) throw UsageError("give at most one of --target-parts and --no-parts");
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   PlannerParams p;

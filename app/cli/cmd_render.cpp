@@ -27,7 +27,7 @@ int renderGrasp(const Args& args) {
   g.quality = contactQuality(world, g.grasp.contacts, params);
   int w = 900, h = 700;
   if (args.has("size") && std::sscanf(args.str("size").c_str(), "%dx%d", &w, &h) != 2)
-    throw InvalidArgument("--size takes WIDTHxHEIGHT, e.g. 900x700");
+    throw UsageError("--size takes WIDTHxHEIGHT, e.g. 900x700");
   const std::string out = args.required("output");
   saveGraspImage(world, g, out, w, h);
   std::printf("%s grasp (%zu contacts, epsilon %.4f) -> %s\n", object.info.name.c_str(), g.grasp.contacts.size(),

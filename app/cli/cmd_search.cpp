@@ -66,7 +66,7 @@ int run(const Argv& argv) {
     saveGraspImage(world, t.best.front().outcome, args.str("image"));
     std::printf("picture of #1 -> %s\n", args.str("image").c_str());
   }
-  return r.cancelled ? 130 : 0;
+  return r.cancelled ? kExitCancelled : kExitOk;
 }
 
 SEMGRASP_COMMAND(CommandInfo{

@@ -16,6 +16,15 @@ void printHelp() {
   std::cout << "semgrasp — semantic grasp planning (Dang & Allen 2014), headless tool\n\n"
                "usage: semgrasp COMMAND [options]   (semgrasp help COMMAND for details)\n\ncommands:\n";
   for (const auto& [name, info] : table()) std::printf("  %-15s %s\n", name.c_str(), info.summary.c_str());
+  std::cout << "\nexit status:\n"
+               "  0    done\n"
+               "  1    failed (an internal error: please report it)\n"
+               "  2    usage error: the command line cannot be read as the command's (an unknown command,\n"
+               "       option or subcommand; a value missing, malformed, or in conflict with another)\n"
+               "  3    input error: what a well-formed command line names cannot be used (a file that cannot\n"
+               "       be read or trusted; an unknown object, task, label or method; a number out of range).\n"
+               "       The message names the file or value and the problem; nothing was changed on disk\n"
+               "  130  cancelled (Ctrl-C); a command that reports partial results says so\n";
 }
 }  // namespace
 
@@ -34,7 +43,7 @@ int runSemgrasp(const Argv& argv) {
       return 0;
     }
     printHelp();
-    return argv.empty() ? 2 : 0;
+    return argv.empty() ? kExitUsage : kExitOk;
   }
   if (argv[0] == "--version") {
     std::cout << "semgrasp " << SEMGRASP_CLI_VERSION << '\n';
@@ -43,7 +52,7 @@ int runSemgrasp(const Argv& argv) {
   const auto it = table().find(argv[0]);
   if (it == table().end()) {
     std::cerr << "semgrasp: unknown command \"" << argv[0] << "\" (try: semgrasp help)\n";
-    return 2;
+    return kExitUsage;
   }
   const Argv rest(argv.begin() + 1, argv.end());
   for (const auto& a : rest) {
@@ -54,15 +63,21 @@ int runSemgrasp(const Argv& argv) {
   }
   try {
     return it->second.run(rest);
-  } catch (const InvalidArgument& e) {
+  } catch (const UsageError& e) {
     std::cerr << "semgrasp " << argv[0] << ": " << e.what() << "\nusage:\n" << it->second.usage << '\n';
-    return 2;
+    return kExitUsage;
+  } catch (const InvalidArgument& e) {
+    std::cerr << "semgrasp " << argv[0] << ": " << e.what() << '\n';
+    return kExitInput;
+  } catch (const FileError& e) {
+    std::cerr << "semgrasp " << argv[0] << ": " << e.what() << '\n';
+    return kExitInput;
   } catch (const Cancelled&) {
     std::cerr << "semgrasp " << argv[0] << ": cancelled\n";
-    return 130;
+    return kExitCancelled;
   } catch (const std::exception& e) {
     std::cerr << "semgrasp " << argv[0] << ": error: " << e.what() << '\n';
-    return 1;
+    return kExitFailed;
   }
 }
 

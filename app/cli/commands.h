@@ -20,6 +20,14 @@ struct CommandInfo {
 bool registerCommand(CommandInfo info);
 const std::map<std::string, CommandInfo>& commands();
 
+// Exit statuses (listed by `semgrasp help`): a usage error is the command line's own fault, an
+// input error that of a file or value it names, so scripts and tests can tell them apart.
+constexpr int kExitOk = 0;
+constexpr int kExitFailed = 1;     // an internal error
+constexpr int kExitUsage = 2;      // UsageError
+constexpr int kExitInput = 3;      // InvalidArgument, FileError
+constexpr int kExitCancelled = 130;
+
 // Runs `semgrasp ARGV...` in-process (used by main and by the CLI tests). Prints errors to stderr.
 int runSemgrasp(const Argv& argv);
 

@@ -28,7 +28,7 @@ std::vector<double> numbers(const std::string& text, const std::string& what) {
       out.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw InvalidArgument(what + ": '" + item + "' is not a number");
+      throw UsageError(what + ": '" + item + "' is not a number");
     }
   }
   for (double v : out)
@@ -58,10 +58,10 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
   Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
   std::ostringstream desc;
   if (args.has("pose") == args.has("approach"))
-    throw InvalidArgument("give exactly one of --approach LAT,LON and --pose x,y,z,qw,qx,qy,qz");
+    throw UsageError("give exactly one of --approach LAT,LON and --pose x,y,z,qw,qx,qy,qz");
   if (args.has("pose")) {
     const auto v = numbers(args.str("pose"), "--pose");
-    if (v.size() != 7) throw InvalidArgument("--pose takes 7 numbers: x,y,z,qw,qx,qy,qz (metres, unit quaternion)");
+    if (v.size() != 7) throw UsageError("--pose takes 7 numbers: x,y,z,qw,qx,qy,qz (metres, unit quaternion)");
     const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) throw InvalidArgument("--pose quaternion is not unit length");
     wrist.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -74,7 +74,7 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
     Eigen::Vector3d aim = box.center();
     if (args.has("aim")) {
       const auto v = numbers(args.str("aim"), "--aim");
-      if (v.size() != 3) throw InvalidArgument("--aim takes 3 numbers: x,y,z in metres, object frame");
+      if (v.size() != 3) throw UsageError("--aim takes 3 numbers: x,y,z in metres, object frame");
       aim = Eigen::Vector3d(v[0], v[1], v[2]);
     }
     const double distance = args.number("distance", radius + 0.12 + (aim - box.center()).norm());
@@ -87,7 +87,7 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
     if (args.has("aim")) desc << " aimed at (" << aim.x() << ", " << aim.y() << ", " << aim.z() << ")";
   }
   if (args.has("joints")) {
-    if (args.has("spread") || args.has("flex")) throw InvalidArgument("--joints replaces --spread and --flex");
+    if (args.has("spread") || args.has("flex")) throw UsageError("--joints replaces --spread and --flex");
     pre.state = hand.stateFromJoints(wrist, numbers(args.str("joints"), "--joints"));
   } else {
     Eigen::VectorXd dofs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand.dofs().size()));

@@ -19,10 +19,10 @@ std::vector<double> parseYawList(const std::string& text) {
     try {
       out.push_back(std::stod(item));
     } catch (const std::exception&) {
-      throw InvalidArgument("yaws: '" + item + "' is not a number of degrees");
+      throw UsageError("yaws: '" + item + "' is not a number of degrees");
     }
   }
-  if (out.empty()) throw InvalidArgument("yaws: give at least one yaw in degrees");
+  if (out.empty()) throw UsageError("yaws: give at least one yaw in degrees");
   return out;
 }
 

@@ -23,10 +23,10 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != item.size() || !std::isfinite(v)) throw InvalidArgument(what + ": '" + item + "' is not a finite number");
+    if (used == 0 || used != item.size() || !std::isfinite(v)) throw UsageError(what + ": '" + item + "' is not a finite number");
     out.push_back(v);
   }
-  if (out.empty()) throw InvalidArgument(what + ": give at least one number");
+  if (out.empty()) throw UsageError(what + ": give at least one number");
   return out;
 }
 

@@ -30,6 +30,14 @@ class InvalidArgument : public Error {
   using Error::Error;
 };
 
+// A command line that cannot be read as the command's: an unknown option or subcommand, a
+// missing or malformed value, options that exclude each other. (The CLI exits 2 for these and
+// 3 for an InvalidArgument or FileError about what a well-formed command line names.)
+class UsageError : public InvalidArgument {
+ public:
+  using InvalidArgument::InvalidArgument;
+};
+
 // Work stopped because the caller asked (progress callback returned false).
 class Cancelled : public Error {
  public:

@@ -8,6 +8,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/quality/grasp_quality.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -69,16 +70,15 @@ TEST(QualityCli, DegenerateGraspIsAResultNotAnError) {
   EXPECT_EQ(j.at("reason").get<std::string>(), "wrenches span only 5 of 6 dimensions");
 }
 
-TEST(QualityCli, BadFilesFailWithExitOneAndNameTheFile) {
+TEST(QualityCli, BadFilesAreInputErrorsThatNameTheFile) {
   const std::string dir = test::tempDir("quality-cli-bad");
   auto failsWith = [&](const std::string& name, const std::string& text, const std::string& message) {
     const std::string file = dir + "/" + name;
     if (!text.empty()) writeFileAtomically(file, text);
-    testing::internal::CaptureStderr();
-    EXPECT_EQ(runSemgrasp({"quality", "--contacts", file, "--json", dir + "/out.json"}), 1) << name;
-    const std::string err = testing::internal::GetCapturedStderr();
-    EXPECT_NE(err.find(file), std::string::npos) << err;
-    EXPECT_NE(err.find(message), std::string::npos) << err;
+    const test::CliRun r = test::runCli({"quality", "--contacts", file, "--json", dir + "/out.json"});
+    EXPECT_EQ(r.code, cli::kExitInput) << name;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   };
   const std::string head = R"({"units": "m", "center_of_mass": [0, 0, 0], "max_radius": 0.05, "contacts": )";
   failsWith("missing.json", "", "cannot open");
@@ -93,9 +93,7 @@ TEST(QualityCli, BadFilesFailWithExitOneAndNameTheFile) {
   failsWith("radius.json", R"({"units": "m", "center_of_mass": [0, 0, 0], "max_radius": -1, "contacts": []})",
             "maxRadius must be finite and > 0");
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.json")) << "a failed command leaves no file";
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"quality"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("missing required option --contacts"), std::string::npos);
+  EXPECT_TRUE(test::refused({"quality"}, cli::kExitUsage, "missing required option --contacts"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -37,7 +38,7 @@ TEST_F(AuthorCli, StableTaskFittingGraspIsStoredAndCanBeRemoved) {
   EXPECT_GT(j.at("grasps")[0].at("epsilon").get<double>(), 0.0);
   EXPECT_EQ(j.at("grasps")[0].at("lon_deg").get<double>(), 270.0);
   const int entry = j.at("grasps")[0].at("entry").get<int>();
-  EXPECT_EQ(runSemgrasp({"map", "remove-grasp", map_, "--entry", std::to_string(entry + 1)}), 2);
+  EXPECT_TRUE(test::refused({"map", "remove-grasp", map_, "--entry", std::to_string(entry + 1)}, cli::kExitInput, "holds 0 grasps"));
   ASSERT_EQ(runSemgrasp({"map", "remove-grasp", map_, "--entry", std::to_string(entry)}), 0);
   EXPECT_TRUE(show().at("grasps").empty());
 }
@@ -45,11 +46,15 @@ TEST_F(AuthorCli, StableTaskFittingGraspIsStoredAndCanBeRemoved) {
 TEST_F(AuthorCli, RefusalsLeaveTheMapUntouched) {
   const std::string before = readFileBytes(map_);
   // Unstable: from straight above onto the rim.
-  EXPECT_EQ(runSemgrasp({"author", "--map", map_, "--label", "pour-water", "--approach", "88,0"}), 2);
+  EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "pour-water", "--approach", "88,0"}, cli::kExitInput,
+                            "not authored: the grasp is not stable"));
   // Stable, but a knuckle ends over the opening: not a pour-water grasp.
-  EXPECT_EQ(runSemgrasp({"author", "--map", map_, "--label", "pour-water", "--approach", "10,180", "--roll", "90"}), 2);
-  EXPECT_EQ(runSemgrasp({"author", "--map", map_, "--label", "Pour Water", "--approach", "5,270", "--roll", "90"}), 2);
-  EXPECT_EQ(runSemgrasp({"author", "--map", dir_ + "/missing.sgmap", "--label", "x", "--approach", "5,270"}), 1);
+  EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "pour-water", "--approach", "10,180", "--roll", "90"},
+                            cli::kExitInput, "does not fit the task pour-water"));
+  EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "Pour Water", "--approach", "5,270", "--roll", "90"}, cli::kExitInput,
+                            "grasp label 'Pour Water': use lower-case letters"));
+  EXPECT_TRUE(test::refused({"author", "--map", dir_ + "/missing.sgmap", "--label", "x", "--approach", "5,270"}, cli::kExitInput,
+                            "missing.sgmap: cannot open for reading"));
   EXPECT_EQ(readFileBytes(map_), before);
   // A label that is not a task of the class is free-form and only needs stability.
   EXPECT_EQ(runSemgrasp({"author", "--map", map_, "--label", "rim-hook", "--approach", "10,180", "--roll", "90"}), 0);

@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "core/mesh/object_model.h"
 #include "core/common/atomic_file.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -83,21 +84,20 @@ TEST_F(Cli, EvalApproachWritesTheKeysScriptsUse) {
 }
 
 TEST_F(Cli, BadInputFailsWithAClearMessageAndNonZeroExit) {
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"estimate", "--map", dir_ + "/missing.sgmap", "--target", "mujoco_mug", "--view", "1,2"}), 1);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("missing.sgmap"), std::string::npos);
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"build-map", "ycb_025_mug", "-o", dir_ + "/x.sgmap", "--bogus", "1"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("unknown option --bogus"), std::string::npos);
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"build-map", "no_such_object", "-o", dir_ + "/x.sgmap"}), 1);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("no bundled object of that name"), std::string::npos);
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"eval-approach", "--map", map_, "--target", "mujoco_mug", "--method", "magic"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("unknown approach method"), std::string::npos);
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"no-such-command"}), 2);
-  testing::internal::GetCapturedStderr();
+  using test::refused;
+  EXPECT_TRUE(refused({"estimate", "--map", dir_ + "/missing.sgmap", "--target", "mujoco_mug", "--view", "1,2"}, cli::kExitInput,
+                      dir_ + "/missing.sgmap: cannot open for reading"));
+  EXPECT_TRUE(refused({"build-map", "ycb_025_mug", "-o", dir_ + "/x.sgmap", "--bogus", "1"}, cli::kExitUsage, "unknown option --bogus"));
+  EXPECT_TRUE(refused({"build-map", "no_such_object", "-o", dir_ + "/x.sgmap"}, cli::kExitInput, "no bundled object of that name"));
+  EXPECT_TRUE(refused({"build-map", "ycb_025_mug", "mujoco_mug", "-o", dir_ + "/x.sgmap"}, cli::kExitUsage,
+                      "build-map takes exactly one OBJECT"));
+  EXPECT_TRUE(refused({"eval-approach", "--map", map_, "--target", "mujoco_mug", "--method", "magic"}, cli::kExitInput,
+                      "unknown approach method \"magic\""));
+  EXPECT_TRUE(refused({"no-such-command"}, cli::kExitUsage, "unknown command \"no-such-command\""));
+  // The exit statuses are documented where a user looks.
+  const test::CliRun help = test::runCli({"help"});
+  for (const char* s : {"exit status", "2    usage error", "3    input error", "130  cancelled"})
+    EXPECT_NE(help.out.find(s), std::string::npos) << s;
   EXPECT_FALSE(std::filesystem::exists(dir_ + "/x.sgmap")) << "a failed command leaves no file";
 }
 
@@ -123,9 +123,7 @@ TEST_F(Cli, DemoBuildsCachesAndReportsEveryTarget) {
             0);
   EXPECT_EQ(std::filesystem::last_write_time(std::filesystem::directory_iterator(cache)->path()), before);
   EXPECT_TRUE(std::filesystem::exists(dir_ + "/report_b/report.md"));
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(runSemgrasp({"demo", "--stages", "approach,dance"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("unknown stage 'dance'"), std::string::npos);
+  EXPECT_TRUE(test::refused({"demo", "--stages", "approach,dance"}, cli::kExitInput, "unknown stage 'dance'"));
 }
 
 // The whole pipeline: exemplars authored from each source's exemplars.txt, every task planned on

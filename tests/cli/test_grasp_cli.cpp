@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -75,14 +76,21 @@ TEST(GraspCli, PoseAndJointsAreAcceptedAndReproduceTheGrasp) {
 }
 
 TEST(GraspCli, BadInputIsRefused) {
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "no_such_object", "--approach", "20,180"}), 1);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--pose", "0,0,nan,1,0,0,0"}), 2);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--pose", "0,0,0.3,2,0,0,0"}), 2);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--joints", "0,0,3,0,0,0,0"}), 2);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--spread", "5"}), 2);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--pose", "0,0,0,1,0,0,0"}), 2);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug"}), 2);
-  EXPECT_EQ(runSemgrasp({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--distance", "-1"}), 2);
+  using test::refused;
+  EXPECT_TRUE(refused({"grasp", "--object", "no_such_object", "--approach", "20,180"}, cli::kExitInput,
+                      "no_such_object: no such file, and no bundled object of that name"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--pose", "0,0,nan,1,0,0,0"}, cli::kExitInput, "--pose holds a value that is not finite"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--pose", "0,0,0.3,2,0,0,0"}, cli::kExitInput, "--pose quaternion is not unit length"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--joints", "0,0,3,0,0,0,0"}, cli::kExitInput,
+                      "= 3 rad is outside its limits"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--spread", "5"}, cli::kExitInput, "--spread 5 rad is outside"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--pose", "0,0,0,1,0,0,0"}, cli::kExitUsage,
+                      "give exactly one of --approach LAT,LON and --pose"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug"}, cli::kExitUsage, "give exactly one of --approach"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--approach", "20,180", "--distance", "-1"}, cli::kExitInput,
+                      "--distance must be a positive number"));
+  EXPECT_TRUE(refused({"grasp", "--object", "ycb_025_mug", "--approach", "20,x"}, cli::kExitUsage, "expects a number"));
+  EXPECT_TRUE(refused({"grasp", "--obejct", "ycb_025_mug"}, cli::kExitUsage, "unknown option --obejct"));
 }
 
 }  // namespace semgrasp

@@ -12,6 +12,7 @@
 #include "core/common/atomic_file.h"
 #include "core/database/grasp_database.h"
 #include "core/render/view_sphere.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -131,16 +132,23 @@ TEST_F(PlanCli, TargetPartsAreUsedOnRequest) {
   const json s = plan("source-parts");
   EXPECT_EQ(s.at("part_prior").at("mode"), "source");
   // A bare mesh has no parts to read.
-  EXPECT_EQ(runSemgrasp({"plan", "--map", map_, "--target", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--task",
-                         "pour-water", "--target-parts"}),
-            2);
+  EXPECT_TRUE(test::refused({"plan", "--map", map_, "--target", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--task",
+                             "pour-water", "--target-parts"},
+                            cli::kExitInput, "--target-parts: mug_wide has no part regions"));
 }
 
 TEST_F(PlanCli, RefusesWhatItCannotPlan) {
-  EXPECT_EQ(runSemgrasp({"plan", "--map", map_, "--target", "mujoco_mug", "--task", "answer-call"}), 2);
-  EXPECT_EQ(runSemgrasp({"plan", "--map", map_, "--target", "phone_handset", "--task", "pour-water"}), 2);
-  EXPECT_EQ(runSemgrasp({"plan", "--map", empty_, "--target", "mujoco_mug", "--task", "pour-water"}), 2);
-  EXPECT_EQ(runSemgrasp({"plan", "--map", dir_ + "/none.sgmap", "--target", "mujoco_mug", "--task", "pour-water"}), 1);
+  using test::refused;
+  EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "mujoco_mug", "--task", "answer-call"}, cli::kExitInput,
+                      "holds no grasp labelled 'answer-call' (it holds: pour-water)"));
+  EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "phone_handset", "--task", "pour-water"}, cli::kExitInput,
+                      "the map is of class 'mug' (ycb_025_mug) but phone_handset is a 'phone'"));
+  EXPECT_TRUE(refused({"plan", "--map", empty_, "--target", "mujoco_mug", "--task", "pour-water"}, cli::kExitInput, "holds no grasp labelled"));
+  EXPECT_TRUE(refused({"plan", "--map", dir_ + "/none.sgmap", "--target", "mujoco_mug", "--task", "pour-water"}, cli::kExitInput,
+                      dir_ + "/none.sgmap: cannot open for reading"));
+  EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "mujoco_mug", "--task", "pour-water", "--target-parts", "--no-parts"},
+                      cli::kExitUsage, "give at most one of --target-parts and --no-parts"));
+  EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "mujoco_mug"}, cli::kExitUsage, "missing required option --task"));
 }
 
 }  // namespace semgrasp

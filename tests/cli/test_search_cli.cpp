@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -74,10 +75,10 @@ TEST(SearchCli, SameSeedSameSweepWithOneAndTwoThreads) {
 
 TEST(SearchCli, ABareMeshIsSweptButItsFitIsNotCheckable) {
   const std::string out = test::tempDir("search-cli-bare") + "/s.json";
-  ASSERT_EQ(runSemgrasp({"search", "--object", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--task", "pour-water",
-                         "--lats", "15", "--lon-step", "180", "--rolls", "90", "--spreads", "0", "--flexes", "0.6", "--json", out}),
-            2)
-      << "a bare mesh has no class, so no task of its own";
+  // A bare mesh has no class, so no task of its own.
+  ASSERT_TRUE(test::refused({"search", "--object", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--task", "pour-water",
+                             "--lats", "15", "--lon-step", "180", "--rolls", "90", "--spreads", "0", "--flexes", "0.6", "--json", out},
+                            cli::kExitInput, "unknown task 'pour-water' for mug_wide of class ''"));
   ASSERT_EQ(runSemgrasp({"search", "--object", test::modelsDir() + "/objects/mug_wide/mug_wide.obj", "--class", "mug", "--task",
                          "pour-water", "--lats", "15", "--lon-step", "180", "--rolls", "90", "--spreads", "0", "--flexes", "0.6",
                          "--json", out}),
@@ -86,8 +87,10 @@ TEST(SearchCli, ABareMeshIsSweptButItsFitIsNotCheckable) {
   EXPECT_FALSE(j.at("checkable").get<bool>());
   EXPECT_EQ(j.at("fitting").get<long>(), 0);
   EXPECT_GT(j.at("closed").get<long>(), 0);
-  EXPECT_NE(runSemgrasp({"search", "--object", "mug_wide", "--task", "answer-call"}), 0);
-  EXPECT_NE(runSemgrasp({"search", "--object", "mug_wide", "--task", "pour-water", "--lats", "15,x"}), 0);
+  EXPECT_TRUE(test::refused({"search", "--object", "mug_wide", "--task", "answer-call"}, cli::kExitInput,
+                            "unknown task 'answer-call' for mug_wide of class 'mug' (it has: pour-water)"));
+  EXPECT_TRUE(test::refused({"search", "--object", "mug_wide", "--task", "pour-water", "--lats", "15,x"}, cli::kExitUsage,
+                            "--lats: 'x' is not a finite number"));
 }
 
 }  // namespace semgrasp
