@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
@@ -49,6 +50,16 @@ struct GraspDatabase::Impl {
   void prepare(Stmt& st, const char* sql) const {
     if (sqlite3_prepare_v2(db, sql, -1, &st.s, nullptr) != SQLITE_OK) fail("cannot prepare a query");
   }
+  // The first column of the first row of `sql` as text ("" for no row or NULL); `what` names a failure.
+  std::string scalar(const char* sql, const std::string& what) const {
+    Stmt st;  // finalised on return: no read transaction left open
+    if (sqlite3_prepare_v2(db, sql, -1, &st.s, nullptr) != SQLITE_OK) throw FileError(path, what);
+    const int rc = sqlite3_step(st.s);
+    if (rc == SQLITE_DONE) return "";
+    if (rc != SQLITE_ROW) throw FileError(path, what + " (" + sqlite3_errmsg(db) + ")");
+    const unsigned char* t = sqlite3_column_text(st.s, 0);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
   std::vector<DbGrasp> rows(const std::string& where, const std::vector<std::string>& binds) const {
     Stmt st;
     const std::string sql = std::string("SELECT ") + kColumns + " FROM grasps " + where;
@@ -86,17 +97,17 @@ GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<I
     impl_->fail("cannot open the grasp database");
   sqlite3_busy_timeout(impl_->db, 30000);  // concurrent writers wait for each other
   // The first read tells a foreign or corrupt file apart.
-  int version = 0;
-  {
-    Impl::Stmt st;  // finalised at the end of this block: no read transaction left open
-    if (sqlite3_prepare_v2(impl_->db, "PRAGMA user_version", -1, &st.s, nullptr) != SQLITE_OK ||
-        sqlite3_step(st.s) != SQLITE_ROW)
-      throw FileError(path, "not a SemGrasp grasp database (not an SQLite file, or corrupt)");
-    version = sqlite3_column_int(st.s, 0);
-  }
+  const int version = std::atoi(
+      impl_->scalar("PRAGMA user_version", "not a SemGrasp grasp database, or damaged (not readable as SQLite)").c_str());
   if (version > kDatabaseSchemaVersion)
     throw FileError(path, "grasp database schema " + std::to_string(version) + " is newer than this program's (" +
                               std::to_string(kDatabaseSchemaVersion) + ")");
+  // Someone else's SQLite file (version 0 with tables of its own) is refused, not written into.
+  if (version == 0 && impl_->scalar("SELECT count(*) FROM sqlite_master", "cannot read the database's tables") != "0")
+    throw FileError(path, "not a SemGrasp grasp database (an SQLite database with other tables; it was not changed)");
+  // Damaged pages are found now, with their file named, not halfway through a query.
+  const std::string pages = impl_->scalar("PRAGMA quick_check", "grasp database is damaged (its pages cannot be checked)");
+  if (pages != "ok") throw FileError(path, "grasp database is damaged (SQLite quick_check: " + pages + ")");
   impl_->exec("PRAGMA journal_mode=WAL", "cannot set the journal mode");
   impl_->exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
   if (version == 0) {

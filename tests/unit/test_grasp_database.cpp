@@ -98,7 +98,7 @@ TEST(GraspDatabase, ForeignCorruptOrNewerFilesAreRefused) {
   } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
-  // A real database whose pages were overwritten in the middle.
+  // A real database whose header was overwritten (damaged pages: test_database_damage.cpp).
   const std::string good = dir + "/good.db";
   {
     GraspDatabase db(good);

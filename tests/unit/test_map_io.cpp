@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <tuple>
 
 #include "core/common/atomic_file.h"
+#include "core/common/checksum.h"
 #include "core/common/error.h"
 #include "core/map/map_builder.h"
 #include "core/map/map_io.h"
@@ -82,4 +86,114 @@ TEST(MapFile, DamagedFilesAreRefusedWithAClearError) {
 }
 
 }  // namespace
+}  // namespace semgrasp
+
+namespace semgrasp {
+namespace {
+
+// A map file's layout, read from a good file, so that each test below breaks one thing and
+// recomputes the checksum: the parser's own checks run, not the CRC's.
+struct MapLayout {
+  std::string body;  // everything before the CRC
+  size_t metaLen = 16, meta = 24, count = 0, dim = 0, entries = 0, grasps = 0;
+  uint64_t n = 0;
+  uint32_t featureLen = 0;
+  explicit MapLayout(const std::string& bytes) : body(bytes.substr(0, bytes.size() - 4)) {
+    uint64_t len = 0;
+    std::memcpy(&len, body.data() + metaLen, 8);
+    count = meta + len;
+    dim = count + 8;
+    entries = dim + 4;
+    std::memcpy(&n, body.data() + count, 8);
+    std::memcpy(&featureLen, body.data() + dim, 4);
+    grasps = entries + n * (16 + 4 * featureLen);
+  }
+  size_t entry(size_t i) const { return entries + i * (16 + 4 * featureLen); }
+  template <typename T>
+  void set(size_t at, T v) {
+    std::memcpy(body.data() + at, &v, sizeof v);
+  }
+  std::string sealed() const {
+    std::string out = body;
+    const uint32_t c = crc32(out);
+    out.append(reinterpret_cast<const char*>(&c), 4);
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST(MapFile, ChecksPastTheChecksumNameTheirProblem) {
+  const std::string dir = test::tempDir("map-past-crc");
+  AffordanceMap m = smallMap();
+  m.entries[0].grasps.push_back({"pour-water", "record"});
+  const std::string good = dir + "/good.sgmap";
+  saveMap(m, good);
+  const MapLayout base(readFileBytes(good));
+  ASSERT_EQ(base.n, m.size());
+  ASSERT_EQ(base.featureLen, static_cast<uint32_t>(m.featureSize()));
+  int k = 0;
+  auto expectRefused = [&](const MapLayout& broken, const std::string& problem) {
+    const std::string path = dir + "/case" + std::to_string(k++) + ".sgmap";
+    writeFileAtomically(path, broken.sealed());
+    expectLoadError(path, problem);
+  };
+  {  // the sealed copy of a good file loads: the cases below fail for their one change
+    const std::string path = dir + "/resealed.sgmap";
+    writeFileAtomically(path, base.sealed());
+    EXPECT_EQ(loadMap(path).size(), m.size());
+  }
+  MapLayout l = base;
+  l.set<uint64_t>(l.count, base.n + 1);
+  expectRefused(l, "fewer entries than it declares");
+  l = base;
+  l.set<uint64_t>(l.count, uint64_t{1} << 60);  // no allocation of 2^60 entries first
+  expectRefused(l, "fewer entries than it declares");
+  l = base;
+  l.set<uint32_t>(l.dim, base.featureLen + 1);
+  expectRefused(l, "feature length disagrees with the metadata");
+  l = base;
+  l.body[l.meta] = '[';
+  expectRefused(l, "map metadata is unreadable");
+  for (const auto& [from, to, says] : {std::tuple<std::string, std::string, std::string>{"\"renderer\"", "\"renderex\"", "renderer"},
+                                       {"shape-context-3d", "shape-context-4d", "unknown feature kind"},
+                                       {"\"step_deg\":15", "\"step_deg\":\"x\"", "map metadata is unreadable"}}) {
+    l = base;
+    const size_t at = l.body.find(from, l.meta);
+    ASSERT_NE(at, std::string::npos) << from;
+    if (from.size() == to.size()) {
+      l.body.replace(at, from.size(), to);
+    } else {  // the metadata grows: its length field grows with it
+      l.body.replace(at, from.size(), to);
+      l.set<uint64_t>(l.metaLen, base.count - base.meta + to.size() - from.size());
+    }
+    expectRefused(l, says);
+  }
+  l = base;
+  l.body.insert(l.body.size(), "xyz");
+  expectRefused(l, "unexpected trailing bytes");
+  l = base;
+  l.set<uint32_t>(l.grasps, 1000);  // entry 0 claims 1000 grasps
+  expectRefused(l, "a section runs past the end");
+  l = base;
+  l.set<uint64_t>(l.grasps + 4, uint64_t{1} << 40);  // its label claims a terabyte
+  expectRefused(l, "a section runs past the end");
+  // What validate() checks: the entries are the sphere's sampling, and features are in [0, 1].
+  l = base;
+  l.set<uint64_t>(l.count, base.n - 1);
+  l.body.erase(l.entry(base.n - 1), 16 + 4 * base.featureLen);
+  l.body.erase(l.body.size() - 4);  // the last entry's grasp count
+  expectRefused(l, "entries but its sampling gives");
+  l = base;
+  double lat = 0;
+  std::memcpy(&lat, l.body.data() + l.entry(2), 8);
+  l.set<double>(l.entry(2), lat + 1.0);
+  expectRefused(l, "entry 2 is not at its sampled direction");
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), 2.0f, -0.5f}) {
+    l = base;
+    l.set<float>(l.entry(5) + 16 + 8, bad);
+    expectRefused(l, "feature value out of [0, 1] or not finite");
+  }
+}
+
 }  // namespace semgrasp
