@@ -1,6 +1,7 @@
 #include "app/gui/main_window.h"
 
 #include <QAction>
+#include <QBuffer>
 #include <QCloseEvent>
 #include <QPushButton>
 #include <QUndoStack>
@@ -24,6 +25,7 @@
 
 #include "app/cli/plan_io.h"
 #include "app/cli/sweep_io.h"
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
 #include "app/gui/map_commands.h"
@@ -344,11 +346,17 @@ bool MainWindow::saveScreenshot(const QString& path) { return savePng(grab().toI
 bool MainWindow::saveViewPicture(const QString& path) { return savePng(scene_->renderToImage(), path); }
 
 bool MainWindow::savePng(const QImage& image, const QString& path) {
-  // Written beside the target and renamed over it (std::rename replaces atomically on POSIX).
-  const QString tmp = path + ".tmp.png";
-  if (image.isNull() || !image.save(tmp, "PNG") || std::rename(tmp.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
-    QFile::remove(tmp);
-    lastError_ = "cannot write the picture " + path;
+  // Encoded in memory, then written as every other file is (atomically, kill-safe).
+  QByteArray png;
+  QBuffer buffer(&png);
+  if (image.isNull() || !buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG")) {
+    lastError_ = "cannot encode the picture " + path;
+    return false;
+  }
+  try {
+    writeFileAtomically(path.toStdString(), std::string_view(png.constData(), static_cast<size_t>(png.size())));
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
     return false;
   }
   return true;
