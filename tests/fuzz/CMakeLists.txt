@@ -1,0 +1,10 @@
+# libFuzzer targets, one per reader of outside data (preset "fuzz", Debian's clang; see
+# scripts/fuzz.sh). The whole tree is built with -fsanitize=fuzzer-no-link,address,undefined.
+set(SEMGRASP_FUZZ_TARGETS map object_json hand contacts grasp_json recipes mesh database)
+add_library(semgrasp_fuzz_support STATIC fuzz_support.cpp)
+target_include_directories(semgrasp_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
+foreach(t ${SEMGRASP_FUZZ_TARGETS})
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE semgrasp_cli semgrasp_fuzz_support)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()
