@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 secs=${1:-5}
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
+# Third-party leaks only, each with its reason in the file.
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
 findings=build/fuzz/findings
 mkdir -p "$findings"
 status=0
@@ -17,7 +19,11 @@ for target in map object_json hand contacts grasp_json recipes mesh database; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/"$target"/* "$work"/
   log=build/fuzz/fuzz_$target.log
-  if build/fuzz/tests/fuzz/fuzz_"$target" -max_total_time="$secs" -timeout=20 -rss_limit_mb=4096 \
+  # Full allocation stacks where a suppression must see past a library built without frame
+  # pointers (assimp, urdfdom; tests/fuzz/lsan.supp).
+  unwind=1
+  case "$target" in mesh | hand) unwind=0 ;; esac
+  if ASAN_OPTIONS="fast_unwind_on_malloc=$unwind" build/fuzz/tests/fuzz/fuzz_"$target" -max_total_time="$secs" -timeout=20 -rss_limit_mb=4096 \
        -artifact_prefix="$findings/$target-" -print_final_stats=1 "$work" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
     echo "fuzz_$target: $runs executions in ${secs} s, no finding"

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   qt6-base-dev libqt6opengl6-dev libvtk9-dev
   xvfb xauth
+  clang libclang-rt-14-dev  # the fuzz targets: clang and its libFuzzer + sanitizer runtimes (scripts/fuzz.sh)
 )
 # NOT libvtk9-qt-dev: Debian builds VTK's Qt widget against Qt5, which conflicts with Qt6.
 

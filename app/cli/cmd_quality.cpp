@@ -61,7 +61,9 @@ QualityInput readInput(const std::string& path) {
   in.maxRadius = scale * r.number(r.at(j, "max_radius", ""), "max_radius");
   if (j.contains("friction_edges")) {
     const double e = r.number(j.at("friction_edges"), "friction_edges");
-    if (e != std::floor(e) || e < 3 || e > 256) r.fail("friction_edges: expected a whole number from 3 to 256");
+    // At most 32: the hull's volume costs steeply more per edge (3 soft contacts took 0.4 s with
+    // 32 edges, 6.6 s with 64 and 34 s with 88; found by fuzz_contacts).
+    if (e != std::floor(e) || e < 3 || e > 32) r.fail("friction_edges: expected a whole number from 3 to 32");
     in.params.frictionEdges = static_cast<int>(e);
   }
   if (j.contains("soft_finger")) {
@@ -128,7 +130,7 @@ SEMGRASP_COMMAND(CommandInfo{
     "semgrasp quality --contacts FILE.json [--json OUT] [--no-volume]\n"
     "  FILE.json: {\"units\": \"m\" (or \"mm\"), \"center_of_mass\": [x,y,z], \"max_radius\": r,\n"
     "              \"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z], \"friction\": mu}, ...],\n"
-    "              optional \"friction_edges\": 8, \"friction\": 0.5 (default per contact),\n"
+    "              optional \"friction_edges\": 8 (3 to 32), \"friction\": 0.5 (default per contact),\n"
     "              \"soft_finger\": false, \"torsional_friction\": 0 (a length)}\n"
     "  Normals point into the object. max_radius: largest centre-of-mass-to-vertex distance.\n"
     "  --no-volume skips the hull volume (most of the time).",

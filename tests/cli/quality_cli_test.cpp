@@ -89,6 +89,8 @@ TEST(QualityCli, BadFilesAreInputErrorsThatNameTheFile) {
   failsWith("units.json", R"({"units": "inch", "center_of_mass": [0, 0, 0], "max_radius": 1, "contacts": []})",
             "\"units\" must be \"m\" or \"mm\"");
   failsWith("short.json", head + R"([{"position": [0, 0], "normal": [1, 0, 0]}]})", "contacts[0].position: expected an array of 3");
+  failsWith("edges.json", R"({"units": "m", "center_of_mass": [0, 0, 0], "max_radius": 1, "friction_edges": 88, "contacts": []})",
+            "friction_edges: expected a whole number from 3 to 32");
   failsWith("zero.json", head + R"([{"position": [0, 0, 0], "normal": [0, 0, 0]}]})", "normal has zero length");
   failsWith("radius.json", R"({"units": "m", "center_of_mass": [0, 0, 0], "max_radius": -1, "contacts": []})",
             "maxRadius must be finite and > 0");

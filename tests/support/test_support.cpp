@@ -38,4 +38,13 @@ TriangleMesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return m;
 }
 
+ObjectModel boxObject() {
+  ObjectModel box;
+  box.info.name = "box";
+  box.info.objectClass = "test";
+  box.mesh = boxMesh({-0.04, -0.02, 0}, {0.04, 0.02, 0.1});
+  box.contentHash = box.mesh.contentHash();
+  return box;
+}
+
 }  // namespace semgrasp::test

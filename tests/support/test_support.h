@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/hand/hand_model.h"
+#include "core/mesh/object_model.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace semgrasp::test {
@@ -18,5 +19,8 @@ std::shared_ptr<const HandModel> barrett();
 
 // An axis-aligned box mesh with outward-facing triangles.
 TriangleMesh boxMesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
+
+// An object "box" of class "test": an 8 x 4 x 10 cm box standing on z = 0.
+ObjectModel boxObject();
 
 }  // namespace semgrasp::test

@@ -81,15 +81,10 @@ KillCounts killWhileSaving(const std::string& dir, const std::vector<std::string
 }
 
 AffordanceMap mapOf(int grasps) {
-  ObjectModel box;
-  box.info.name = "box";
-  box.info.objectClass = "test";
-  box.mesh = test::boxMesh({-0.04, -0.02, 0}, {0.04, 0.02, 0.1});
-  box.contentHash = box.mesh.contentHash();
   MapBuildParams p;
   p.sphere.stepDeg = 5;
   p.camera.width = p.camera.height = 16;
-  AffordanceMap m = buildMap(box, p);
+  AffordanceMap m = buildMap(test::boxObject(), p);
   for (int i = 0; i < grasps; ++i) m.entries[static_cast<size_t>(i)].grasps.push_back({"pour-water", std::string(2000, 'r')});
   return m;
 }

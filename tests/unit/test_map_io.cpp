@@ -17,16 +17,11 @@ namespace semgrasp {
 namespace {
 
 AffordanceMap smallMap() {
-  ObjectModel box;
-  box.info.name = "box";
-  box.info.objectClass = "test";
-  box.mesh = test::boxMesh({-0.04, -0.02, 0}, {0.04, 0.02, 0.1});
-  box.contentHash = box.mesh.contentHash();
   MapBuildParams p;
   p.sphere.stepDeg = 15;
   p.sphere.lonMaxDeg = 345;
   p.camera.width = p.camera.height = 32;
-  return buildMap(box, p);
+  return buildMap(test::boxObject(), p);
 }
 
 void expectLoadError(const std::string& path, const std::string& problem) {
