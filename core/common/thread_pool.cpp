@@ -23,6 +23,7 @@ void parallelFor(size_t n, int threads, const std::function<void(size_t, int)>& 
   std::atomic<bool> stop{false}, cancelled{false};
   std::exception_ptr error;
   std::mutex mu;
+  size_t reported = 0;  // the last count given to progress (under mu)
   auto body = [&](int worker) {
     for (;;) {
       if (stop.load()) return;
@@ -36,12 +37,18 @@ void parallelFor(size_t n, int threads, const std::function<void(size_t, int)>& 
         stop = true;
         return;
       }
-      const size_t d = done.fetch_add(1) + 1;
+      done.fetch_add(1);
       if (progress) {
+        // The count is read under the lock, so reports only ever grow: a thread that finished
+        // item 138 may reach the lock after the one that finished item 139.
         const std::lock_guard<std::mutex> lock(mu);
-        if (!stop.load() && !progress(d, n)) {
-          cancelled = true;
-          stop = true;
+        const size_t d = done.load();
+        if (d > reported && !stop.load()) {
+          reported = d;
+          if (!progress(d, n)) {
+            cancelled = true;
+            stop = true;
+          }
         }
       }
     }

@@ -7,7 +7,8 @@
 
 namespace semgrasp {
 
-// progress(done, total) is called from one thread at a time; return false to cancel
+// progress(done, total) is called from one thread at a time, with done strictly growing and
+// the last call's done == total (unless cancelled or failed); return false to cancel
 // (then parallelFor throws Cancelled). threads <= 0 means all hardware threads.
 void parallelFor(size_t n, int threads, const std::function<void(size_t i, int worker)>& work,
                  const std::function<bool(size_t done, size_t total)>& progress = {});
