@@ -62,11 +62,13 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   EXPECT_EQ(w.compareCaption(), QString());
   w.setPlanTarget("mujoco_mug");
   EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug")) << w.compareCaption().toStdString();
-  // Cancel stops a run and leaves no result.
-  w.startPlanning("mujoco_mug", "pour-water");
+  // Cancel stops a run and leaves no result: both buttons clicked, as a person does.
+  panel->targetBox()->setCurrentText("mujoco_mug");
+  QTest::mouseClick(panel->planButton(), Qt::LeftButton);
   EXPECT_TRUE(w.planning());
   EXPECT_FALSE(panel->planButton()->isEnabled());
-  w.cancelPlanning();
+  ASSERT_TRUE(panel->cancelButton()->isEnabled());
+  QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
   ASSERT_TRUE(w.waitForPlanning(60000));
   EXPECT_EQ(w.planReport(), nullptr);
   EXPECT_EQ(panel->summary()->text(), "cancelled");
