@@ -15,7 +15,7 @@ namespace semgrasp {
 double mirrorAgreement(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, int axis);
 
 // An agreement at or above this is a mirror-symmetric object: scans and tessellation are not exact,
-// while a mug's handle leaves 0.79-0.88 (the bundled mugs).
+// while a mug's handle leaves 0.79-0.89 (the bundled mugs).
 constexpr double kMirrorSymmetric = 0.95;
 
 }  // namespace semgrasp
