@@ -53,17 +53,21 @@ int writeUnnamed(const std::string& path, std::string_view bytes) {
   return fd;
 }
 
+// Renames the temporary over the target; on failure removes the temporary and throws.
+void renameOver(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) == 0) return;
+  const std::string why = std::strerror(errno);
+  ::unlink(tmp.c_str());
+  throw FileError(path, "rename failed: " + why);
+}
+
 // Names the unnamed file `tmp` and renames it over `path` at once: the name exists only between
 // these two calls. False when it cannot be named (no /proc); `path` is then untouched.
 bool nameAndRename(int fd, const std::string& tmp, const std::string& path) {
   const std::string self = "/proc/self/fd/" + std::to_string(fd);
   ::unlink(tmp.c_str());  // a leftover of this pid's own earlier, killed life
   if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW) != 0) return false;
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw FileError(path, "rename failed: " + why);
-  }
+  renameOver(tmp, path);
   return true;
 }
 
@@ -113,11 +117,7 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
   }
   if (!done) {
     writeNamed(path, tmp, bytes);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-      const std::string why = std::strerror(errno);
-      ::unlink(tmp.c_str());
-      throw FileError(path, "rename failed: " + why);
-    }
+    renameOver(tmp, path);
   }
   // The rename itself is made durable too: a power cut must not bring the old file back.
   const int dir = ::open(directoryOf(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

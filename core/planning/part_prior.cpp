@@ -127,6 +127,12 @@ Eigen::Vector3d mapByProportions(const Eigen::Vector3d& p, const Eigen::AlignedB
   return out;
 }
 
+std::optional<Eigen::Vector3d> PlacedParts::aimAt(const std::string& name) const {
+  for (size_t i = 0; i < parts.size() && i < aims.size(); ++i)
+    if (parts[i].name == name) return frame * aims[i];
+  return std::nullopt;
+}
+
 PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, double headingDeg) {
   PlacedParts out;
   out.frame = prior.onTarget ? prior.frame

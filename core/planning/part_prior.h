@@ -20,6 +20,7 @@
 //    part, not within the whole object.
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,9 @@ struct PlacedParts {
   // box's height was sized by the source's part (a lever's arm with its curled tip), so may hold
   // empty space on a thinner target part; the box centre's height where no solid is inside.
   std::vector<Eigen::Vector3d> aims;
+
+  // The world point a search aimed at part `name` aims at; none for an unknown name.
+  std::optional<Eigen::Vector3d> aimAt(const std::string& name) const;
 };
 PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, double headingDeg);
 

@@ -296,9 +296,7 @@ SampleCentre sampleCentre(const Search& S, const SemanticGrasp& exemplar, const 
   c.aimHalf = 0.1 * box.sizes();
   const PartRegion* part = fit.part(taskTargetPart(fit.task()));
   if (part != nullptr) {
-    c.pose.aim = placed.frame * part->box.center();
-    for (size_t i = 0; i < placed.parts.size() && i < placed.aims.size(); ++i)
-      if (placed.parts[i].name == part->name) c.pose.aim = placed.frame * placed.aims[i];
+    c.pose.aim = placed.aimAt(part->name).value_or(placed.frame * part->box.center());
     c.aimAxes = placed.frame.linear();
     c.aimHalf = 0.35 * part->box.sizes();
   } else if (!placed.parts.empty() && !exemplar.tactileContacts.empty() && !prior.onTarget) {
