@@ -24,6 +24,7 @@ include(cmake/Sanitizers.cmake)
 set(SEMGRASP_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 add_subdirectory(core)
+add_subdirectory(tools)
 if(SEMGRASP_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

@@ -5,7 +5,7 @@ file(GLOB SEMGRASP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 # library would drop.
 add_library(semgrasp_cli OBJECT ${SEMGRASP_CLI_SOURCES})
 target_include_directories(semgrasp_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(semgrasp_cli PUBLIC semgrasp_core nlohmann_json::nlohmann_json)
+target_link_libraries(semgrasp_cli PUBLIC semgrasp_core semgrasp_shapes nlohmann_json::nlohmann_json)
 target_compile_definitions(semgrasp_cli PRIVATE SEMGRASP_CLI_VERSION="${PROJECT_VERSION}")
 semgrasp_warnings(semgrasp_cli)
 
@@ -17,12 +17,12 @@ semgrasp_warnings(semgrasp)
 if(SEMGRASP_BUILD_GUI)
   add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/main_window_planning.cpp
               gui/main_window_maps.cpp gui/main_window_compare.cpp gui/main_window_settings.cpp gui/main_window_object.cpp
-              gui/main_window_authoring.cpp
+              gui/main_window_authoring.cpp gui/main_window_docks.cpp gui/main_window_menus.cpp
               gui/worker_job.h
               gui/map_commands.cpp gui/map_commands.h)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)
-  # semgrasp_cli for plan_io: one planning run checked and turned into database rows, as `plan` does.
-  target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets semgrasp_cli)
+  # Planning reports, grasp records and the database are core's: the app does not contain the CLI.
+  target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets)
   semgrasp_warnings(semgrasp_gui)
   add_executable(semgrasp-app gui/main.cpp)
   target_link_libraries(semgrasp-app PRIVATE semgrasp_gui)

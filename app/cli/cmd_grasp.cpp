@@ -6,7 +6,7 @@
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
 #include "core/common/error.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp::cli {
 namespace {

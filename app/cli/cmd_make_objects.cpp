@@ -1,13 +1,13 @@
 // semgrasp make-objects: (re)writes the generated bundled objects (mugs, handsets, handles,
-// drills made by core/shapes) into the models directory. Deterministic: same bytes every run.
+// drills made by tools/shapes) into the models directory. Deterministic: same bytes every run.
 #include <cstdio>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "core/common/error.h"
 #include "core/mesh/object_model.h"
-#include "core/shapes/catalog.h"
-#include "core/shapes/object_writer.h"
+#include "tools/shapes/catalog.h"
+#include "tools/shapes/object_writer.h"
 
 namespace semgrasp::cli {
 namespace {

@@ -12,7 +12,7 @@
 #include "core/database/grasp_database.h"
 #include "core/map/map_io.h"
 #include "core/planning/semantic_planner.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -61,7 +61,7 @@ int run(const Argv& argv) {
     const int64_t plan = db.insertPlan(rep.rows);
     std::printf("  stored %zu grasps as plan %lld in %s\n", rep.rows.size(), static_cast<long long>(plan), args.str("db").c_str());
   }
-  if (args.has("json")) writeJson(args.str("json"), rep.json);
+  if (args.has("json")) writeJson(args.str("json"), nlohmann::json::parse(rep.json));
   return 0;
 }
 

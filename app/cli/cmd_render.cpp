@@ -5,7 +5,9 @@
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
 #include "core/common/bar_chart.h"
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/grasp/grasp_record.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -14,16 +16,18 @@ namespace {
 int renderGrasp(const Args& args) {
   args.allowOnly({"grasp", "output", "size", "models", "hand", "mu"});
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
-  const StoredGraspPose stored = readGraspJson(args.required("grasp"), *hand);
+  const std::string path = args.required("grasp");
+  const GraspRecord stored = readGraspRecord(readFileBytes(path), path);
+  const HandState state = recordState(stored, *hand, path);
   const ObjectModel object = loadObject(stored.object, modelsDirFrom(args));
   WorldOptions opts;
   opts.table = stored.table;
   const GraspWorld world(hand, object.mesh, opts);
   const GraspEvalParams params = graspEvalParams(args);
   GraspOutcome g;
-  g.grasp.state = stored.state;
-  g.grasp.contacts = findContacts(world, stored.state, params.autoGrasp);
-  g.tactile = readTactile(world, stored.state);
+  g.grasp.state = state;
+  g.grasp.contacts = findContacts(world, state, params.autoGrasp);
+  g.tactile = readTactile(world, state);
   g.quality = contactQuality(world, g.grasp.contacts, params);
   int w = 900, h = 700;
   if (args.has("size") && std::sscanf(args.str("size").c_str(), "%dx%d", &w, &h) != 2)

@@ -58,7 +58,7 @@ int run(const Argv& argv) {
   wo.table = p.table;
   const GraspWorld world(hand, object.mesh, wo);
   if (args.has("json")) {
-    writeJson(args.str("json"), sweepJson(world, object, r, t, p));
+    writeJson(args.str("json"), nlohmann::json::parse(sweepReportJson(world, object, r, t, p)));
     std::printf("search -> %s\n", args.str("json").c_str());
   }
   if (args.has("image")) {

@@ -8,7 +8,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
-#include "core/grasp/grasp_scene.h"
+#include "core/grasp/grasp_record.h"
 
 namespace semgrasp::cli {
 
@@ -35,8 +35,6 @@ std::vector<double> numbers(const std::string& text, const std::string& what) {
     if (!std::isfinite(v)) throw InvalidArgument(what + " holds a value that is not finite (NaN or infinity)");
   return out;
 }
-
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
 
@@ -119,99 +117,7 @@ GraspOutcome runGrasp(const GraspWorld& world, Pregrasp pre, const GraspEvalPara
 
 json graspJson(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g,
                const GraspEvalParams& params) {
-  const HandModel& hand = world.hand();
-  json j;
-  j["format"] = "semgrasp-grasp";
-  j["version"] = 1;
-  j["units"] = "metres, radians, newtons";
-  j["frames"] =
-      "object frame (canonical, z up, table z = 0); wrist = hand root link in the object frame; palm frame = wrist * "
-      "palm_offset, approach axis = palm +z; tactile contacts in the hand root frame";
-  j["object"] = object.info.name;
-  j["object_hash"] = object.mesh.contentHash();
-  j["hand"] = hand.name();
-  j["table"] = world.options().table;
-  const Eigen::Quaterniond q(g.grasp.state.wrist.linear());
-  j["wrist"] = {{"position", vec(g.grasp.state.wrist.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-  const Eigen::Isometry3d palm = palmPose(hand, g.grasp.state);
-  j["approach_axis"] = vec(palm.linear().col(2));
-  j["palm_position"] = vec(palm.translation());
-  json joints = json::object();
-  for (int ji : hand.reportedJoints())
-    joints[hand.joints()[static_cast<size_t>(ji)].name] = g.grasp.state.joints[hand.joints()[static_cast<size_t>(ji)].stateIndex];
-  j["joints"] = joints;
-  j["joint_order"] = json::array();
-  for (int ji : hand.reportedJoints()) j["joint_order"].push_back(hand.joints()[static_cast<size_t>(ji)].name);
-  json contacts = json::array();
-  for (const Contact& c : g.grasp.contacts)
-    contacts.push_back({{"position", vec(c.position)}, {"normal", vec(c.normal)}, {"link", c.linkName}, {"gap", c.gap}});
-  j["contacts"] = contacts;
-  j["table_contacts"] = g.grasp.tableContacts.size();
-  j["tactile"] = g.tactile;
-  json pads = json::array();
-  for (const TactilePad& p : hand.tactilePads()) pads.push_back({{"name", p.name}, {"first", p.firstCell}, {"count", p.cellCount}});
-  j["tactile_pads"] = pads;
-  json tcs = json::array();
-  for (const TactileContact& t : g.tactileContacts)
-    tcs.push_back({{"pad", t.padName}, {"position", vec(t.position)}, {"normal", vec(t.normal)}, {"force", t.force}, {"cells", t.cells}});
-  j["tactile_contacts"] = tcs;
-  j["epsilon"] = g.quality.epsilon;
-  j["volume"] = g.quality.volume;
-  j["force_closure"] = g.quality.forceClosure;
-  j["reason"] = g.quality.reason;
-  j["friction"] = params.friction;
-  json starts = json::array();
-  for (size_t i = 0; i < g.grasp.startCollisions.size(); ++i)
-    starts.push_back({{"link", g.grasp.startCollisions[i]}, {"with", g.grasp.startObstacles[i]}});
-  j["start_collisions"] = starts;
-  json fingers = json::array();
-  for (const FingerOutcome& f : g.grasp.fingers) fingers.push_back({{"dof", f.dof}, {"stopped_by", f.stoppedBy}, {"steps", f.steps}});
-  j["fingers"] = fingers;
-  j["seconds"] = g.seconds;
-  j["seconds_detail"] = {{"auto_grasp", g.graspSeconds}, {"tactile", g.tactileSeconds}, {"quality", g.qualitySeconds}};
-  return j;
-}
-
-StoredGraspPose readGraspJson(const std::string& path, const HandModel& hand) {
-  json j;
-  try {
-    j = json::parse(readFileBytes(path));
-  } catch (const FileError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw FileError(path, std::string("not valid JSON: ") + e.what());
-  }
-  try {
-    if (j.value("format", "") != "semgrasp-grasp") throw std::runtime_error("not a grasp file from semgrasp grasp --json");
-    if (j.at("version").get<int>() != 1) throw std::runtime_error("grasp file version is not 1");
-    StoredGraspPose s;
-    s.object = j.at("object").get<std::string>();
-    s.table = j.value("table", true);
-    const auto& p = j.at("wrist").at("position");
-    const auto& q = j.at("wrist").at("quaternion_wxyz");
-    Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
-    w.translation() = Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
-    w.linear() = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>())
-                     .normalized()
-                     .toRotationMatrix();
-    std::vector<double> values;
-    for (int ji : hand.reportedJoints()) values.push_back(j.at("joints").at(hand.joints()[static_cast<size_t>(ji)].name).get<double>());
-    s.state = hand.stateFromJoints(w, values);
-    return s;
-  } catch (const std::exception& e) {
-    throw FileError(path, e.what());
-  }
-}
-
-void saveGraspImage(const GraspWorld& world, const GraspOutcome& g, const std::string& path, int width, int height) {
-  const Scene scene = graspScene(world, g.grasp.state, g.grasp.contacts, g.tactile);
-  const Camera cam = frameScene(scene, graspViewDirection(scene), width, height);
-  RgbImage img = renderScene(scene, cam);
-  char line[160];
-  std::snprintf(line, sizeof line, "EPS %.4f  VOL %.3g  CONTACTS %zu", g.quality.epsilon, g.quality.volume,
-                g.grasp.contacts.size());
-  img.drawText(10, 10, line, 2, 20, 20, 20);
-  img.savePng(path);
+  return json::parse(graspRecordJson(world, object, g, params));
 }
 
 void printGrasp(const GraspWorld& world, const GraspOutcome& g) {

@@ -1,12 +1,13 @@
 #pragma once
 // Grasps on the command line: the pre-grasp options shared by `grasp` (and later `author`),
-// the grasp JSON (documented keys, frames and units) and the grasp picture.
+// and the grasp document as JSON.
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
 #include "app/cli/args.h"
 #include "core/grasp/grasp_outcome.h"
+#include "core/grasp/grasp_picture.h"
 #include "core/mesh/object_model.h"
 
 namespace semgrasp::cli {
@@ -30,20 +31,9 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
 // Closes the hand from the pre-grasp (moving in first when asked) and evaluates it.
 GraspOutcome runGrasp(const GraspWorld& world, Pregrasp pre, const GraspEvalParams& params);
 
+// The grasp document (core/grasp/grasp_record.h) as JSON, for commands that add their own keys.
 nlohmann::json graspJson(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g,
                          const GraspEvalParams& params);
-// Reads back what graspJson wrote (object, wrist pose, joints, table): enough to redraw a grasp.
-struct StoredGraspPose {
-  std::string object;
-  HandState state;
-  bool table = true;
-};
-StoredGraspPose readGraspJson(const std::string& path, const HandModel& hand);
-
-// Draws the grasp (hand, object, contacts, tactile cells) to a PNG with OSMesa, no X server.
-void saveGraspImage(const GraspWorld& world, const GraspOutcome& g, const std::string& path, int width = 900,
-                    int height = 700);
-
 void printGrasp(const GraspWorld& world, const GraspOutcome& g);
 
 }  // namespace semgrasp::cli

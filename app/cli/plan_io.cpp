@@ -1,167 +1,11 @@
 #include "app/cli/plan_io.h"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
-#include "app/cli/grasp_io.h"
-#include "core/common/error.h"
-#include "core/map/approach_eval.h"
-#include "core/planning/task_constraints.h"
+#include "core/render/view_sphere.h"
 
 namespace semgrasp::cli {
-
-namespace {
-nlohmann::json dirJson(const ViewDirection& d) { return {{"lat_deg", d.latDeg}, {"lon_deg", d.lonDeg}}; }
-
-nlohmann::json exemplarsJson(const PlanResult& r) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const ExemplarUse& e : r.exemplars) a.push_back({{"entry", e.entry}, {"index", e.index}, {"adjusted", dirJson(e.adjusted)}});
-  return a;
-}
-}  // namespace
-
-DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::string& task, const GraspOutcome& g,
-                 const GraspEvalParams& params, double distance, bool constraintOk) {
-  DbGrasp row;
-  row.object = target.info.name;
-  row.objectHash = target.mesh.contentHash();
-  row.label = task;
-  row.epsilon = g.quality.epsilon;
-  row.volume = g.quality.volume;
-  row.distance = distance;
-  nlohmann::json j = graspJson(world, target, g, params);
-  j["constraint_ok"] = constraintOk;
-  row.grasp = j.dump();
-  return row;
-}
-
-void adoptMapClass(ObjectModel& target, const AffordanceMap& map) {
-  if (target.info.objectClass.empty()) {
-    target.info.objectClass = map.meta.objectClass;
-    return;
-  }
-  if (target.info.objectClass != map.meta.objectClass)
-    throw InvalidArgument("the map is of class '" + map.meta.objectClass + "' (" + map.meta.objectName + ") but " +
-                          target.info.name + " is a '" + target.info.objectClass + "'");
-}
-
-PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, double yawDeg, const std::string& mode,
-                         const std::string& modelsDir) {
-  PriorChoice c;
-  c.mode = mode;
-  if (mode == "none") {
-    c.note = "no part prior: ranked by eq. 1 alone";
-  } else if (mode == "target") {
-    if (target.info.parts.empty()) throw InvalidArgument("--target-parts: " + target.info.name + " has no part regions");
-    c.prior.parts = target.info.parts;
-    c.prior.bounds = target.mesh.bounds();
-    c.prior.onTarget = true;
-    c.prior.frame = Eigen::Isometry3d(Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-    c.note = "the target's own " + std::to_string(target.info.parts.size()) + " part regions";
-  } else if (mode == "source") {
-    try {
-      const ObjectModel source = loadObject(map.meta.objectName, modelsDir);
-      if (source.mesh.contentHash() != map.meta.objectHash) {
-        c.note = "the source object " + map.meta.objectName + " found is not the one the map was built on: no part prior";
-      } else {
-        c.prior = sourcePartPrior(source);
-        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions and the target's geometry (symmetry, ends)";
-      }
-    } catch (const Error& e) {
-      c.note = std::string("the source object could not be loaded (") + e.what() + "): no part prior";
-    }
-  } else {
-    throw InvalidArgument("part prior '" + mode + "': use source, target or none");
-  }
-  return c;
-}
-
-PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
-                         const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& p,
-                         const std::string& method, const Progress& progress, const std::vector<std::string>& imagePaths,
-                         const PriorChoice& prior) {
-  PlanReport rep;
-  const TriangleMesh posed = yawedMesh(target.mesh, yawDeg);
-  rep.result = planSemanticGrasp(map, hand, posed, task, p, progress, prior.prior);
-  rep.checkable = taskCheckable(task, target);
-  const PlanResult& r = rep.result;
-  // Constraint checks and stored grasps are in the target's own frame: undo the yaw.
-  const Eigen::Isometry3d unyaw(Eigen::AngleAxisd(-yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-  const GraspWorld world(hand, posed, WorldOptions{p.table, 0.0});
-  nlohmann::json grasps = nlohmann::json::array();
-  for (size_t i = 0; i < r.grasps.size(); ++i) {
-    const PlannedGrasp& g = r.grasps[i];
-    GraspOutcome own = g.outcome;
-    own.grasp.state.wrist = unyaw * own.grasp.state.wrist;
-    for (auto& c : own.grasp.contacts) {
-      c.position = unyaw * c.position;
-      c.normal = unyaw.linear() * c.normal;
-    }
-    ConstraintCheck c;
-    if (rep.checkable)
-      c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
-    else
-      c.detail = target.info.name + " has no part regions for " + task;
-    rep.constraintOk.push_back(c.ok);
-    nlohmann::json j = graspJson(world, target, g.outcome, p.grasp);
-    j["distance"] = g.distance;
-    j["exemplar"] = {{"entry", r.exemplars[g.exemplar].entry}, {"index", r.exemplars[g.exemplar].index}};
-    j["constraint_ok"] = c.ok;
-    j["constraint"] = c.detail;
-    j["checkable"] = rep.checkable;
-    j["predicted_fit"] = g.predictable ? nlohmann::json(g.predictedFit) : nlohmann::json();
-    j["predicted"] = g.predicted;
-    j["part_offset"] = g.partOffset;
-    j["score"] = g.score;
-    j["found_by"] = g.chain < 0 ? "sample" : "annealing";
-    j["pose"] = j["wrist"];
-    grasps.push_back(j);
-    rep.rows.push_back(graspRow(world, target, task, own, p.grasp, g.distance, c.ok));
-    if (i < imagePaths.size() && !imagePaths[i].empty()) saveGraspImage(world, g.outcome, imagePaths[i]);
-  }
-  rep.json = {{"target", target.info.name},
-              {"task", task},
-              {"yaw_deg", yawDeg},
-              {"seed", p.seed},
-              {"map", mapPath},
-              {"exemplar", {{"entry", r.exemplarEntry}, {"index", r.exemplarIndex}, {"direction", dirJson(r.exemplar.direction)}}},
-              {"exemplars", exemplarsJson(r)},
-              {"estimate",
-               {{"initial", dirJson(p.initial)}, {"estimated", dirJson(r.estimate.direction)}, {"heading_deg", r.headingDeg},
-                {"adjusted", dirJson(r.adjusted)}}},
-              {"stats",
-               {{"states", r.stats.states}, {"collisions", r.stats.collisions}, {"backed_off", r.stats.backedOff},
-                {"samples", r.stats.samples}, {"closed", r.stats.closed}, {"with_contacts", r.stats.withContacts},
-                {"stable", r.stats.stable}, {"predicted_fit", r.stats.predictedFit}}},
-              {"part_prior", {{"mode", prior.mode.empty() ? "none" : prior.mode}, {"note", prior.note}}},
-              {"checkable", rep.checkable},
-              {"grasps", grasps},
-              {"seconds", r.seconds}};
-  if (r.grasps.empty()) rep.json["reason"] = r.reason;
-  nlohmann::json placed = nlohmann::json::array();  // where the planner thought the parts are (its parts frame)
-  for (size_t i = 0; i < r.parts.parts.size(); ++i) {
-    const PartRegion& part = r.parts.parts[i];
-    placed.push_back({{"name", part.name},
-                      {"min", {part.box.min().x(), part.box.min().y(), part.box.min().z()}},
-                      {"max", {part.box.max().x(), part.box.max().y(), part.box.max().z()}},
-                      {"ends_measured", i < r.parts.measured.size() && r.parts.measured[i]}});
-  }
-  rep.json["part_prior"]["parts"] = placed;
-  rep.json["part_prior"]["centred"] = {r.parts.centred[0], r.parts.centred[1]};
-  const nlohmann::json params{{"seed", p.seed}, {"iterations", p.iterations}, {"chains", p.chains}, {"alpha", p.alpha},
-                              {"offset_weight", p.offsetWeight}, {"max_exemplars", p.maxExemplars},
-                              {"samples", p.samples}, {"part_weight", p.partWeight}, {"fit_first", p.fitFirst},
-                              {"part_prior", prior.mode.empty() ? "none" : prior.mode},
-                              {"method", method}, {"yaw_deg", yawDeg}, {"table", p.table},
-                              {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction}};
-  for (size_t i = 0; i < rep.rows.size(); ++i) {
-    const ExemplarUse& e = r.exemplars[r.grasps[i].exemplar];
-    const nlohmann::json source{{"map", mapPath}, {"source_object", map.meta.objectName}, {"source_hash", map.meta.objectHash},
-                                {"exemplar_entry", e.entry}, {"exemplar_index", e.index}};
-    rep.rows[i].source = source.dump();
-    rep.rows[i].params = params.dump();
-  }
-  return rep;
-}
 
 void printPlan(const PlanReport& rep, const ObjectModel& target, const std::string& task, double yaw, const PlannerParams& p) {
   const PlanResult& r = rep.result;
@@ -175,14 +19,13 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
               "%ld stable, %ld predicted to fit; %.1f s\n",
               r.stats.samples, r.stats.states, r.stats.collisions, r.stats.backedOff, r.stats.closed, r.stats.withContacts,
               r.stats.stable, r.stats.predictedFit, r.seconds);
-  const std::string mode = rep.json.at("part_prior").at("mode").get<std::string>();
-  std::printf("  part prior: %s (%s)\n", mode.c_str(), rep.json.at("part_prior").at("note").get<std::string>().c_str());
+  const nlohmann::json doc = nlohmann::json::parse(rep.json);
+  const std::string mode = doc.at("part_prior").at("mode").get<std::string>();
+  std::printf("  part prior: %s (%s)\n", mode.c_str(), doc.at("part_prior").at("note").get<std::string>().c_str());
   for (size_t i = 0; i < r.grasps.size(); ++i) {
-    const auto& j = rep.json.at("grasps")[i];
     std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  task %s (%s)\n", i + 1, r.grasps[i].outcome.quality.epsilon,
                 r.grasps[i].outcome.quality.volume, r.grasps[i].distance,
-                !rep.checkable ? "not checkable" : rep.constraintOk[i] ? "holds" : "FAILS",
-                j.at("constraint").get<std::string>().c_str());
+                !rep.checkable ? "not checkable" : rep.checks[i].ok ? "holds" : "FAILS", rep.checks[i].detail.c_str());
   }
   if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());
 }

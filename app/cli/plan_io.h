@@ -1,53 +1,10 @@
 #pragma once
-// One planning run as the command line reports it: plan, check each grasp's task constraint in
-// the target's own frame, and build the JSON (and database rows). Shared by plan and eval-plan.
-#include <nlohmann/json.hpp>
+// A planning report (core/planning/plan_report.h) printed as `semgrasp plan` does.
 #include <string>
-#include <vector>
 
-#include "core/database/grasp_database.h"
-#include "core/mesh/object_model.h"
-#include "core/planning/semantic_planner.h"
+#include "core/planning/plan_report.h"
 
 namespace semgrasp::cli {
-
-// Step 2's estimator for plan, eval-plan and demo: twelve views 30 degrees apart with the gravity
-// prior. Its extra renders cost about 30 ms; with it the heading is within 7 degrees on every
-// bundled target (multiview+gravity is off by 45-179 degrees on some).
-inline constexpr const char* kDefaultPlanMethod = "orbit";
-
-struct PlanReport {
-  PlanResult result;
-  nlohmann::json json;             // the keys `semgrasp plan --json` documents
-  std::vector<DbGrasp> rows;       // in the target's own frame, for --db
-  std::vector<bool> constraintOk;  // per grasp
-  bool checkable = true;           // the target has the task's parts (a bare scan does not)
-};
-
-// The database row of a grasp on `target` (its own frame): object, hash, label, quality, and the
-// grasp JSON as `grasp --json` writes it with constraint_ok. Source and params are the caller's.
-DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::string& task, const GraspOutcome& g,
-                 const GraspEvalParams& params, double distance, bool constraintOk);
-
-// A target without a class (a bare scan) takes the map's; a target of another class is refused.
-void adoptMapClass(ObjectModel& target, const AffordanceMap& map);
-
-// Where the planner may read the task's parts: "source" (the default: the map's source object's
-// parts, carried over to the target), "target" (the target's own, --target-parts), or "none".
-// `note` says what was found, e.g. why a source prior is empty.
-struct PriorChoice {
-  PartPrior prior;
-  std::string mode;  // "source", "target" or "none"
-  std::string note;
-};
-PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, double yawDeg, const std::string& mode,
-                         const std::string& modelsDir);
-
-PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, std::shared_ptr<const HandModel> hand,
-                         const ObjectModel& target, const std::string& task, double yawDeg, const PlannerParams& params,
-                         const std::string& method, const Progress& progress = {},
-                         const std::vector<std::string>& imagePaths = {},  // picture of grasp #i+1 per path
-                         const PriorChoice& prior = {});
 
 void printPlan(const PlanReport& report, const ObjectModel& target, const std::string& task, double yawDeg,
                const PlannerParams& params);

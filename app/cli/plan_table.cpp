@@ -8,7 +8,7 @@
 #include "core/common/error.h"
 #include "core/map/approach_methods.h"
 #include "core/map/map_io.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp::cli {
 
@@ -90,20 +90,21 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             nlohmann::json gs = nlohmann::json::array();
             std::string cells[2];
             bool ok = static_cast<int>(rep.result.grasps.size()) >= std::min(2, tp.planner.top);
+            const nlohmann::json doc = nlohmann::json::parse(rep.json);
             for (size_t i = 0; i < rep.result.grasps.size(); ++i) {
               const auto& g = rep.result.grasps[i];
               nlohmann::json gj{{"epsilon", g.outcome.quality.epsilon}, {"volume", g.outcome.quality.volume},
-                                {"distance", g.distance}, {"constraint_ok", rep.constraintOk[i]},
-                                {"constraint", rep.json.at("grasps")[i].at("constraint")},
-                                {"predicted_fit", rep.json.at("grasps")[i].at("predicted_fit")},
-                                {"found_by", rep.json.at("grasps")[i].at("found_by")}};
+                                {"distance", g.distance}, {"constraint_ok", rep.checks[i].ok},
+                                {"constraint", rep.checks[i].detail},
+                                {"predicted_fit", doc.at("grasps")[i].at("predicted_fit")},
+                                {"found_by", doc.at("grasps")[i].at("found_by")}};
               if (i < images.size()) gj["image"] = images[i];
               gs.push_back(gj);
               if (i >= 2) continue;
-              ok = ok && g.outcome.quality.epsilon > 0 && rep.constraintOk[i];
+              ok = ok && g.outcome.quality.epsilon > 0 && rep.checks[i].ok;
               char buf[64];
               std::snprintf(buf, sizeof buf, "%.4f / %.3f / %s", g.outcome.quality.epsilon, g.distance,
-                            rep.constraintOk[i] ? "ok" : "FAIL");
+                            rep.checks[i].ok ? "ok" : "FAIL");
               cells[i] = buf;
             }
             ok = ok && rep.result.seconds < tp.barSeconds;
@@ -114,7 +115,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             }
             row["grasps"] = gs;
             row["seconds"] = rep.result.seconds;
-            row["stats"] = rep.json.at("stats");
+            row["stats"] = doc.at("stats");
             row["heading_error_deg"] = std::abs(wrapLongitudeDeg(rep.result.headingDeg - yaw + 180.0) - 180.0);
             row["all_ok"] = ok;
             if (rep.result.grasps.empty()) row["reason"] = rep.result.reason;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/cli/grasp_io.h"
+#include "core/planning/search_report.h"
 #include "core/common/error.h"
 
 namespace semgrasp::cli {
@@ -28,13 +29,6 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   }
   if (out.empty()) throw UsageError(what + ": give at least one number");
   return out;
-}
-
-SweepParams tableCeilingSweep() {
-  SweepParams p;
-  p.grid.latDeg = {0.0, 20.0, 40.0, 60.0, 85.0};
-  p.grid.flexRad = {0.0, 1.0};
-  return p;
 }
 
 SweepParams sweepParams(const Args& a, SweepParams base) {
@@ -66,37 +60,6 @@ std::string describeSweepGrid(const ObjectModel& object, const SweepParams& p) {
      << p.grid.latDeg.size() * lons * p.grid.rollDeg.size() * p.grid.spreadRad.size() * p.grid.flexRad.size() * aims
      << " pre-grasps";
   return os.str();
-}
-
-nlohmann::json sweepJson(const GraspWorld& world, const ObjectModel& object, const SweepResult& r, const TaskSweep& t,
-                         const SweepParams& p) {
-  nlohmann::json grasps = nlohmann::json::array();
-  for (const SweptGrasp& g : t.best) {
-    nlohmann::json j = graspJson(world, object, g.outcome, p.grasp);
-    j["constraint_ok"] = g.constraintOk;
-    j["constraint"] = g.constraint;
-    j["pregrasp"] = {{"approach", {g.pose.direction.latDeg, g.pose.direction.lonDeg}},
-                     {"roll_deg", g.pose.rollDeg},
-                     {"spread", g.pose.spreadRad},
-                     {"flex", g.pose.flexRad},
-                     {"aim", {g.pose.aim.x(), g.pose.aim.y(), g.pose.aim.z()}},
-                     {"index", g.index}};
-    grasps.push_back(j);
-  }
-  return {{"object", object.info.name},
-          {"task", t.task},
-          {"checkable", t.checkable},
-          {"total", r.total},
-          {"closed", r.closed},
-          {"stable", r.stable},
-          {"fitting", t.fitting},
-          {"seconds", r.seconds},
-          {"cancelled", r.cancelled},
-          {"grid",
-           {{"lat_deg", p.grid.latDeg}, {"lon_step_deg", p.grid.lonStepDeg}, {"roll_deg", p.grid.rollDeg},
-            {"spread_rad", p.grid.spreadRad}, {"flex_rad", p.grid.flexRad}, {"part_aims", p.grid.partAims},
-            {"jitter", p.jitter}, {"seed", p.seed}, {"table", p.table}, {"friction", p.grasp.friction}}},
-          {"grasps", grasps}};
 }
 
 }  // namespace semgrasp::cli

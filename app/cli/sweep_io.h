@@ -1,6 +1,6 @@
 #pragma once
 // The ceiling sweep on the command line: its grid options (shared by search and eval-plan), a
-// one-paragraph summary and the JSON `semgrasp search --json` documents.
+// one-paragraph summary (the JSON is core/planning/search_report.h).
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -8,6 +8,7 @@
 #include "app/cli/args.h"
 #include "core/contact/grasp_world.h"
 #include "core/planning/grasp_sweep.h"
+#include "core/planning/search_report.h"  // tableCeilingSweep
 
 namespace semgrasp::cli {
 
@@ -17,20 +18,10 @@ extern const std::set<std::string> kSweepOptions;
 extern const std::set<std::string> kSweepFlags;
 SweepParams sweepParams(const Args& args, SweepParams base = {});
 
-// The ceiling grid eval-plan uses beside Table 1: coarser than search's default so that the whole
-// table, ceilings included, runs in minutes: latitudes 0, 20, 40, 60, 85 and pre-flexions 0 and
-// 1.0 rad; the same longitudes, rolls, spreads and aims.
-SweepParams tableCeilingSweep();
-
 // "0,15,30" -> numbers; InvalidArgument naming `what` if any item is not a finite number.
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
 
 // "7 latitudes x 12 longitudes x 8 rolls x 2 spreads x 3 flexions x 5 aims = 20160 pre-grasps"
 std::string describeSweepGrid(const ObjectModel& object, const SweepParams& params);
-
-// closed, stable, fitting, seconds, checkable, cancelled, grid, and grasps (each as grasp --json
-// writes it, plus constraint_ok, constraint and the pre-grasp it closed from).
-nlohmann::json sweepJson(const GraspWorld& world, const ObjectModel& object, const SweepResult& r, const TaskSweep& t,
-                         const SweepParams& params);
 
 }  // namespace semgrasp::cli

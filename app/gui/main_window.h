@@ -32,7 +32,7 @@ class QSplitter;
 class QPushButton;
 class QUndoStack;
 
-namespace semgrasp::cli {
+namespace semgrasp {
 struct PlanReport;
 }
 
@@ -147,7 +147,7 @@ class MainWindow : public QMainWindow {
   void cancelPlanning();
   bool planning() const;
   bool waitForPlanning(int timeoutMs);  // for scripts and tests: processes events meanwhile
-  const cli::PlanReport* planReport() const { return report_.get(); }
+  const PlanReport* planReport() const { return report_.get(); }
   bool showResult(int rank);
   // Chosen in the planning panel and shown beside the source; false (lastError) when it cannot be loaded.
   bool setPlanTarget(const QString& name);
@@ -183,6 +183,10 @@ class MainWindow : public QMainWindow {
   void chooseMap();
   void mapChanged();     // after any edit: list, title, autosave timer
   void updateTitle();
+  // Built once by the constructor (main_window_docks.cpp, main_window_menus.cpp).
+  void buildDocks();
+  void connectDocks();
+  void buildMenus();
   QDockWidget* addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area);
   void restoreSettings();
   void rebuildRecentMenu();
@@ -211,11 +215,11 @@ class MainWindow : public QMainWindow {
   widgets::ViewDetail* detail_ = nullptr;
   widgets::PlanningPanel* planning_ = nullptr;
   widgets::DatabasePanel* database_ = nullptr;
-  std::unique_ptr<cli::PlanReport> report_;
+  std::unique_ptr<PlanReport> report_;
   std::shared_ptr<const ObjectModel> planTarget_;
   int shownResult_ = -1;
-  std::unique_ptr<WorkerJob<cli::PlanReport>> planJob_;  // a plan or a search
-  SweepParams searchParams_;  // set from cli::tableCeilingSweep() in the constructor
+  std::unique_ptr<WorkerJob<PlanReport>> planJob_;  // a plan or a search
+  SweepParams searchParams_;  // set from tableCeilingSweep() in the constructor
   std::shared_ptr<const ObjectModel> pendingPlanTarget_;
   std::shared_ptr<const AffordanceMap> pendingPlanMap_, planMap_;  // what the results refer to
   std::unique_ptr<WorkerJob<AffordanceMap>> mapJob_;

@@ -6,7 +6,7 @@
 #include <QSplitter>
 #include <optional>
 
-#include "app/cli/plan_io.h"
+#include "core/planning/plan_report.h"
 #include "app/gui/main_window.h"
 #include "core/semantic/semantic_grasp.h"
 #include "widgets/planning_panel.h"
@@ -77,7 +77,7 @@ void MainWindow::updateCompare() {
                               .arg(nameOf(*planTarget_))
                               .arg(shownResult_ + 1)
                               .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
-                              .arg(report_->constraintOk[static_cast<size_t>(shownResult_)] ? "holds" : "FAILS"));
+                              .arg(report_->checks[static_cast<size_t>(shownResult_)].ok ? "holds" : "FAILS"));
     } else if (compareEnabled_ && onSource && !planTargetName_.isEmpty()) {
       if (haveResult && nameOf(*planTarget_) == planTargetName_) {
         const PlannedGrasp& pg = report_->result.grasps[static_cast<size_t>(shownResult_)];
@@ -88,7 +88,7 @@ void MainWindow::updateCompare() {
                       .arg(planTargetName_)
                       .arg(shownResult_ + 1)
                       .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
-                      .arg(report_->constraintOk[static_cast<size_t>(shownResult_)] ? "holds" : "FAILS");
+                      .arg(report_->checks[static_cast<size_t>(shownResult_)].ok ? "holds" : "FAILS");
       } else if (compareTarget_) {
         show = compareTarget_.get();
         caption = QString("Target %1 (plan a task to see its grasps here)").arg(planTargetName_);

@@ -18,7 +18,7 @@
 
 #include "app/gui/main_window.h"
 #include "app/gui/worker_job.h"
-#include "app/cli/plan_io.h"
+#include "core/planning/plan_report.h"
 #include "core/map/map_io.h"
 #include "core/semantic/semantic_grasp.h"
 #include "widgets/grasp_list_panel.h"

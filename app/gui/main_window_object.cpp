@@ -10,7 +10,7 @@
 
 #include "app/gui/main_window.h"
 #include "core/common/error.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/object_panel.h"
 #include "widgets/parts_editor.h"

@@ -5,13 +5,13 @@
 #include <QFileInfo>
 #include <QStatusBar>
 
-#include "app/cli/plan_io.h"
-#include "app/cli/search_report.h"
 #include "app/gui/main_window.h"
 #include "app/gui/worker_job.h"
 #include "core/common/error.h"
 #include "core/database/grasp_database.h"
+#include "core/grasp/grasp_record.h"
 #include "core/map/approach_methods.h"
+#include "core/planning/search_report.h"
 #include "widgets/database_panel.h"
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
@@ -23,7 +23,7 @@ bool MainWindow::planning() const { return planJob_ != nullptr; }
 std::shared_ptr<const ObjectModel> MainWindow::loadJobTarget(const QString& target) {
   try {
     ObjectModel o = loadAnyObject(target.toStdString());
-    if (map_) cli::adoptMapClass(o, *map_);  // a bare scan takes the map's class
+    if (map_) adoptMapClass(o, *map_);  // a bare scan takes the map's class
     return std::make_shared<const ObjectModel>(std::move(o));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
@@ -41,14 +41,14 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   // A copy: the person may keep editing the map, and the results refer to this one's exemplars.
   auto map = std::make_shared<const AffordanceMap>(*map_);
   PlannerParams p;
-  p.estimator = approachMethod(cli::kDefaultPlanMethod, map->meta.sphere.stepDeg);
+  p.estimator = approachMethod(kDefaultPlanMethod, map->meta.sphere.stepDeg);
   pendingPlanTarget_ = object;
   pendingPlanMap_ = map;
   // As Table 1 is measured: the source's part regions carried over to the target.
-  planJob_ = std::make_unique<WorkerJob<cli::PlanReport>>(
+  planJob_ = std::make_unique<WorkerJob<PlanReport>>(
       [map, object, p, hand = hand_, mapPath = mapPath_.toStdString(), taskName = task.toStdString()](const Progress& progress) {
-        const cli::PriorChoice prior = cli::partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
-        return cli::planAndReport(*map, mapPath, hand, *object, taskName, 0.0, p, cli::kDefaultPlanMethod, progress, {}, prior);
+        const PriorChoice prior = partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
+        return planAndReport(*map, mapPath, hand, *object, taskName, 0.0, p, kDefaultPlanMethod, progress, {}, prior);
       });
   jobPoll_->start();
 }
@@ -61,9 +61,9 @@ void MainWindow::startSearch(const QString& target, const QString& task) {
   planning_->setResults({}, QString("searching %1 for %2…").arg(target, task));
   pendingPlanTarget_ = object;
   pendingPlanMap_ = nullptr;  // a search has no exemplar to show beside its grasps
-  planJob_ = std::make_unique<WorkerJob<cli::PlanReport>>(
+  planJob_ = std::make_unique<WorkerJob<PlanReport>>(
       [object, hand = hand_, params = searchParams_, taskName = task.toStdString()](const Progress& progress) {
-        return cli::searchAndReport(hand, *object, taskName, params, progress);
+        return searchAndReport(hand, *object, taskName, params, progress);
       });
   jobPoll_->start();
 }
@@ -77,14 +77,14 @@ bool MainWindow::waitForPlanning(int timeoutMs) {
 }
 
 void MainWindow::finishPlanning() {
-  std::unique_ptr<WorkerJob<cli::PlanReport>> job = std::move(planJob_);
+  std::unique_ptr<WorkerJob<PlanReport>> job = std::move(planJob_);
   planning_->setRunning(false);
   if (!job->result()) {
     lastError_ = QString::fromStdString(job->error());
     planning_->setResults({}, job->cancelled() ? QString("cancelled") : "planning failed: " + lastError_);
     return;
   }
-  report_ = std::make_unique<cli::PlanReport>(std::move(*job->result()));
+  report_ = std::make_unique<PlanReport>(std::move(*job->result()));
   planTarget_ = std::move(pendingPlanTarget_);
   planMap_ = std::move(pendingPlanMap_);
   shownResult_ = -1;
@@ -96,17 +96,17 @@ void MainWindow::finishPlanning() {
     row.epsilon = r.grasps[i].outcome.quality.epsilon;
     row.volume = r.grasps[i].outcome.quality.volume;
     row.distance = r.grasps[i].distance;
-    row.constraintOk = report_->constraintOk[i];
-    row.constraint = QString::fromStdString(report_->json.at("grasps")[i].at("constraint").get<std::string>());
+    row.constraintOk = report_->checks[i].ok;
+    row.constraint = QString::fromStdString(report_->checks[i].detail);
     rows.push_back(row);
   }
-  const bool search = report_->json.contains("search");
+  const bool search = report_->search;
   const QString summary =
       r.grasps.empty() ? QString::fromStdString(r.reason)
       : search ? QString("search: %1 pre-grasps closed, %2 stable, %3 fitting in %4 s; the best %5 shown")
-                     .arg(report_->json.at("closed").get<long>())
-                     .arg(report_->json.at("stable").get<long>())
-                     .arg(report_->json.at("fitting").get<long>())
+                     .arg(report_->closed)
+                     .arg(report_->stable)
+                     .arg(report_->fitting)
                      .arg(r.seconds, 0, 'f', 1)
                      .arg(r.grasps.size())
                        : QString("%1 grasps in %2 s; heading %3° from one view; %4 samples and %5 annealing states, "
@@ -139,7 +139,7 @@ bool MainWindow::showResult(int rank) {
                                .arg(rank + 1)
                                .arg(QString::fromStdString(planTarget_->info.name))
                                .arg(g.quality.epsilon, 0, 'f', 4)
-                               .arg(report_->constraintOk[static_cast<size_t>(rank)] ? "holds" : "FAILS"));
+                               .arg(report_->checks[static_cast<size_t>(rank)].ok ? "holds" : "FAILS"));
   return true;
 }
 
@@ -163,24 +163,14 @@ bool MainWindow::acceptResult(int rank) {
 
 bool MainWindow::previewGrasp(const DbGrasp& g) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(g.grasp);
-    const auto& w = j.at("wrist");
-    const auto& p = w.at("position");
-    const auto& q = w.at("quaternion_wxyz");
-    Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
-    wrist.linear() = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>())
-                         .normalized()
-                         .toRotationMatrix();
-    wrist.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-    std::vector<double> joints;
-    for (int ji : hand_->reportedJoints()) joints.push_back(j.at("joints").at(hand_->joints()[static_cast<size_t>(ji)].name).get<double>());
+    const std::string context = "grasp " + std::to_string(g.id) + " in " + databasePath_.toStdString();
+    const HandState s = recordState(readGraspRecord(g.grasp, context), *hand_, context);
     if (!object_ || object_->info.name != g.object)
       if (!openObject(QString::fromStdString(g.object), true)) return false;
-    const HandState s = hand_->stateFromJoints(wrist, joints);
     beforeClose_ = s;
     setHandState(s);
   } catch (const std::exception& e) {
-    lastError_ = QString("grasp %1 in %2: %3").arg(g.id).arg(databasePath_, QString::fromStdString(e.what()));
+    lastError_ = QString::fromStdString(e.what());  // names the grasp and the database
     return false;
   }
   statusBar()->showMessage(QString("grasp %1: %2, %3").arg(g.id).arg(QString::fromStdString(g.object), QString::fromStdString(g.label)));

@@ -6,7 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
-#include "core/map/affordance_map.h"  // utcTimestamp
+#include "core/common/program_info.h"
+#include "core/grasp/grasp_record.h"
 
 namespace semgrasp {
 
@@ -178,17 +179,17 @@ DbGrasp GraspDatabase::get(int64_t id) const {
 
 std::string exportMoveItGrasp(const DbGrasp& g) {
   using nlohmann::json;
-  const json grasp = json::parse(g.grasp);
-  const auto& p = grasp.at("wrist").at("position");
-  const auto& q = grasp.at("wrist").at("quaternion_wxyz");
+  const GraspRecord r = readGraspRecord(g.grasp, "grasp " + std::to_string(g.id) + " of the database");
+  const Eigen::Vector3d p = r.wrist.translation();
+  const Eigen::Quaterniond q(r.wrist.linear());
   json names = json::array(), closed = json::array(), open = json::array();
-  for (const auto& n : grasp.at("joint_order")) {
-    names.push_back(n);
-    closed.push_back(grasp.at("joints").at(n.get<std::string>()));
-    // Pre-grasp: the same spread, fingers open (flexion 0).
-    open.push_back(n.get<std::string>() == grasp.at("joint_order")[0].get<std::string>() ? closed.back() : json(0.0));
+  for (size_t k = 0; k < r.jointNames.size(); ++k) {
+    names.push_back(r.jointNames[k]);
+    closed.push_back(r.joints[k]);
+    // Pre-grasp: the same spread (the first reported joint), fingers open (flexion 0).
+    open.push_back(k == 0 ? r.joints[k] : 0.0);
   }
-  const auto& a = grasp.at("approach_axis");
+  const Eigen::Vector3d a = r.approachAxis;
   json out = {
       {"format", "semgrasp-moveit-grasp"},
       {"version", 1},
@@ -199,13 +200,13 @@ std::string exportMoveItGrasp(const DbGrasp& g) {
       {"id", std::to_string(g.id)},
       {"grasp_pose",
        {{"header", {{"frame_id", g.object}}},
-        {"pose", {{"position", {{"x", p.at(0)}, {"y", p.at(1)}, {"z", p.at(2)}}},
-                  {"orientation", {{"x", q.at(1)}, {"y", q.at(2)}, {"z", q.at(3)}, {"w", q.at(0)}}}}}}},
+        {"pose", {{"position", {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}},
+                  {"orientation", {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}}}}}},
       {"pre_grasp_posture", {{"joint_names", names}, {"points", json::array({{{"positions", open}}})}}},
       {"grasp_posture", {{"joint_names", names}, {"points", json::array({{{"positions", closed}}})}}},
       {"grasp_quality", g.epsilon},
       {"pre_grasp_approach",
-       {{"direction", {{"header", {{"frame_id", g.object}}}, {"vector", {{"x", a.at(0)}, {"y", a.at(1)}, {"z", a.at(2)}}}}},
+       {{"direction", {{"header", {{"frame_id", g.object}}}, {"vector", {{"x", a.x()}, {"y", a.y()}, {"z", a.z()}}}}},
         {"desired_distance", 0.10},
         {"min_distance", 0.05}}},
       {"semgrasp", {{"label", g.label}, {"rank", g.rank}, {"volume", g.volume}, {"distance", g.distance}}}};

@@ -1,7 +1,6 @@
 #include "core/map/affordance_map.h"
 
 #include <cmath>
-#include <ctime>
 
 #include "core/common/error.h"
 
@@ -58,16 +57,5 @@ void AffordanceMap::validate(const std::string& label) const {
     if (!std::isfinite(f) || f < 0.0f || f > 1.0f + 1e-5f) throw FileError(label, "feature value out of [0, 1] or not finite");
   }
 }
-
-std::string utcTimestamp() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string programVersion() { return SEMGRASP_VERSION; }
 
 }  // namespace semgrasp

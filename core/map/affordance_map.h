@@ -65,8 +65,4 @@ class AffordanceMap {
   std::vector<float> sums_;      // per entry, the sum of its feature (1, or 0 for an empty view)
 };
 
-// "2026-12-13T01:02:03Z"
-std::string utcTimestamp();
-std::string programVersion();
-
 }  // namespace semgrasp

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/common/error.h"
+#include "core/common/program_info.h"
 #include "core/common/thread_pool.h"
 
 namespace semgrasp {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp {
 

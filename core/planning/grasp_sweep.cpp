@@ -8,7 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
 #include "core/contact/grasp_placement.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp {
 

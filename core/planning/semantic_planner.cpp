@@ -14,7 +14,7 @@
 #include "core/contact/grasp_placement.h"
 #include "core/planning/fit_prediction.h"
 #include "core/planning/grasp_distance.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp {
 

@@ -5,7 +5,7 @@
 
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 #include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp {

@@ -4,33 +4,17 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/common/internal/json_pose.h"
 #include "core/contact/grasp_placement.h"
 
 namespace semgrasp {
 
 using nlohmann::json;
 
-namespace {
-
-json toJ(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-Eigen::Vector3d fromJ(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
-
-json pose(const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.linear());
-  return {{"position", toJ(p.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-Eigen::Isometry3d pose(const json& j) {
-  const auto& q = j.at("quaternion_wxyz");
-  const Eigen::Quaterniond quat(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>());
-  if (std::abs(quat.norm() - 1.0) > 1e-6) throw std::runtime_error("pose quaternion is not unit length");
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.linear() = quat.normalized().toRotationMatrix();
-  p.translation() = fromJ(j.at("position"));
-  if (!p.matrix().allFinite()) throw std::runtime_error("pose is not finite");
-  return p;
-}
-
-}  // namespace
+using json_io::pose;
+using json_io::poseJson;
+using json_io::vec3;
+using json_io::vec3Json;
 
 Eigen::Isometry3d viewFrame(const ViewDirection& dir, const Eigen::Vector3d& centre) {
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
@@ -83,7 +67,7 @@ std::string toRecord(const SemanticGrasp& sg) {
   j["label"] = sg.label;
   j["hand"] = sg.hand;
   j["object_hash"] = sg.objectHash;
-  j["wrist"] = pose(sg.wrist);
+  j["wrist"] = poseJson(sg.wrist);
   j["joint_names"] = sg.jointNames;
   j["joints"] = sg.joints;
   j["dofs"] = sg.dofs;
@@ -91,13 +75,13 @@ std::string toRecord(const SemanticGrasp& sg) {
   j["tactile"] = sg.tactile;
   json tcs = json::array();
   for (const auto& t : sg.tactileContacts)
-    tcs.push_back({{"pad", t.pad}, {"pad_name", t.padName}, {"position", toJ(t.position)}, {"normal", toJ(t.normal)},
+    tcs.push_back({{"pad", t.pad}, {"pad_name", t.padName}, {"position", vec3Json(t.position)}, {"normal", vec3Json(t.normal)},
                    {"force", t.force}, {"cells", t.cells}});
   j["tactile_contacts"] = tcs;
   j["epsilon"] = sg.epsilon;
   j["volume"] = sg.volume;
   j["direction"] = {{"lat_deg", sg.direction.latDeg}, {"lon_deg", sg.direction.lonDeg}};
-  j["palm_in_view"] = pose(sg.palmInView);
+  j["palm_in_view"] = poseJson(sg.palmInView);
   return j.dump();
 }
 
@@ -124,8 +108,8 @@ SemanticGrasp fromRecord(const std::string& record, const std::string& context) 
       TactileContact tc;
       tc.pad = t.at("pad").get<int>();
       tc.padName = t.at("pad_name").get<std::string>();
-      tc.position = fromJ(t.at("position"));
-      tc.normal = fromJ(t.at("normal"));
+      tc.position = vec3(t.at("position"));
+      tc.normal = vec3(t.at("normal"));
       tc.force = t.at("force").get<double>();
       tc.cells = t.at("cells").get<int>();
       sg.tactileContacts.push_back(tc);

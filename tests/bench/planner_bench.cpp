@@ -17,7 +17,7 @@
 #include "core/mesh/object_model.h"
 #include "core/planning/grasp_sweep.h"
 #include "core/planning/semantic_planner.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp {
 namespace {

@@ -5,7 +5,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/mesh/object_model.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {

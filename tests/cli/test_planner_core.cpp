@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "app/cli/commands.h"
-#include "app/cli/plan_io.h"
+#include "core/planning/plan_report.h"
 #include "core/common/error.h"
 #include "core/map/approach_eval.h"
 #include "core/map/approach_methods.h"
@@ -26,7 +26,7 @@ class PlannerCore : public ::testing::Test {
     ASSERT_EQ(cli::runSemgrasp({"author", "--map", path, "--label", "pour-water", "--approach", "5,270", "--roll", "90"}), 0);
     map_ = new AffordanceMap(loadMap(path));
     target_ = new ObjectModel(loadObject("mujoco_mug", test::modelsDir()));
-    prior_ = new PartPrior(cli::partPriorFor(*map_, *target_, 0.0, "source", test::modelsDir()).prior);
+    prior_ = new PartPrior(partPriorFor(*map_, *target_, 0.0, "source", test::modelsDir()).prior);
   }
   static void TearDownTestSuite() {
     delete map_;

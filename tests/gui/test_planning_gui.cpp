@@ -9,7 +9,7 @@
 #include <QTableWidget>
 #include <QTest>
 
-#include "app/cli/plan_io.h"
+#include "core/planning/plan_report.h"
 #include "app/gui/main_window.h"
 #include "core/contact/grasp_placement.h"
 #include "core/database/grasp_database.h"
@@ -159,7 +159,7 @@ TEST(PlanningGui, SearchFindsFittingGraspsThatAreReviewedAndAcceptedLikePlannedO
   ASSERT_GE(n, 1u) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->results()->rowCount(), static_cast<int>(n));
   EXPECT_TRUE(panel->summary()->text().startsWith("search:")) << panel->summary()->text().toStdString();
-  for (size_t i = 0; i < n; ++i) EXPECT_TRUE(w.planReport()->constraintOk[i]) << i;
+  for (size_t i = 0; i < n; ++i) EXPECT_TRUE(w.planReport()->checks[i].ok) << i;
   panel->selectResult(0);
   ASSERT_NE(w.object(), nullptr);
   EXPECT_EQ(w.object()->info.name, "mug_wide");

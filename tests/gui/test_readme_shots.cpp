@@ -10,7 +10,7 @@
 #include <QSettings>
 #include <QTest>
 
-#include "app/cli/plan_io.h"
+#include "core/planning/plan_report.h"
 #include "app/gui/main_window.h"
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"

@@ -24,7 +24,9 @@ class FullMugMap : public ::testing::Test {
                                 size_t trials = 2025) {
     ApproachEvalParams p = approachMethod(method, map_->meta.sphere.stepDeg);
     p.yawDeg = yaw;
-    p.maxTrials = trials;  // 2025: 11 whole latitude rings spread from 0 to 80 deg (trialSubset)
+    // 2025: 11 whole latitude rings spread from 0 to 80 deg (trialSubset); a fifth of them under
+    // the sanitizers, where the floors still hold (about 4 points of margin on every one).
+    p.maxTrials = test::reducedSizes() ? trials / 5 : trials;
     return evaluateApproach(*map_, loadObject(target, test::modelsDir()), p);
   }
   static ObjectModel* source_;

@@ -9,8 +9,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/exemplar_recipes.h"
 #include "core/common/atomic_file.h"
-#include "core/shapes/handle_builder.h"
-#include "core/shapes/object_writer.h"
+#include "tools/shapes/handle_builder.h"
+#include "tools/shapes/object_writer.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {

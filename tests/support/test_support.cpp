@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 namespace semgrasp::test {
@@ -14,6 +15,10 @@ std::shared_ptr<const HandModel> barrett() {
 
 std::string modelsDir() { return SEMGRASP_MODEL_DIR; }
 std::string dataDir() { return SEMGRASP_TEST_DATA_DIR; }
+bool reducedSizes() {
+  const char* v = std::getenv("SEMGRASP_TEST_REDUCED");
+  return v != nullptr && *v != '\0' && std::string(v) != "0";
+}
 std::string outputDir() {
   fs::create_directories(SEMGRASP_TEST_OUTPUT_DIR);
   return SEMGRASP_TEST_OUTPUT_DIR;

@@ -14,6 +14,10 @@ std::string dataDir();             // tests/data
 std::string outputDir();           // build/test-output: images written by tests, kept by CI
 std::string tempDir(const std::string& name);  // a fresh, empty folder for one test
 
+// True when SEMGRASP_TEST_REDUCED is set (the sanitizer preset): the slow suites then run the
+// same code on fewer trials, since ASan and UBSan make them several times slower.
+bool reducedSizes();
+
 // The bundled Barrett hand, loaded once per test program.
 std::shared_ptr<const HandModel> barrett();
 

@@ -10,7 +10,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/mesh/object_model.h"
-#include "core/shapes/catalog.h"
+#include "tools/shapes/catalog.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {

@@ -23,7 +23,7 @@ DbGrasp row(const std::string& object, const std::string& label, double eps) {
   g.epsilon = eps;
   g.volume = 2 * eps;
   g.distance = 0.01;
-  g.grasp = nlohmann::json{{"wrist", {{"position", {0.1, 0.2, 0.3}}, {"quaternion_wxyz", {1, 0, 0, 0}}}},
+  g.grasp = nlohmann::json{{"format", "semgrasp-grasp"}, {"version", 1}, {"object", object}, {"wrist", {{"position", {0.1, 0.2, 0.3}}, {"quaternion_wxyz", {1, 0, 0, 0}}}},
                            {"joint_order", {"bh_j11_joint", "bh_j12_joint"}},
                            {"joints", {{"bh_j11_joint", 0.5}, {"bh_j12_joint", 1.2}}},
                            {"approach_axis", {0, 0, -1}}}
@@ -47,7 +47,7 @@ TEST(GraspDatabase, CreatedWithItsSchemaAndRoundTrips) {
   ASSERT_EQ(mugs.size(), 2u);
   EXPECT_EQ(mugs[0].rank, 1);  // the planner's order, best first
   EXPECT_DOUBLE_EQ(mugs[0].epsilon, 0.05);
-  EXPECT_EQ(mugs[0].grasp, row("", "", 0).grasp);
+  EXPECT_EQ(mugs[0].grasp, row("mujoco_mug", "", 0).grasp);
   EXPECT_EQ(db.all().size(), 3u);
   EXPECT_TRUE(db.find("mujoco_mug", "answer-call").empty());
   EXPECT_EQ(db.get(mugs[1].id).epsilon, 0.08);

@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/checksum.h"
 #include "core/common/error.h"
+#include "core/common/program_info.h"
 #include "core/map/map_builder.h"
 #include "core/map/map_io.h"
 #include "tests/support/test_support.h"

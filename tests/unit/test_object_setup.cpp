@@ -12,7 +12,7 @@
 #include "core/common/error.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/object_setup.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {

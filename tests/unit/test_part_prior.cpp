@@ -12,9 +12,9 @@
 #include "core/mesh/object_model.h"
 #include "core/mesh/surface_extent.h"
 #include "core/planning/part_prior.h"
-#include "core/shapes/handle_builder.h"
-#include "core/shapes/mesh_ops.h"
-#include "core/shapes/primitives.h"
+#include "tools/shapes/handle_builder.h"
+#include "tools/shapes/mesh_ops.h"
+#include "tools/shapes/primitives.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {

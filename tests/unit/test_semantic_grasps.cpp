@@ -13,7 +13,7 @@
 #include "core/map/map_io.h"
 #include "core/planning/grasp_distance.h"
 #include "core/planning/semantic_planner.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 #include "core/semantic/semantic_grasp.h"
 #include "tests/support/test_support.h"
 

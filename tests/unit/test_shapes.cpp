@@ -1,14 +1,14 @@
-// The procedural mesh builders (core/shapes): closed surfaces with outward triangles, volumes
+// The procedural mesh builders (tools/shapes): closed surfaces with outward triangles, volumes
 // close to the analytic ones, the expected bounds; and the generated objects built from them.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/common/error.h"
-#include "core/shapes/catalog.h"
-#include "core/shapes/mesh_ops.h"
-#include "core/shapes/primitives.h"
-#include "core/shapes/tube.h"
+#include "tools/shapes/catalog.h"
+#include "tools/shapes/mesh_ops.h"
+#include "tools/shapes/primitives.h"
+#include "tools/shapes/tube.h"
 
 namespace semgrasp::shapes {
 namespace {

@@ -1,10 +1,10 @@
-#include "core/shapes/mug_builder.h"
+#include "tools/shapes/mug_builder.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/shapes/primitives.h"
-#include "core/shapes/tube.h"
+#include "tools/shapes/primitives.h"
+#include "tools/shapes/tube.h"
 
 namespace semgrasp::shapes {
 namespace {

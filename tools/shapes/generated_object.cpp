@@ -1,8 +1,8 @@
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 #include <utility>
 
-#include "core/shapes/mesh_ops.h"
+#include "tools/shapes/mesh_ops.h"
 
 namespace semgrasp::shapes {
 

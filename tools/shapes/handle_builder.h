@@ -3,7 +3,7 @@
 // the mounting (rose or plates) on it, the bar held above it parallel to the door along x; a
 // lever has its pivot at the -x end and its free end toward +x.
 // Parts: base, grip (the whole graspable bar), grip_mid (middle third of the grip along x).
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 namespace semgrasp::shapes {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 namespace semgrasp::shapes {
 

@@ -1,4 +1,4 @@
-#include "core/shapes/tube.h"
+#include "tools/shapes/tube.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,10 +1,10 @@
-#include "core/shapes/primitives.h"
+#include "tools/shapes/primitives.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
-#include "core/shapes/mesh_ops.h"
+#include "tools/shapes/mesh_ops.h"
 
 namespace semgrasp::shapes {
 

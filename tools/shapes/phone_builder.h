@@ -2,7 +2,7 @@
 // Procedural telephone handsets (the classic dog-bone shape): an earpiece cup and a
 // mouthpiece cup joined by a grip. Canonical phone frame: lying on its back, long axis along x,
 // earpiece toward +x, the cup faces up (+z). Parts: earpiece, mouthpiece, grip.
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 namespace semgrasp::shapes {
 

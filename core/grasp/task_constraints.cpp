@@ -1,4 +1,4 @@
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 #include <algorithm>
 #include <iomanip>

@@ -1,7 +1,7 @@
 #pragma once
 // A procedural compact pistol drill. Canonical drill frame: standing upright on its battery on
 // z = 0, grip roughly vertical, chuck and bit toward +x. Parts: battery, grip, body, chuck.
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 namespace semgrasp::shapes {
 

@@ -4,7 +4,7 @@
 // The bytes depend only on the geometry, so regenerating gives identical files.
 #include <string>
 
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 namespace semgrasp::shapes {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/shapes/generated_object.h"
+#include "tools/shapes/generated_object.h"
 
 namespace semgrasp::shapes {
 

@@ -1,13 +1,13 @@
-#include "core/shapes/catalog.h"
+#include "tools/shapes/catalog.h"
 
 #include <functional>
 #include <utility>
 
 #include "core/common/error.h"
-#include "core/shapes/drill_builder.h"
-#include "core/shapes/handle_builder.h"
-#include "core/shapes/mug_builder.h"
-#include "core/shapes/phone_builder.h"
+#include "tools/shapes/drill_builder.h"
+#include "tools/shapes/handle_builder.h"
+#include "tools/shapes/mug_builder.h"
+#include "tools/shapes/phone_builder.h"
 
 namespace semgrasp::shapes {
 namespace {

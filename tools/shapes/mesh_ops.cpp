@@ -1,4 +1,4 @@
-#include "core/shapes/mesh_ops.h"
+#include "tools/shapes/mesh_ops.h"
 
 #include <array>
 #include <map>

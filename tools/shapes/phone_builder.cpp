@@ -1,10 +1,10 @@
-#include "core/shapes/phone_builder.h"
+#include "tools/shapes/phone_builder.h"
 
 #include <cmath>
 
-#include "core/shapes/mesh_ops.h"
-#include "core/shapes/primitives.h"
-#include "core/shapes/tube.h"
+#include "tools/shapes/mesh_ops.h"
+#include "tools/shapes/primitives.h"
+#include "tools/shapes/tube.h"
 
 namespace semgrasp::shapes {
 namespace {

@@ -1,0 +1,130 @@
+// The main window's docks: the hand, tactile and grasp panels on the right; the view sphere,
+// planning, database and object panels tabbed on the left; and what each one's signals do.
+#include <QComboBox>
+#include <QDockWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "app/gui/main_window.h"
+#include "app/gui/map_commands.h"
+#include "core/common/error.h"
+#include "core/semantic/grasp_authoring.h"
+#include "widgets/database_panel.h"
+#include "widgets/grasp_list_panel.h"
+#include "widgets/hand_panel.h"
+#include "widgets/object_panel.h"
+#include "widgets/parts_editor.h"
+#include "widgets/planning_panel.h"
+#include "widgets/scene_view.h"
+#include "widgets/tactile_panel.h"
+#include "widgets/view_detail.h"
+#include "widgets/view_sphere_browser.h"
+
+namespace semgrasp::app {
+
+QDockWidget* MainWindow::addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);  // saveState and the tests find docks by name
+  dock->setWidget(widget);
+  addDockWidget(area, dock);
+  return dock;
+}
+
+void MainWindow::buildDocks() {
+  handPanel_ = new widgets::HandPanel(hand_, this);
+  addDock("Hand", "hand", handPanel_, Qt::RightDockWidgetArea);
+  tactile_ = new widgets::TactilePanel(hand_, this);
+  // Below the hand and its grasps on the right, so the 3-D views keep the window's full height.
+  addDock("Tactile", "tactile", tactile_, Qt::RightDockWidgetArea);
+
+  grasps_ = new widgets::GraspListPanel(this);
+  addDock("Semantic grasps", "grasps", grasps_, Qt::RightDockWidgetArea);
+  auto* sphereBox = new QWidget(this);
+  sphere_ = new widgets::ViewSphereBrowser(sphereBox);
+  detail_ = new widgets::ViewDetail(sphereBox);
+  auto* snap = new QPushButton("Put the hand on this direction", sphereBox);
+  snap->setObjectName("snapHand");
+  auto* sphereLayout = new QVBoxLayout(sphereBox);
+  sphereLayout->addWidget(sphere_, 1);
+  sphereLayout->addWidget(detail_);
+  sphereLayout->addWidget(snap);
+  auto* sphereDock = addDock("View sphere", "viewSphere", sphereBox, Qt::LeftDockWidgetArea);
+  connect(sphere_, &widgets::ViewSphereBrowser::entryClicked, this, &MainWindow::selectEntry);
+  connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
+  planning_ = new widgets::PlanningPanel(this);
+  auto* planDock = addDock("Planning", "planning", planning_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(sphereDock, planDock);
+  connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
+  connect(planning_, &widgets::PlanningPanel::searchRequested, this, &MainWindow::startSearch);
+  connect(planning_->targetBox(), &QComboBox::textActivated, this, &MainWindow::setPlanTarget);
+  connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
+  connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });
+  connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {
+    if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);
+  });
+  database_ = new widgets::DatabasePanel(this);
+  auto* dbDock = addDock("Database", "database", database_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(planDock, dbDock);
+  connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
+    if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
+  });
+  auto* objectBox = new QWidget(this);
+  objectPanel_ = new widgets::ObjectPanel(objectBox);
+  partsEditor_ = new widgets::PartsEditor(objectBox);
+  auto* objectLayout = new QVBoxLayout(objectBox);
+  objectLayout->addWidget(objectPanel_);
+  objectLayout->addWidget(partsEditor_, 1);
+  auto* objectDock = addDock("Object", "object", objectBox, Qt::LeftDockWidgetArea);
+  connect(partsEditor_, &widgets::PartsEditor::partsChanged, this, [this](const std::vector<PartRegion>& parts) {
+    if (!setObjectParts(parts)) QMessageBox::warning(this, "Parts", lastError_);
+  });
+  tabifyDockWidget(dbDock, objectDock);
+  sphereDock->raise();  // the view sphere's tab in front
+  connect(objectPanel_, &widgets::ObjectPanel::applyRequested, this, [this](const ObjectSetup& setup) {
+    if (!applyObjectSetup(setup)) QMessageBox::warning(this, "Object", lastError_);
+  });
+  connect(objectPanel_, &widgets::ObjectPanel::saveRequested, this, &MainWindow::chooseSaveObject);
+}
+
+void MainWindow::connectDocks() {
+  connect(grasps_, &widgets::GraspListPanel::addRequested, this, [this](const QString& label) {
+    if (!authorCurrentGrasp(label)) QMessageBox::information(this, "Grasp not saved", lastError_);
+  });
+  connect(grasps_, &widgets::GraspListPanel::rowSelected, this, [this](int row) { showAuthoredGrasp(row); });
+  connect(grasps_, &widgets::GraspListPanel::deleteRequested, this, [this](int row) {
+    const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
+    undo_->push(new DeleteGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), [this] { mapChanged(); }));
+  });
+  connect(grasps_, &widgets::GraspListPanel::renameRequested, this, [this](int row, const QString& label) {
+    try {
+      checkGraspLabel(label.toStdString());
+    } catch (const Error& e) {
+      QMessageBox::information(this, "Rename", QString::fromStdString(e.what()));
+      return;
+    }
+    const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
+    undo_->push(new RenameGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), label.toStdString(),
+                                       [this] { mapChanged(); }));
+  });
+
+  connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
+    setHandState(hand_->stateFromDofs(state_.wrist, dofs));
+  });
+  connect(handPanel_, &widgets::HandPanel::wristChanged, this, [this](const Eigen::Isometry3d& wrist) {
+    HandState s = state_;
+    s.wrist = wrist;
+    setHandState(s);
+  });
+  // Dragging a wrist handle in the 3-D view moves the hand like the wrist fields do.
+  connect(scene_, &widgets::SceneView::wristDragged, this, [this](const Eigen::Isometry3d& wrist) {
+    HandState s = state_;
+    s.wrist = wrist;
+    setHandState(s);
+  });
+  connect(handPanel_, &widgets::HandPanel::closeRequested, this, &MainWindow::closeHand);
+  connect(handPanel_, &widgets::HandPanel::openRequested, this, &MainWindow::openHand);
+}
+
+}  // namespace semgrasp::app
