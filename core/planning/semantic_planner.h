@@ -132,9 +132,9 @@ struct PlanResult {
 std::vector<std::pair<size_t, size_t>> findExemplars(const AffordanceMap& map, const std::string& label);
 
 // `posedTarget`: the target mesh as it stands in the world (e.g. yawedMesh). `progress` receives
-// (work done, total): samples closed plus annealing iterations. When it returns false the search
-// stops; progress is then called once more with the work actually done (its answer ignored) and
-// Cancelled is thrown. `prior`: where the task's parts are (empty: the planner ranks by eq. 1 alone).
+// (work done, total): samples closed plus annealing iterations, from the search's threads one at a
+// time, as the count grows (a WorkCounter). When it returns false the search stops; progress is
+// then called once more with the work actually done (its answer ignored) and Cancelled is thrown. `prior`: where the task's parts are (empty: the planner ranks by eq. 1 alone).
 PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const HandModel> hand, const TriangleMesh& posedTarget,
                              const std::string& task, const PlannerParams& params, const Progress& progress = {},
                              const PartPrior& prior = {});

@@ -1,0 +1,51 @@
+// Step 3 around one exemplar (exemplar_search.h): the adjusted pose, the search set up around
+// it, then its two parts, merged in a fixed order.
+#include "core/planning/exemplar_search.h"
+
+#include "core/contact/auto_grasp.h"
+#include "core/contact/grasp_placement.h"
+#include "core/planning/annealer.h"
+#include "core/planning/sample_rounds.h"
+
+namespace semgrasp::planner {
+
+ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
+                                    const SemanticGrasp& exemplar, size_t exemplarIndex, ExemplarUse use, double headingDeg,
+                                    const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
+                                    const PartPrior& prior, WorkCounter& work) {
+  ExemplarSearch out;
+  use.adjusted = {exemplar.direction.latDeg, wrapLongitudeDeg(exemplar.direction.lonDeg + headingDeg)};
+  const Eigen::AlignedBox3d box = posedTarget.bounds();
+  const double radius = 0.5 * box.diagonal().norm();
+  const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
+  Eigen::Isometry3d palm = placedPalm;
+  const double back = radius + 0.05;
+  palm.translation() -= palm.linear().col(2) * back;
+  Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
+  for (size_t d = 0; d < hand.dofs().size(); ++d)
+    open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (exemplar.preDofs.empty() ? 0.0 : exemplar.preDofs[d])
+                                                               : exemplar.dofs[d];
+  use.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
+  approachToContact(world, use.start, back + radius, 2e-3, nullptr);
+  PlannerParams q = p;
+  q.iterations = budget.iterations;
+  Search S{world, hand, q, exemplar, use.start, palmPose(hand, use.start), virtualContacts(hand, exemplar.tactile), {}, {}, {}};
+  for (const auto& c : exemplar.tactileContacts) S.exemplarContacts.push_back(c.position);
+  S.freeCells = freePadCells(hand, exemplar.tactile);
+  S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
+  // Part 1: the sampled pre-grasps, in rounds.
+  const SampleCentre first = sampleCentre(S, placedPalm, fit, placed, prior, box);
+  std::optional<std::vector<ChainOutput>> sampled = sampleInRounds(S, first, fit, exemplarIndex, budget.samples, work);
+  if (!sampled) return out;
+  // Part 2: the annealing chains; each chain is one task, whatever the thread count.
+  std::vector<ChainOutput> chains = anneal(S, resolveThreadCount(p.threads), work);
+  for (auto* list : {&*sampled, &chains})
+    for (auto& o : *list) {
+      out.stats.add(o.stats);
+      for (auto& g : o.grasps) out.grasps.push_back(std::move(g));
+    }
+  out.use = use;
+  return out;
+}
+
+}  // namespace semgrasp::planner

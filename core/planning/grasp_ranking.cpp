@@ -1,0 +1,45 @@
+// How the planner orders its grasps (grasp_ranking.h).
+#include "core/planning/grasp_ranking.h"
+
+#include <cmath>
+
+namespace semgrasp::planner {
+
+void judge(const FitPrediction& fit, PlannedGrasp& g) {
+  const FitVerdict v = fit.judge(g.outcome.grasp.state, g.outcome.grasp.contacts);
+  g.partOffset = v.partOffset;
+  g.predictable = v.predictable;
+  g.predictedFit = v.fits;
+  g.predicted = v.detail;
+  g.shortfall = v.shortfall;
+}
+
+bool leadsRound(const PlannedGrasp& a, const PlannedGrasp& b) {
+  if (a.predictedFit != b.predictedFit) return a.predictedFit;
+  if (a.shortfall != b.shortfall) return a.shortfall < b.shortfall;
+  if (a.distance != b.distance) return a.distance < b.distance;
+  return a.iteration < b.iteration;
+}
+
+bool ranksBefore(const PlannedGrasp& a, const PlannedGrasp& b, bool fitFirst) {
+  if (fitFirst && a.predictedFit != b.predictedFit) return a.predictedFit;
+  if (fitFirst && !a.predictedFit && a.shortfall != b.shortfall) return a.shortfall < b.shortfall;  // nearer to fitting first
+  if (a.score != b.score) return a.score < b.score;
+  if (a.exemplar != b.exemplar) return a.exemplar < b.exemplar;
+  if (a.chain != b.chain) return a.chain < b.chain;
+  return a.iteration < b.iteration;
+}
+
+bool nearlySame(const HandModel& hand, const PlannedGrasp& a, const PlannedGrasp& b) {
+  const HandState& s = a.outcome.grasp.state;
+  const HandState& t = b.outcome.grasp.state;
+  if ((s.wrist.translation() - t.wrist.translation()).norm() > 0.003) return false;
+  if (Eigen::AngleAxisd(s.wrist.linear().transpose() * t.wrist.linear()).angle() > 3.0 * M_PI / 180) return false;
+  for (int ji : hand.reportedJoints()) {
+    const int i = hand.joints()[static_cast<size_t>(ji)].stateIndex;
+    if (std::abs(s.joints[i] - t.joints[i]) > 0.02) return false;
+  }
+  return true;
+}
+
+}  // namespace semgrasp::planner
