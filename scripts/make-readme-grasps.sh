@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates the README's grasp pictures: one stable and one unstable documented `semgrasp grasp`
-# call per bundled object class. Needs a built tree (scripts/run-tests.sh or cmake --preset release).
+# Regenerates the grasp pictures of docs/method.md (into resources/readme/; the README's tour shows
+# two of them): one stable and one unstable documented `semgrasp grasp` call per bundled object
+# class, the bundled exemplars, and two planned grasps of Table 1. Needs a built tree
+# (scripts/run-tests.sh or cmake --preset release).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${SEMGRASP:-build/release/app/semgrasp}

@@ -208,7 +208,7 @@ void SceneView::resetCamera() {
   const double r = std::max(0.05, 0.5 * impl_->bounds.diagonal().norm());
   vtkCamera* cam = renderer()->GetActiveCamera();
   cam->SetFocalPoint(c.x(), c.y(), c.z());
-  // From the front-left and above, as the README's grasp pictures: lat 30, lon 240.
+  // From the front-left and above, as the grasp pictures of docs/method.md: lat 30, lon 240.
   // Far enough for the whole hand (about 30 cm across with its fingers out) beside the object.
   // The view angle is vertical: a view narrower than tall backs off (partly: the margin for the
   // hand is generous) so the width fits too.

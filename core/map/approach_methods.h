@@ -6,7 +6,8 @@
 
 namespace semgrasp {
 
-// Named estimation methods, so the demo, the README table and the app compare the same things:
+// Named estimation methods, so the demo, the table in docs/method.md and the app compare the same
+// things:
 //   "paper"     one view, k = 5, Algorithm 1 (Dang & Allen)
 //   "weighted"  one view, k = 5, Algorithm 1 weighted by feature similarity
 //   "multiview" the paper's vote over the joint chi-squared of five views: the current one and

@@ -13,7 +13,8 @@
 // approach axis until a link touches, and closes. With `jitter` > 0 each grid point is moved by up
 // to jitter x half a grid step (direction and roll), drawn from an RNG seeded by (seed, index), so
 // the same seed gives the same sweep with any thread count, and another seed another sample.
-// Cost: one auto-grasp with tactile readings and epsilon per grid point (see README, Benchmarks).
+// Cost: one auto-grasp with tactile readings and epsilon per grid point (see docs/benchmarks.md,
+// Planning).
 #include <functional>
 #include <string>
 #include <vector>

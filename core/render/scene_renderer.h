@@ -1,7 +1,8 @@
 #pragma once
 // A headless colour renderer for looking at grasps: meshes (a hand on an object), spheres
 // (contact points) and segments (normals, friction-cone edges) drawn to an image with OSMesa
-// (software GL, no X server). For tests, debugging and the README, not for the method itself.
+// (software GL, no X server). For tests, debugging and the pictures of the README and docs/, not
+// for the method itself.
 //
 // Shading: Lambert + ambient from a directional light just above and left of the camera, two
 // sided, with smooth normals except across creases sharper than 40 degrees. Depth-tested,

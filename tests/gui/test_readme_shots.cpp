@@ -1,8 +1,9 @@
-// The README's pictures of the app, taken as a person would see each main view: authoring on
-// the source (hand closed, tactile cells lit), the view sphere with an entry's depth view and
-// feature, a plan's best result beside its exemplar (Fig. 14), the grasp database, and a
-// person's own mesh set up as an object with a part region. They are
-// written to test-output/readme/; scripts/update-readme-shots.sh copies them into the README.
+// The pictures of the app in docs/app.md (and on the README's front page), taken as a person
+// would see each main view: authoring on the source (hand closed, tactile cells lit), the view
+// sphere with an entry's depth view and feature, a plan's best result beside its exemplar
+// (Fig. 14), the grasp database, and a person's own mesh set up as an object with a part region.
+// They are written to test-output/readme/; scripts/update-readme-shots.sh copies them into
+// resources/readme/, where docs/app.md and the README show them.
 #include <gtest/gtest.h>
 
 #include <QDir>

@@ -1,6 +1,7 @@
 // The paper's experiment at full scale on one bundled pair: a default 8100-view map of the YCB
 // mug, evaluated on the MuJoCo mug. The floors sit a few points under the figures measured when
-// they were written (README table), so a regression in rendering, features, search or voting fails.
+// they were written (docs/method.md, the Fig. 12 table), so a regression in rendering, features,
+// search or voting fails.
 #include <gtest/gtest.h>
 
 #include "core/map/approach_methods.h"
@@ -56,7 +57,7 @@ TEST_F(FullMugMap, MultiViewWithGravityPriorBeatsThePaperAtAnyHeading) {
 TEST_F(FullMugMap, OrbitRecoversTheThinConcaveMugThePaperFailsOn) {
   const ApproachEvalResult paper = run("paper", 0, "mug_thin_concave", 600);
   const ApproachEvalResult orbit = run("orbit", 0, "mug_thin_concave", 600);
-  // Measured on all 8100 views: paper about 31 % / 76 %, orbit about 97 % / 100 % (README).
+  // Measured on all 8100 views: paper about 31 % / 76 %, orbit about 97 % / 100 % (docs/method.md).
   EXPECT_LT(paper.within10, 0.5);
   EXPECT_GE(orbit.within10, 0.88);
   EXPECT_GE(orbit.within20, 0.95);

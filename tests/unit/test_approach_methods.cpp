@@ -6,6 +6,8 @@
 namespace semgrasp {
 namespace {
 
+// The presets as the methods list under the Fig. 12 tables describes them (docs/method.md; it was
+// in the README when this test was named).
 TEST(ApproachMethods, PresetsAreWhatTheREADMESays) {
   const ApproachEvalParams paper = approachMethod("paper", 2.0);
   EXPECT_EQ(paper.estimator.k, 5);
