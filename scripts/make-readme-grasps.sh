@@ -35,5 +35,5 @@ plan() {  # name map target task yaw
   echo "== plan $1: semgrasp plan --map build/maps/$2.sgmap --target $3 --task $4 --yaw $5"
   "$bin" plan --map "build/maps/$2.sgmap" --target "$3" --task "$4" --yaw "$5" --image "$out/plan_$1.png" | grep -E "^  #1"
 }
-plan mujoco_mug ycb_025_mug mujoco_mug pour-water 0
-plan phone_fat_short phone_handset phone_fat_short answer-call 0
+plan handle_lever gazebo_door_handle handle_lever pull-push 0
+plan mug_wide ycb_025_mug mug_wide pour-water 0
