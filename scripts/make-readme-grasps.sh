@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates the README's grasp pictures: one stable and one unstable documented `semgrasp grasp`
-# call per bundled object class. Needs a built tree (scripts/run-tests.sh or cmake --preset release).
+# Regenerates the grasp pictures of docs/method.md (into resources/readme/; the README's tour shows
+# two of them): one stable and one unstable documented `semgrasp grasp` call per bundled object
+# class, the bundled exemplars, and two planned grasps of Table 1. Needs a built tree
+# (scripts/run-tests.sh or cmake --preset release).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${SEMGRASP:-build/release/app/semgrasp}
@@ -33,5 +35,5 @@ plan() {  # name map target task yaw
   echo "== plan $1: semgrasp plan --map build/maps/$2.sgmap --target $3 --task $4 --yaw $5"
   "$bin" plan --map "build/maps/$2.sgmap" --target "$3" --task "$4" --yaw "$5" --image "$out/plan_$1.png" | grep -E "^  #1"
 }
-plan mujoco_mug ycb_025_mug mujoco_mug pour-water 0
-plan phone_fat_short phone_handset phone_fat_short answer-call 0
+plan handle_lever gazebo_door_handle handle_lever pull-push 0
+plan mug_wide ycb_025_mug mug_wide pour-water 0
