@@ -6,7 +6,7 @@
 
 #include "core/common/error.h"
 #include "core/planning/grasp_ranking.h"
-#include "core/planning/task_constraints.h"
+#include "core/grasp/task_constraints.h"
 
 namespace semgrasp::planner {
 
