@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "core/map/approach_eval.h"
 #include "core/map/approach_methods.h"
 #include "core/map/map_builder.h"
 

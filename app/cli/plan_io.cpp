@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 
 namespace semgrasp::cli {
 

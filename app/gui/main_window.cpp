@@ -20,7 +20,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
-#include "app/gui/worker_job.h"
+#include "app/session/worker_job.h"
 #include "widgets/database_panel.h"
 #include "widgets/hand_panel.h"
 #include "widgets/scene_view.h"
@@ -30,7 +30,7 @@ namespace semgrasp::app {
 
 MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) : QMainWindow(parent), hand_(std::move(hand)) {
   setWindowTitle("SemGrasp");
-  pool_.setMaxThreadCount(1);
+  session_ = new GraspSession(hand_, this);
   searchParams_ = tableCeilingSweep();
   // The session's view, and beside it the plan's counterpart (main_window_compare.cpp).
   views_ = new QSplitter(Qt::Horizontal, this);
@@ -73,15 +73,18 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   mapCancel_->hide();
   connect(mapCancel_, &QPushButton::clicked, this, &MainWindow::cancelMapBuild);
   setDatabasePath(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/grasps.db");
-  undo_ = new QUndoStack(this);
-  connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
-  autosave_ = new QTimer(this);
-  autosave_->setSingleShot(true);
-  autosave_->setInterval(3000);  // a few seconds after the last edit
-  connect(autosave_, &QTimer::timeout, this, &MainWindow::writeAutosave);
+  doc_ = new MapDocument(this);
+  connect(doc_, &MapDocument::modifiedChanged, this, [this] { updateTitle(); });
+  connect(doc_, &MapDocument::changed, this, &MainWindow::mapChanged);
+  connect(doc_, &MapDocument::autosaveFailed, this,
+          [this](const QString& why) { statusBar()->showMessage("autosave failed: " + why); });
   connectDocks();  // after the undo stack: grasp edits go through it
   buildMenus();
-  state_ = hand_->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
+  connect(session_, &GraspSession::changed, this, &MainWindow::showOutcome);
+  connect(session_, &GraspSession::volumeReady, this, [this] {
+    const GraspQuality& q = session_->outcome().quality;
+    handPanel_->setQuality(q.epsilon, q.volume, QString::fromStdString(q.reason));
+  });
   statusBar()->showMessage("Open an object (File > Open) to begin");
   // Room for the session's view and its plan counterpart side by side, within the screen.
   const QRect screenRect = screen()->availableGeometry();
@@ -93,10 +96,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
 MainWindow::~MainWindow() {
   cancelPlanning();
   waitForPlanning(60000);
-  pool_.waitForDone();
-  // The undo stack (a child) dies after our members and signals cleanChanged as it goes.
-  undo_->disconnect(this);
-  autosave_->stop();
+  doc_->disconnect(this);  // the document (a child) outlives our members and signals as it goes
 }
 
 bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
@@ -111,78 +111,30 @@ bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
   return true;
 }
 
-void MainWindow::placeHandAtStart() {
-  // As `semgrasp grasp --approach 20,180 --roll 90`: palm toward the object, fingers open, in contact.
-  placeHandOn({20.0, 180.0});
-}
+void MainWindow::placeHandOn(const ViewDirection& dir) { session_->placeOn(dir); }
 
-void MainWindow::placeHandOn(const ViewDirection& dir) {
-  const Eigen::AlignedBox3d box = object_->mesh.bounds();
-  const double radius = 0.5 * box.diagonal().norm();
-  HandState s = hand_->stateFromDofs(wristOnViewSphere(*hand_, box.center(), dir, radius + 0.12, M_PI / 2),
-                                     Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
-  approachToContact(*world_, s, radius + 0.12, 0.5e-3, nullptr);
-  beforeClose_ = s;
-  setHandState(s);
-}
-
-void MainWindow::setHandState(const HandState& state) {
-  state_ = state;
-  closed_ = false;
-  evaluate();
-}
-
-void MainWindow::evaluate() {
-  if (world_) {
-    GraspEvalParams live = params_;
-    live.quality.computeVolume = false;
-    outcome_ = evaluateState(*world_, state_, live);
-  }
-  showOutcome();
-  scheduleVolume();
-}
-
-void MainWindow::scheduleVolume() {
-  const unsigned generation = ++generation_;
-  volumePending_ = world_ && outcome_.quality.epsilon > 0.0;
-  if (!volumePending_) return;
-  pool_.clear();  // a queued job for an older state is no longer wanted
-  pool_.start([this, generation, world = world_, contacts = outcome_.grasp.contacts, params = params_] {
-    const GraspQuality q = contactQuality(*world, contacts, params);
-    QMetaObject::invokeMethod(
-        this,
-        [this, generation, q] {
-          if (generation != generation_) return;  // the hand moved on meanwhile
-          outcome_.quality.volume = q.volume;
-          volumePending_ = false;
-          handPanel_->setQuality(outcome_.quality.epsilon, q.volume, QString::fromStdString(outcome_.quality.reason));
-        },
-        Qt::QueuedConnection);
-  });
-}
+void MainWindow::setHandState(const HandState& state) { session_->setState(state); }
 
 void MainWindow::showOutcome() {
-  scene_->setHandState(state_);
-  scene_->setContacts(world_ ? outcome_.grasp.contacts : std::vector<Contact>{}, params_.friction);
-  if (world_) tactile_->setReadings(outcome_.tactile);
-  handPanel_->setDofs(hand_->dofsOf(state_));
-  handPanel_->setWrist(state_.wrist);
-  handPanel_->setQuality(outcome_.quality.epsilon, outcome_.quality.volume, QString::fromStdString(outcome_.quality.reason));
+  const GraspSession& s = *session_;
+  scene_->setHandState(s.state());
+  scene_->setContacts(s.world() ? s.outcome().grasp.contacts : std::vector<Contact>{}, s.params().friction);
+  if (s.world()) tactile_->setReadings(s.outcome().tactile);
+  handPanel_->setDofs(hand_->dofsOf(s.state()));
+  handPanel_->setWrist(s.state().wrist);
+  const GraspQuality& q = s.outcome().quality;
+  handPanel_->setQuality(q.epsilon, q.volume, QString::fromStdString(q.reason));
 }
 
 void MainWindow::closeHand() {
-  if (!world_) return;
-  beforeClose_ = state_;
-  outcome_ = closeAndEvaluate(*world_, state_, params_);
-  state_ = outcome_.grasp.state;
-  ++generation_;  // the close computed the volume itself
-  volumePending_ = false;
-  closed_ = true;
-  showOutcome();
-  statusBar()->showMessage(QString("closed: %1 contacts, epsilon %2").arg(outcome_.grasp.contacts.size()).arg(outcome_.quality.epsilon, 0, 'f', 4));
+  if (!session_->world()) return;
+  session_->close();
+  statusBar()->showMessage(QString("closed: %1 contacts, epsilon %2")
+                               .arg(session_->outcome().grasp.contacts.size())
+                               .arg(session_->outcome().quality.epsilon, 0, 'f', 4));
 }
 
-void MainWindow::openHand() { setHandState(beforeClose_); }
+void MainWindow::openHand() { session_->open(); }
 
 bool MainWindow::saveScreenshot(const QString& path) { return savePng(grab().toImage(), path); }
 
@@ -207,18 +159,18 @@ bool MainWindow::savePng(const QImage& image, const QString& path) {
 
 void MainWindow::updateTitle() {
   QString t = "SemGrasp";
-  if (object_) t += " — " + QString::fromStdString(object_->info.name);
-  if (map_) t += " — " + (mapPath_.isEmpty() ? QString("new map") : QFileInfo(mapPath_).fileName()) + (mapModified() ? " *" : "");
+  if (session_->object()) t += " — " + QString::fromStdString(session_->object()->info.name);
+  if (doc_->map()) t += " — " + (doc_->path().isEmpty() ? QString("new map") : QFileInfo(doc_->path()).fileName()) + (mapModified() ? " *" : "");
   setWindowTitle(t);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (mapModified()) {
-    const QString name = mapPath_.isEmpty() ? QString("the new map") : QFileInfo(mapPath_).fileName();
+    const QString name = doc_->path().isEmpty() ? QString("the new map") : QFileInfo(doc_->path()).fileName();
     const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to " + name + "?",
                                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Save && mapPath_.isEmpty()) chooseSaveMapAs();
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && (mapPath_.isEmpty() || !saveMapFile()))) {
+    if (answer == QMessageBox::Save && doc_->path().isEmpty()) chooseSaveMapAs();
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && (doc_->path().isEmpty() || !saveMapFile()))) {
       event->ignore();
       return;
     }

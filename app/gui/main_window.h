@@ -7,7 +7,6 @@
 // the exemplar on the source when the session shows a result on the target, and the planning
 // target (with the selected result) when the session is on the source. Sources sit on the left.
 #include <QMainWindow>
-#include <QThreadPool>
 #include <QTimer>
 #include <functional>
 #include <memory>
@@ -17,6 +16,8 @@
 #include "core/grasp/grasp_outcome.h"
 #include "core/hand/hand_model.h"
 #include "core/map/affordance_map.h"
+#include "app/session/grasp_session.h"
+#include "app/session/map_document.h"
 #include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
 #include "core/mesh/object_setup.h"
@@ -73,13 +74,14 @@ class MainWindow : public QMainWindow {
   bool saveMapFile();  // atomically over the map's file; clears the modified state and the autosave
   bool saveMapAs(const QString& path);  // the map (e.g. a new one) under a new name, which it then keeps
   bool mapModified() const;
-  QString mapPath() const { return mapPath_; }
-  const AffordanceMap* map() const { return map_.get(); }
-  QUndoStack* undoStack() const { return undo_; }
+  QString mapPath() const { return doc_->path(); }
+  const AffordanceMap* map() const { return doc_->map().get(); }
+  QUndoStack* undoStack() const { return doc_->undoStack(); }
+  MapDocument* document() const { return doc_; }
   // Authors the closed grasp under `label`. False (with lastError) if there is no closed grasp,
   // no map, or the grasp fails its checks; the map is then unchanged.
   bool authorCurrentGrasp(const QString& label);
-  static QString autosavePath(const QString& mapPath) { return mapPath + ".autosave"; }
+  static QString autosavePath(const QString& mapPath) { return MapDocument::autosavePath(mapPath); }
   void writeAutosave();  // now (it also runs a few seconds after each edit)
   QString lastError() const { return lastError_; }
 
@@ -105,9 +107,10 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
 
   // The session, for the views and the tests.
-  const ObjectModel* object() const { return object_.get(); }
-  const HandState& handState() const { return state_; }
-  const GraspOutcome& outcome() const { return outcome_; }
+  GraspSession* session() const { return session_; }
+  const ObjectModel* object() const { return session_->object(); }
+  const HandState& handState() const { return session_->state(); }
+  const GraspOutcome& outcome() const { return session_->outcome(); }
   void setHandState(const HandState& state);  // moves the hand and re-evaluates it
   void closeHand();                           // auto-grasp from the current state
   void openHand();                            // back to the pre-grasp the last close started from
@@ -164,10 +167,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void evaluate();       // outcome_ from state_ (epsilon, no volume), then every view
-  void scheduleVolume(); // the volume of outcome_'s contacts, off the GUI thread
-  void showOutcome();
-  void placeHandAtStart();
+  void showOutcome();  // the session's state and outcome in every view and panel
   void adoptObject(ObjectModel object);  // the session object: views, tasks, hand at its start
   // A bare mesh too large to be in metres, opened in mm, cm or inches (the first that fits) for
   // the person to check in the object panel. False when none does or it is not a mesh file.
@@ -175,7 +175,8 @@ class MainWindow : public QMainWindow {
   void chooseSaveObject();
   widgets::ObjectPanel* objectPanel_ = nullptr;
   widgets::PartsEditor* partsEditor_ = nullptr;
-  bool objectBundled() const;  // as its object.json in the models folder says: not to be changed
+  bool objectBundled() const;
+  bool haveObject();  // else false, with lastError saying to open one  // as its object.json in the models folder says: not to be changed
   void placeHandOn(const ViewDirection& dir);  // fingers open, moved in to contact along dir
   void chooseObject();
   void choosePicture(bool viewOnly);
@@ -198,18 +199,13 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
 
   std::shared_ptr<const HandModel> hand_;
-  std::unique_ptr<ObjectModel> object_;
-  std::shared_ptr<const GraspWorld> world_;  // shared with volume jobs still running
-  HandState state_, beforeClose_;
-  GraspOutcome outcome_;
-  GraspEvalParams params_;
+  GraspSession* session_ = nullptr;  // a child: the object, the hand and its outcome
   widgets::SceneView* scene_ = nullptr;
   widgets::HandPanel* handPanel_ = nullptr;
   widgets::TactilePanel* tactile_ = nullptr;
   widgets::GraspListPanel* grasps_ = nullptr;
   void refreshMapViews();  // view sphere, detail and planning choices after a map change
   void finishPlanning();
-  std::shared_ptr<AffordanceMap> map_;
   std::shared_ptr<const ObjectModel> source_;  // the map's source object (the session object may be a target)
   widgets::ViewSphereBrowser* sphere_ = nullptr;
   widgets::ViewDetail* detail_ = nullptr;
@@ -245,20 +241,11 @@ class MainWindow : public QMainWindow {
   QString databasePath_;
   QStringList planTargets_;
   std::string planTargetsClass_;
-  QString mapPath_;
-  QUndoStack* undo_ = nullptr;
-  QTimer* autosave_ = nullptr;
-  bool closed_ = false;  // outcome_ is a closed grasp (Close pressed, hand not moved since)
-  bool mapDiffersFromFile_ = false;  // recovered from an autosave, or new: differs from the file
+  MapDocument* doc_ = nullptr;  // a child: the map, its file, undo and autosave
   QString lastError_;
-  QThreadPool pool_;       // volume jobs; waited for on destruction
-  unsigned generation_ = 0;  // a volume result is shown only for the state it was asked for
 
  public:
-  bool volumePending() const { return volumePending_; }
-
- private:
-  bool volumePending_ = false;
+  bool volumePending() const { return session_->volumePending(); }
 };
 
 }  // namespace semgrasp::app

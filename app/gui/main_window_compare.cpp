@@ -44,12 +44,12 @@ QString nameOf(const ObjectModel& o) { return QString::fromStdString(o.info.name
 
 void MainWindow::updateCompare() {
   QWidget* box = compare_->parentWidget();
-  mainLabel_->setText(object_ ? QString("%1 %2").arg(source_ && object_->info.name == source_->info.name ? "Source" : "Object",
-                                                      nameOf(*object_))
+  mainLabel_->setText(session_->object() ? QString("%1 %2").arg(source_ && session_->object()->info.name == source_->info.name ? "Source" : "Object",
+                                                      nameOf(*session_->object()))
                               : QString());
   const bool haveResult = report_ && planTarget_ && shownResult_ >= 0 && shownResult_ < static_cast<int>(report_->result.grasps.size());
-  const bool onSource = object_ && source_ && object_->info.name == source_->info.name;
-  const bool onResultTarget = object_ && haveResult && object_->info.name == planTarget_->info.name;
+  const bool onSource = session_->object() && source_ && session_->object()->info.name == source_->info.name;
+  const bool onResultTarget = session_->object() && haveResult && session_->object()->info.name == planTarget_->info.name;
   const ObjectModel* show = nullptr;
   std::optional<HandState> state;
   std::vector<Contact> contacts;
@@ -62,7 +62,7 @@ void MainWindow::updateCompare() {
       const MapEntry& entry = planMap_->entries.at(ex.entry);
       const SemanticGrasp sg = fromRecord(entry.grasps.at(ex.index).record, "the planned map");
       state = hand_->stateFromJoints(sg.wrist, sg.joints);
-      GraspEvalParams p = params_;
+      GraspEvalParams p = session_->params();
       p.quality.computeVolume = false;
       const GraspOutcome o = evaluateState(*sourceWorld_, *state, p);
       contacts = o.grasp.contacts;
@@ -109,7 +109,7 @@ void MainWindow::updateCompare() {
   }
   compare_->setHandVisible(state.has_value());
   if (state) compare_->setHandState(*state);
-  compare_->setContacts(contacts, params_.friction);
+  compare_->setContacts(contacts, session_->params().friction);
   compareLabel_->setText(caption);
   views_->insertWidget(index, box);
   box->show();

@@ -8,7 +8,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/main_window.h"
-#include "app/gui/map_commands.h"
+#include "app/session/map_commands.h"
 #include "core/common/error.h"
 #include "core/semantic/grasp_authoring.h"
 #include "widgets/database_panel.h"
@@ -95,7 +95,7 @@ void MainWindow::connectDocks() {
   connect(grasps_, &widgets::GraspListPanel::rowSelected, this, [this](int row) { showAuthoredGrasp(row); });
   connect(grasps_, &widgets::GraspListPanel::deleteRequested, this, [this](int row) {
     const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
-    undo_->push(new DeleteGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), [this] { mapChanged(); }));
+    doc_->deleteGrasp(static_cast<size_t>(g.entry), static_cast<size_t>(g.index));
   });
   connect(grasps_, &widgets::GraspListPanel::renameRequested, this, [this](int row, const QString& label) {
     try {
@@ -105,21 +105,20 @@ void MainWindow::connectDocks() {
       return;
     }
     const auto& g = grasps_->grasps()[static_cast<size_t>(row)];
-    undo_->push(new RenameGraspCommand(map_, static_cast<size_t>(g.entry), static_cast<size_t>(g.index), label.toStdString(),
-                                       [this] { mapChanged(); }));
+    doc_->renameGrasp(static_cast<size_t>(g.entry), static_cast<size_t>(g.index), label.toStdString());
   });
 
   connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
-    setHandState(hand_->stateFromDofs(state_.wrist, dofs));
+    setHandState(hand_->stateFromDofs(session_->state().wrist, dofs));
   });
   connect(handPanel_, &widgets::HandPanel::wristChanged, this, [this](const Eigen::Isometry3d& wrist) {
-    HandState s = state_;
+    HandState s = session_->state();
     s.wrist = wrist;
     setHandState(s);
   });
   // Dragging a wrist handle in the 3-D view moves the hand like the wrist fields do.
   connect(scene_, &widgets::SceneView::wristDragged, this, [this](const Eigen::Isometry3d& wrist) {
-    HandState s = state_;
+    HandState s = session_->state();
     s.wrist = wrist;
     setHandState(s);
   });

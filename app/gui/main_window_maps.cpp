@@ -17,7 +17,7 @@
 #include <cmath>
 
 #include "app/gui/main_window.h"
-#include "app/gui/worker_job.h"
+#include "app/session/worker_job.h"
 #include "core/planning/plan_report.h"
 #include "core/map/map_io.h"
 #include "core/semantic/semantic_grasp.h"
@@ -31,11 +31,11 @@ bool MainWindow::buildingMap() const { return mapJob_ != nullptr; }
 
 void MainWindow::startMapBuild(const MapBuildParams& params) {
   if (mapJob_) return;
-  if (!object_) {
+  if (!session_->object()) {
     lastError_ = "open an object first";
     return;
   }
-  auto object = std::make_shared<const ObjectModel>(*object_);
+  auto object = std::make_shared<const ObjectModel>(*session_->object());
   mapJob_ = std::make_unique<WorkerJob<AffordanceMap>>(
       [object, params](const Progress& progress) { return buildMap(*object, params, progress); });
   mapProgress_->setValue(0);
@@ -89,29 +89,25 @@ void MainWindow::finishMapBuild() {
   }
   // The object may have changed meanwhile: the map belongs to the one it was built on.
   AffordanceMap& built = *job->result();
-  if (!object_ || object_->mesh.contentHash() != built.meta.objectHash) {
+  if (!session_->object() || session_->object()->mesh.contentHash() != built.meta.objectHash) {
     lastError_ = QString("the map of %1 was built, but the session moved to another object; it was not kept")
                      .arg(QString::fromStdString(built.meta.objectName));
     statusBar()->showMessage(lastError_);
     return;
   }
-  map_ = std::make_shared<AffordanceMap>(std::move(built));
-  source_ = std::make_shared<const ObjectModel>(*object_);
-  sourceWorld_ = world_;
-  mapPath_.clear();
-  undo_->clear();
-  mapDiffersFromFile_ = true;  // nothing on disk yet
-  mapChanged();
-  detail_->setSource(map_, source_);
+  source_ = std::make_shared<const ObjectModel>(*session_->object());
+  sourceWorld_ = session_->world();
+  doc_->adopt(std::move(built));  // a new map, nothing on disk yet
+  detail_->setSource(doc_->map(), source_);
   updateCompare();
   statusBar()->showMessage(QString("map of %1: %2 views in %3 s (File > Save map as to keep it)")
-                               .arg(QString::fromStdString(map_->meta.objectName))
-                               .arg(map_->entries.size())
-                               .arg(map_->meta.buildSeconds, 0, 'f', 1));
+                               .arg(QString::fromStdString(doc_->map()->meta.objectName))
+                               .arg(doc_->map()->entries.size())
+                               .arg(doc_->map()->meta.buildSeconds, 0, 'f', 1));
 }
 
 void MainWindow::chooseMapBuild() {
-  if (!object_) {
+  if (!session_->object()) {
     QMessageBox::information(this, "Build a map", "Open an object first (File > Open object).");
     return;
   }
@@ -120,7 +116,7 @@ void MainWindow::chooseMapBuild() {
           QMessageBox::Yes)
     return;
   QDialog dialog(this);
-  dialog.setWindowTitle("Build a map of " + QString::fromStdString(object_->info.name));
+  dialog.setWindowTitle("Build a map of " + QString::fromStdString(session_->object()->info.name));
   auto* form = new QFormLayout(&dialog);
   auto* step = new QDoubleSpinBox(&dialog);
   step->setObjectName("mapStep");
@@ -152,25 +148,12 @@ void MainWindow::chooseMapBuild() {
   startMapBuild(p);
 }
 
-bool MainWindow::saveMapAs(const QString& path) {
-  if (!map_) {
-    lastError_ = "no map is open";
-    return false;
-  }
-  const QString before = mapPath_;
-  mapPath_ = path;
-  if (!saveMapFile()) {
-    mapPath_ = before;
-    return false;
-  }
-  if (!before.isEmpty() && before != path) QFile::remove(autosavePath(before));
-  return true;
-}
+bool MainWindow::saveMapAs(const QString& path) { return doc_->saveAs(path, &lastError_); }
 
 void MainWindow::chooseSaveMapAs() {
-  if (!map_) return;
+  if (!doc_->map()) return;
   const QString suggested =
-      mapPath_.isEmpty() ? dialogDir() + "/" + QString::fromStdString(map_->meta.objectName) + ".sgmap" : mapPath_;
+      doc_->path().isEmpty() ? dialogDir() + "/" + QString::fromStdString(doc_->map()->meta.objectName) + ".sgmap" : doc_->path();
   const QString file = QFileDialog::getSaveFileName(this, "Save the map as", suggested, "SemGrasp maps (*.sgmap)");
   if (file.isEmpty()) return;
   noteDialogFile(file);

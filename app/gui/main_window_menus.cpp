@@ -18,7 +18,7 @@ void MainWindow::buildMenus() {
   file->addAction("Open &map…", QKeySequence("Ctrl+M"), this, &MainWindow::chooseMap);
   recentMenu_ = file->addMenu("Open &recent");
   file->addAction("&Save map", QKeySequence::Save, this, [this] {
-    if (mapPath_.isEmpty()) chooseSaveMapAs();
+    if (doc_->path().isEmpty()) chooseSaveMapAs();
     else if (!saveMapFile()) QMessageBox::warning(this, "Save map", lastError_);
   });
   file->addAction("Save map &as…", QKeySequence::SaveAs, this, &MainWindow::chooseSaveMapAs);
@@ -29,9 +29,9 @@ void MainWindow::buildMenus() {
   QMenu* mapMenu = menuBar()->addMenu("M&ap");
   mapMenu->addAction("&Build a map of this object…", QKeySequence("Ctrl+B"), this, &MainWindow::chooseMapBuild);
   QMenu* edit = menuBar()->addMenu("&Edit");
-  edit->addAction(undo_->createUndoAction(this, "&Undo"));
+  edit->addAction(doc_->undoStack()->createUndoAction(this, "&Undo"));
   edit->actions().back()->setShortcut(QKeySequence::Undo);
-  edit->addAction(undo_->createRedoAction(this, "&Redo"));
+  edit->addAction(doc_->undoStack()->createRedoAction(this, "&Redo"));
   edit->actions().back()->setShortcut(QKeySequence::Redo);
   QMenu* view = menuBar()->addMenu("&View");
   partsAction_ = view->addAction("Part regions");

@@ -18,50 +18,43 @@
 
 namespace semgrasp::app {
 
-QString MainWindow::userModelsDir() { return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation); }
+// Qt's AppDataLocation is where core looks for a person's objects too, so the CLI finds them by name.
+QString MainWindow::userModelsDir() { return QString::fromStdString(semgrasp::userModelsDir()); }
 
-ObjectModel MainWindow::loadAnyObject(const std::string& nameOrPath) {
-  const std::string mine = userModelsDir().toStdString();
-  if (isSafeObjectName(nameOrPath) && std::filesystem::exists(std::filesystem::path(mine) / "objects" / nameOrPath / "object.json") &&
-      !std::filesystem::exists(std::filesystem::path(defaultModelsDir()) / "objects" / nameOrPath))
-    return loadObject(nameOrPath, mine);
-  return loadObject(nameOrPath, defaultModelsDir());
-}
+ObjectModel MainWindow::loadAnyObject(const std::string& nameOrPath) { return loadObject(nameOrPath, defaultModelsDir()); }
 
 void MainWindow::adoptObject(ObjectModel o) {
-  auto world = std::make_shared<const GraspWorld>(hand_, o.mesh, WorldOptions{true, 0.0});
-  object_ = std::make_unique<ObjectModel>(std::move(o));
-  world_ = std::move(world);
-  scene_->setObject(*object_);
+  session_->setObject(std::move(o));  // the hand placed at its start
+  scene_->setObject(*session_->object());
   // Bundled objects are as their object.json says; the person's own may be set up again.
-  objectPanel_->setObject(*object_, !objectBundled());
-  partsEditor_->setParts(object_->info.parts, !objectBundled());
-  partsEditor_->setNewPartBox(object_->mesh.bounds());
+  objectPanel_->setObject(*session_->object(), !objectBundled());
+  partsEditor_->setParts(session_->object()->info.parts, !objectBundled());
+  partsEditor_->setNewPartBox(session_->object()->mesh.bounds());
   QStringList tasks;
-  for (const auto& t : tasksOfClass(object_->info.objectClass)) tasks << QString::fromStdString(t);
+  for (const auto& t : tasksOfClass(session_->object()->info.objectClass)) tasks << QString::fromStdString(t);
   grasps_->setTasks(tasks);
   updateTitle();
-  placeHandAtStart();
+  showOutcome();  // the hand as placed, on the new object
   updateCompare();
   statusBar()->showMessage(QString("%1: %2 triangles, class %3")
-                               .arg(QString::fromStdString(object_->info.name))
-                               .arg(object_->mesh.triangles.size())
-                               .arg(QString::fromStdString(object_->info.objectClass.empty() ? "none" : object_->info.objectClass)));
+                               .arg(QString::fromStdString(session_->object()->info.name))
+                               .arg(session_->object()->mesh.triangles.size())
+                               .arg(QString::fromStdString(session_->object()->info.objectClass.empty() ? "none" : session_->object()->info.objectClass)));
 }
 
-bool MainWindow::objectBundled() const { return object_ && object_->info.meshPath.rfind(defaultModelsDir(), 0) == 0; }
+bool MainWindow::objectBundled() const { return session_->object() && session_->object()->info.meshPath.rfind(defaultModelsDir(), 0) == 0; }
 
 bool MainWindow::setObjectParts(const std::vector<PartRegion>& parts) {
-  if (!object_ || objectBundled()) {
+  if (!session_->object() || objectBundled()) {
     lastError_ = "the parts of a bundled object are as its object.json says";
     return false;
   }
-  object_->info.parts = parts;  // not the mesh: the content hash, the world and the maps stay valid
-  if (source_ && source_->info.name == object_->info.name) source_ = std::make_shared<const ObjectModel>(*object_);
+  session_->setParts(parts);  // not the mesh: the content hash, the world and the maps stay valid
+  if (source_ && source_->info.name == session_->object()->info.name) source_ = std::make_shared<const ObjectModel>(*session_->object());
   scene_->setParts(parts);
   statusBar()->showMessage(QString("%1 parts on %2: Save (Object panel) keeps them")
                                .arg(parts.size())
-                               .arg(QString::fromStdString(object_->info.name)));
+                               .arg(QString::fromStdString(session_->object()->info.name)));
   return true;
 }
 
@@ -85,21 +78,23 @@ bool MainWindow::openMeshInOtherUnits(const QString& path) {
   return false;
 }
 
+bool MainWindow::haveObject() {
+  if (!session_->object()) lastError_ = "open an object first";
+  return session_->object() != nullptr;
+}
+
 bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
-  if (!object_) {
-    lastError_ = "open an object first";
-    return false;
-  }
-  if (source_ && map_ && object_->info.name == source_->info.name) {
+  if (!haveObject()) return false;
+  if (source_ && doc_->map() && session_->object()->info.name == source_->info.name) {
     lastError_ = QString("%1 is the source of the open map: changing its geometry would leave the map behind; "
                          "open the mesh on its own to set it up")
-                     .arg(QString::fromStdString(object_->info.name));
+                     .arg(QString::fromStdString(session_->object()->info.name));
     return false;
   }
   try {
-    ObjectModel o = setUpObject(object_->info.meshPath, setup);
-    o.info.parts = object_->info.parts;  // kept in the canonical frame they were drawn in
-    o.info.attribution = object_->info.attribution;
+    ObjectModel o = setUpObject(session_->object()->info.meshPath, setup);
+    o.info.parts = session_->object()->info.parts;  // kept in the canonical frame they were drawn in
+    o.info.attribution = session_->object()->info.attribution;
     adoptObject(std::move(o));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
@@ -109,29 +104,26 @@ bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
 }
 
 bool MainWindow::saveObjectTo(const QString& modelsDir) {
-  if (!object_) {
-    lastError_ = "open an object first";
-    return false;
-  }
+  if (!haveObject()) return false;
   try {
     // The panel may hold edits not applied yet: what is saved is what the person sees set up.
     if (objectPanel_->editable()) {
       const ObjectSetup s = objectPanel_->setup();
-      if (s.name != object_->info.name || s.objectClass != object_->info.objectClass || s.scale != object_->info.scale ||
-          !rotationFromRpyDeg(s.rpyDeg).isApprox(object_->info.rotation, 1e-12))
+      if (s.name != session_->object()->info.name || s.objectClass != session_->object()->info.objectClass || s.scale != session_->object()->info.scale ||
+          !rotationFromRpyDeg(s.rpyDeg).isApprox(session_->object()->info.rotation, 1e-12))
         if (!applyObjectSetup(s)) return false;
     }
     const QString dir = modelsDir + "/objects";
     QDir().mkpath(dir);
-    saveObject(*object_, dir.toStdString());
-    adoptObject(loadObject(object_->info.name, modelsDir.toStdString()));  // from now on, the saved copy
+    saveObject(*session_->object(), dir.toStdString());
+    adoptObject(loadObject(session_->object()->info.name, modelsDir.toStdString()));  // from now on, the saved copy
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     return false;
   }
   planTargetsClass_.clear();  // a new object of the map's class is a new planning target
-  if (map_) refreshMapViews();
-  statusBar()->showMessage(QString("saved %1 in %2/objects").arg(QString::fromStdString(object_->info.name), modelsDir));
+  if (doc_->map()) refreshMapViews();
+  statusBar()->showMessage(QString("saved %1 in %2/objects").arg(QString::fromStdString(session_->object()->info.name), modelsDir));
   return true;
 }
 

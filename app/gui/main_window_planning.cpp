@@ -6,7 +6,7 @@
 #include <QStatusBar>
 
 #include "app/gui/main_window.h"
-#include "app/gui/worker_job.h"
+#include "app/session/worker_job.h"
 #include "core/common/error.h"
 #include "core/database/grasp_database.h"
 #include "core/grasp/grasp_record.h"
@@ -23,7 +23,7 @@ bool MainWindow::planning() const { return planJob_ != nullptr; }
 std::shared_ptr<const ObjectModel> MainWindow::loadJobTarget(const QString& target) {
   try {
     ObjectModel o = loadAnyObject(target.toStdString());
-    if (map_) adoptMapClass(o, *map_);  // a bare scan takes the map's class
+    if (doc_->map()) adoptMapClass(o, *doc_->map());  // a bare scan takes the map's class
     return std::make_shared<const ObjectModel>(std::move(o));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
@@ -33,20 +33,20 @@ std::shared_ptr<const ObjectModel> MainWindow::loadJobTarget(const QString& targ
 }
 
 void MainWindow::startPlanning(const QString& target, const QString& task) {
-  if (planJob_ || !map_) return;
+  if (planJob_ || !doc_->map()) return;
   const std::shared_ptr<const ObjectModel> object = loadJobTarget(target);
   if (!object) return;
   planning_->setRunning(true);
   planning_->setResults({}, QString("planning %1 on %2…").arg(task, target));
   // A copy: the person may keep editing the map, and the results refer to this one's exemplars.
-  auto map = std::make_shared<const AffordanceMap>(*map_);
+  auto map = std::make_shared<const AffordanceMap>(*doc_->map());
   PlannerParams p;
   p.estimator = approachMethod(kDefaultPlanMethod, map->meta.sphere.stepDeg);
   pendingPlanTarget_ = object;
   pendingPlanMap_ = map;
   // As Table 1 is measured: the source's part regions carried over to the target.
   planJob_ = std::make_unique<WorkerJob<PlanReport>>(
-      [map, object, p, hand = hand_, mapPath = mapPath_.toStdString(), taskName = task.toStdString()](const Progress& progress) {
+      [map, object, p, hand = hand_, mapPath = doc_->path().toStdString(), taskName = task.toStdString()](const Progress& progress) {
         const PriorChoice prior = partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
         return planAndReport(*map, mapPath, hand, *object, taskName, 0.0, p, kDefaultPlanMethod, progress, {}, prior);
       });
@@ -128,12 +128,11 @@ void MainWindow::finishPlanning() {
 bool MainWindow::showResult(int rank) {
   if (!report_ || !planTarget_ || rank < 0 || rank >= static_cast<int>(report_->result.grasps.size())) return false;
   shownResult_ = rank;
-  if (!object_ || object_->info.name != planTarget_->info.name) {
+  if (!session_->object() || session_->object()->info.name != planTarget_->info.name) {
     if (!openObject(QString::fromStdString(planTarget_->info.name), true)) return false;
   }
   const GraspOutcome& g = report_->result.grasps[static_cast<size_t>(rank)].outcome;
-  beforeClose_ = g.grasp.state;
-  setHandState(g.grasp.state);
+  session_->setPregrasp(g.grasp.state);
   updateCompare();
   statusBar()->showMessage(QString("result #%1 on %2: epsilon %3, task %4")
                                .arg(rank + 1)
@@ -165,10 +164,9 @@ bool MainWindow::previewGrasp(const DbGrasp& g) {
   try {
     const std::string context = "grasp " + std::to_string(g.id) + " in " + databasePath_.toStdString();
     const HandState s = recordState(readGraspRecord(g.grasp, context), *hand_, context);
-    if (!object_ || object_->info.name != g.object)
+    if (!session_->object() || session_->object()->info.name != g.object)
       if (!openObject(QString::fromStdString(g.object), true)) return false;
-    beforeClose_ = s;
-    setHandState(s);
+    session_->setPregrasp(s);
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());  // names the grasp and the database
     return false;

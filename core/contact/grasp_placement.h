@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "core/hand/hand_model.h"
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 
 namespace semgrasp {
 

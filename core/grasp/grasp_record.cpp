@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/common/error.h"
+#include "core/common/internal/json_text.h"
 #include "core/common/internal/json_pose.h"
 #include "core/contact/grasp_placement.h"
 
@@ -79,12 +80,7 @@ std::string graspRecordJson(const GraspWorld& world, const ObjectModel& object, 
 }
 
 GraspRecord readGraspRecord(const std::string& text, const std::string& context) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const std::exception& e) {
-    throw FileError(context, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = json_io::parseText(text, context);
   try {
     if (!j.is_object() || j.value("format", "") != kGraspFormat) throw std::runtime_error("not a grasp file from semgrasp grasp --json");
     const int version = j.at("version").get<int>();

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/internal/json_text.h"
 #include "core/geometry/closest_point.h"
 #include "core/hand/hand_model.h"
 #include "core/mesh/mesh_loader.h"
@@ -63,13 +64,7 @@ class HandModelBuilder {
   HandModelBuilder(HandModel& m, std::string sidecar) : m_(m), sidecar_(std::move(sidecar)) {}
 
   void build() {
-    const std::string text = readFileBytes(sidecar_);
-    json j;
-    try {
-      j = json::parse(text);
-    } catch (const std::exception& e) {
-      throw FileError(sidecar_, std::string("not valid JSON: ") + e.what());
-    }
+    const json j = json_io::parseText(readFileBytes(sidecar_), sidecar_);
     try {
       if (j.value("format", "") != "semgrasp-hand") throw std::runtime_error("not a SemGrasp hand sidecar (format)");
       const int version = j.at("version").get<int>();

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/features/shape_context.h"
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 
 namespace semgrasp {
 

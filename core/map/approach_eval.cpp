@@ -15,58 +15,6 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 }  // namespace
 
-DepthImage renderView(DepthRenderer& renderer, const TriangleMesh& mesh, const ViewDirection& dir, const CameraParams& cam) {
-  return renderer.render(viewCamera(mesh.bounds(), dir, cam));
-}
-
-TriangleMesh yawedMesh(const TriangleMesh& mesh, double yawDeg) {
-  TriangleMesh m = mesh;
-  if (yawDeg != 0.0) {
-    Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
-    r.linear() = Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    m.transform(r);
-  }
-  return m;
-}
-
-std::vector<ViewDirection> viewsOfTrial(const ViewDirection& worldDir, const std::vector<std::pair<int, int>>& extraViews,
-                                        double stepDeg) {
-  std::vector<ViewDirection> out{worldDir};
-  for (const auto& [dLat, dLon] : extraViews) {
-    out.push_back({std::clamp(worldDir.latDeg + dLat * stepDeg, -90.0, 90.0), wrapLongitudeDeg(worldDir.lonDeg + dLon * stepDeg)});
-  }
-  return out;
-}
-
-namespace {
-// The observations of one trial: view v > 0 carries the hand motion that took it.
-ViewObservation observation(Feature feature, size_t v, const ApproachEvalParams& params) {
-  ViewObservation o;
-  o.feature = std::move(feature);
-  if (v > 0) std::tie(o.dLatSteps, o.dLonSteps) = params.extraViews[v - 1];
-  return o;
-}
-}  // namespace
-
-ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& renderer, const TriangleMesh& posedTarget,
-                                  const ViewDirection& worldDir, const ApproachEvalParams& params, double* queryMs,
-                                  double* renderMs) {
-  std::vector<DepthImage> images;
-  auto t0 = Clock::now();
-  for (const auto& d : viewsOfTrial(worldDir, params.extraViews, map.meta.sphere.stepDeg)) {
-    images.push_back(renderView(renderer, posedTarget, d, map.meta.camera));
-  }
-  if (renderMs != nullptr) *renderMs = msSince(t0) / static_cast<double>(images.size());
-  t0 = Clock::now();
-  std::vector<ViewObservation> views;
-  for (size_t v = 0; v < images.size(); ++v) views.push_back(observation(shapeContext(images[v], map.meta.feature), v, params));
-  EstimatorParams ep = params.estimator;
-  ep.knownLatDeg = worldDir.latDeg;  // turning the object about +z leaves the elevation unchanged
-  ApproachEstimate est = estimateApproach(map, views, ep);
-  if (queryMs != nullptr) *queryMs = msSince(t0);
-  return est;
-}
-
 std::vector<ViewDirection> trialSubset(const std::vector<ViewDirection>& dirs, size_t wanted) {
   size_t nLon = 0;
   while (nLon < dirs.size() && dirs[nLon].latDeg == dirs.front().latDeg) ++nLon;

@@ -3,16 +3,15 @@
 // each approach direction with a source map, and measure the angular error against the truth.
 #include <vector>
 
-#include "core/map/approach_estimator.h"
 #include "core/map/map_builder.h"
+#include "core/map/view_estimate.h"
 
 namespace semgrasp {
 
-struct ApproachEvalParams {
+// The method under test and the experiment's own settings.
+struct ApproachEvalParams : ApproachMethod {
+  ApproachEvalParams(const ApproachMethod& method = {}) : ApproachMethod(method) {}  // implicit: a method with the defaults
   double yawDeg = 0;  // the target is turned about +z before viewing; truth is in its own frame
-  EstimatorParams estimator;
-  std::vector<std::pair<int, int>> extraViews;  // (dLatSteps, dLonSteps) hand motions, see estimator
-  RendererKind renderer = RendererKind::Embree;
   int threads = 0;
   size_t maxTrials = 0;  // 0: every direction of the map's sampling; else about this many (trialSubset)
 };
@@ -33,22 +32,6 @@ struct ApproachEvalResult {
   double msPerRender = 0;  // depth rendering, per view
   double seconds = 0;
 };
-
-// The camera looking at the mesh (already posed) from `dir`, as the map's sampling does it.
-DepthImage renderView(DepthRenderer& renderer, const TriangleMesh& mesh, const ViewDirection& dir, const CameraParams& cam);
-
-// A copy of the target turned by yaw about +z (the robot does not know the object's heading).
-TriangleMesh yawedMesh(const TriangleMesh& mesh, double yawDeg);
-
-// The world directions one trial looks from: `worldDir`, then each hand motion applied to it
-// (latitude clamped to [-90, 90], longitude wrapped).
-std::vector<ViewDirection> viewsOfTrial(const ViewDirection& worldDir, const std::vector<std::pair<int, int>>& extraViews,
-                                        double stepDeg);
-
-// Estimate the approach from one world direction of the (yawed) target, with the extra views.
-ApproachEstimate estimateFromView(const AffordanceMap& map, DepthRenderer& renderer, const TriangleMesh& posedTarget,
-                                  const ViewDirection& worldDir, const ApproachEvalParams& params,
-                                  double* queryMs = nullptr, double* renderMs = nullptr);
 
 // About `wanted` of the sampled directions, spread evenly: whole latitude rings when `wanted` is at
 // least one ring (so trials share their orbit views), else every n-th direction.

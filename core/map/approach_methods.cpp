@@ -8,8 +8,8 @@ std::vector<std::string> approachMethodNames() {
   return {"paper", "weighted", "multiview", "gravity", "multiview+gravity", "orbit"};
 }
 
-ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg) {
-  ApproachEvalParams p;
+ApproachMethod approachMethod(const std::string& name, double mapStepDeg) {
+  ApproachMethod p;
   if (name == "paper") return p;
   if (name == "weighted") {
     p.estimator.weightedVote = true;

@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "core/map/approach_eval.h"
+#include "core/map/view_estimate.h"
 
 namespace semgrasp {
 
@@ -19,7 +19,7 @@ namespace semgrasp {
 // Unknown names throw InvalidArgument listing the known ones.
 constexpr const char* kMultiViewMotions = "lon:-60,-30,30,60";
 constexpr const char* kOrbitMotions = "lon:-150,-120,-90,-60,-30,30,60,90,120,150,180";
-ApproachEvalParams approachMethod(const std::string& name, double mapStepDeg);
+ApproachMethod approachMethod(const std::string& name, double mapStepDeg);
 std::vector<std::string> approachMethodNames();
 
 }  // namespace semgrasp

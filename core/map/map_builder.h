@@ -3,6 +3,7 @@
 // source object and computes its feature, on several threads, with progress and cancellation.
 #include <functional>
 
+#include "core/common/progress.h"
 #include "core/map/affordance_map.h"
 #include "core/mesh/object_model.h"
 #include "core/render/depth_renderer.h"
@@ -18,7 +19,6 @@ struct MapBuildParams {
 };
 
 // progress(done, total): return false to cancel (buildMap then throws Cancelled).
-using Progress = std::function<bool(size_t done, size_t total)>;
 
 AffordanceMap buildMap(const ObjectModel& object, const MapBuildParams& params, const Progress& progress = {});
 

@@ -8,6 +8,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/internal/json_text.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/object_setup.h"
 
@@ -31,12 +32,7 @@ Eigen::Vector3d vec3(const json& j, const std::string& file, const std::string& 
 
 ObjectModel loadFromJson(const fs::path& jsonPath) {
   const std::string file = jsonPath.string();
-  json j;
-  try {
-    j = json::parse(readFileBytes(file));
-  } catch (const json::exception& e) {
-    throw FileError(file, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = json_io::parseText(readFileBytes(file), file);
   try {
     if (j.value("format", "") != "semgrasp-object") throw FileError(file, "not a SemGrasp object file (\"format\" must be \"semgrasp-object\")");
     const int version = j.value("version", 0);
@@ -101,6 +97,8 @@ ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsD
   const fs::path asGiven(nameOrPath);
   const fs::path bundled = fs::path(modelsDir) / "objects" / nameOrPath / "object.json";
   if (nameOrPath.find('/') == std::string::npos && fs::exists(bundled, ec)) return loadFromJson(bundled);
+  const fs::path mine = fs::path(userModelsDir()) / "objects" / nameOrPath / "object.json";
+  if (nameOrPath.find('/') == std::string::npos && !nameOrPath.empty() && fs::exists(mine, ec)) return loadFromJson(mine);
   if (fs::is_directory(asGiven, ec)) {
     if (!fs::exists(asGiven / "object.json", ec)) throw FileError(nameOrPath, "directory holds no object.json");
     return loadFromJson(asGiven / "object.json");
@@ -109,7 +107,8 @@ ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsD
   if (!fs::exists(asGiven, ec)) {
     std::string known;
     for (const auto& n : listObjects(modelsDir)) known += (known.empty() ? "" : ", ") + n;
-    throw FileError(nameOrPath, "no such file, and no bundled object of that name (bundled: " + known + ")");
+    throw FileError(nameOrPath, "no such file, and no bundled object of that name (bundled: " + known + "), nor one of yours in " +
+                                    userModelsDir() + "/objects");
   }
   ObjectModel obj;
   obj.info.name = asGiven.stem().string();
@@ -117,6 +116,13 @@ ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsD
   obj.mesh = loadMesh(nameOrPath, 1.0);
   obj.contentHash = obj.mesh.contentHash();
   return obj;
+}
+
+std::string userModelsDir() {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string data = xdg != nullptr && *xdg != '\0' ? xdg : std::string(home != nullptr ? home : ".") + "/.local/share";
+  return data + "/SemGrasp/SemGrasp";
 }
 
 std::vector<std::string> listObjects(const std::string& modelsDir) {

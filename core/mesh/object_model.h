@@ -42,9 +42,14 @@ struct ObjectModel {
 // Returns the translation applied after the rotation.
 Eigen::Vector3d makeCanonical(TriangleMesh& mesh, const Eigen::Matrix3d& rotation);
 
-// `nameOrPath`: a directory under `modelsDir` (holding object.json), a path to an object.json
-// or its directory, or a bare mesh file (then metres and already canonical: no transform).
+// `nameOrPath`: a directory under `modelsDir` (holding object.json), else one of the person's own
+// objects (userModelsDir(), as the app saves them), a path to an object.json or its directory, or
+// a bare mesh file (then metres and already canonical: no transform).
 ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsDir);
+
+// Where the app keeps a person's own objects (objects/NAME/object.json below it): the XDG data
+// folder's SemGrasp/SemGrasp ($XDG_DATA_HOME, else ~/.local/share), as Qt's AppDataLocation is.
+std::string userModelsDir();
 
 // Names of the bundled objects (directories of modelsDir/objects with an object.json), sorted.
 std::vector<std::string> listObjects(const std::string& modelsDir);

@@ -96,4 +96,14 @@ void validateMesh(TriangleMesh& mesh, const std::string& label) {
   }
 }
 
+TriangleMesh yawedMesh(const TriangleMesh& mesh, double yawDeg) {
+  TriangleMesh m = mesh;
+  if (yawDeg != 0.0) {
+    Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
+    r.linear() = Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    m.transform(r);
+  }
+  return m;
+}
+
 }  // namespace semgrasp

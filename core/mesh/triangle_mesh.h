@@ -20,6 +20,9 @@ struct TriangleMesh {
   void append(const TriangleMesh& other);
 };
 
+// A copy turned by yaw about +z (the robot does not know the object's heading).
+TriangleMesh yawedMesh(const TriangleMesh& mesh, double yawDeg);
+
 // Checks that a mesh can be used: non-empty, finite, not degenerate, not absurdly large.
 // Removes zero-area triangles and unused vertices. Throws FileError naming `label`.
 void validateMesh(TriangleMesh& mesh, const std::string& label);

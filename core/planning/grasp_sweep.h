@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "core/grasp/grasp_outcome.h"
-#include "core/map/map_builder.h"
+#include "core/common/progress.h"
 #include "core/mesh/object_model.h"
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 
 namespace semgrasp {
 

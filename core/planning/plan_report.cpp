@@ -5,7 +5,7 @@
 #include "core/common/error.h"
 #include "core/grasp/grasp_picture.h"
 #include "core/grasp/grasp_record.h"
-#include "core/map/approach_eval.h"
+#include "core/mesh/triangle_mesh.h"
 
 namespace semgrasp {
 

@@ -32,8 +32,8 @@
 #include <vector>
 
 #include "core/grasp/grasp_outcome.h"
-#include "core/map/approach_eval.h"
-#include "core/map/map_builder.h"
+#include "core/common/progress.h"
+#include "core/map/view_estimate.h"
 #include "core/planning/local_samples.h"
 #include "core/planning/part_prior.h"
 #include "core/semantic/semantic_grasp.h"
@@ -42,7 +42,7 @@ namespace semgrasp {
 
 struct PlannerParams {
   ViewDirection initial{30.0, 45.0};  // the arbitrary initial hand direction (world, degrees)
-  ApproachEvalParams estimator;       // method for step 2 (default: the paper's)
+  ApproachMethod estimator;           // method for step 2 (default: the paper's)
   uint64_t seed = 1;
   int chains = 2;                     // annealing chains (independent of the thread count)
   int threads = 0;                    // worker threads; 0: all cores

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/render/camera.h"
+#include "core/geometry/camera.h"
 
 namespace semgrasp {
 

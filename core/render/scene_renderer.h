@@ -21,7 +21,7 @@
 
 #include "core/common/image_png.h"
 #include "core/mesh/triangle_mesh.h"
-#include "core/render/camera.h"
+#include "core/geometry/camera.h"
 
 namespace semgrasp {
 

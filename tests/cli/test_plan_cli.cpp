@@ -11,7 +11,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/database/grasp_database.h"
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 

@@ -4,6 +4,7 @@
 // search or voting fails.
 #include <gtest/gtest.h>
 
+#include "core/map/approach_eval.h"
 #include "core/map/approach_methods.h"
 #include "core/map/map_builder.h"
 #include "tests/support/test_support.h"

@@ -9,7 +9,7 @@ namespace {
 // The presets as the methods list under the Fig. 12 tables describes them (docs/method.md; it was
 // in the README when this test was named).
 TEST(ApproachMethods, PresetsAreWhatTheREADMESays) {
-  const ApproachEvalParams paper = approachMethod("paper", 2.0);
+  const ApproachMethod paper = approachMethod("paper", 2.0);
   EXPECT_EQ(paper.estimator.k, 5);
   EXPECT_TRUE(paper.extraViews.empty());
   EXPECT_FALSE(paper.estimator.gravityPrior);
@@ -17,18 +17,18 @@ TEST(ApproachMethods, PresetsAreWhatTheREADMESays) {
 
   EXPECT_TRUE(approachMethod("weighted", 2.0).estimator.weightedVote);
 
-  const ApproachEvalParams multi = approachMethod("multiview", 2.0);
+  const ApproachMethod multi = approachMethod("multiview", 2.0);
   ASSERT_EQ(multi.extraViews.size(), 4u);  // -60, -30, +30, +60 deg in 2-deg steps
   EXPECT_EQ(multi.extraViews[0], std::make_pair(0, -30));
   EXPECT_EQ(multi.extraViews[3], std::make_pair(0, 30));
   EXPECT_FALSE(multi.estimator.gravityPrior);
 
-  const ApproachEvalParams both = approachMethod("multiview+gravity", 2.0);
+  const ApproachMethod both = approachMethod("multiview+gravity", 2.0);
   EXPECT_EQ(both.extraViews, multi.extraViews);
   EXPECT_TRUE(both.estimator.gravityPrior);
   EXPECT_DOUBLE_EQ(both.estimator.latToleranceDeg, 4.0);
 
-  const ApproachEvalParams orbit = approachMethod("orbit", 2.0);
+  const ApproachMethod orbit = approachMethod("orbit", 2.0);
   EXPECT_EQ(orbit.extraViews.size(), 11u);  // twelve views, 30 deg apart, around the object
   EXPECT_TRUE(orbit.estimator.gravityPrior);
   EXPECT_DOUBLE_EQ(orbit.estimator.latToleranceDeg, 8.0);

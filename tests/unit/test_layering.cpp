@@ -89,6 +89,9 @@ std::vector<std::string> violations(const std::vector<Source>& tree, const std::
           fail("stage " + stage + " is below " + to + " in core/layers.txt");
       } else if (startsWith(s.path, "widgets/")) {
         if (startsWith(target, "app/")) fail("widgets do not know the app");
+      } else if (startsWith(s.path, "app/session/")) {
+        if (startsWith(target, "widgets/") || startsWith(target, "app/gui/") || startsWith(target, "app/cli/"))
+          fail("the session has no window and no CLI");
       } else if (startsWith(s.path, "app/gui/")) {
         if (startsWith(target, "app/cli/")) fail("the app does not contain the CLI");
       } else if (startsWith(s.path, "app/cli/")) {

@@ -4,7 +4,7 @@
 
 #include "core/features/shape_context.h"
 #include "core/render/depth_renderer.h"
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {

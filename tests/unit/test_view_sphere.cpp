@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
-#include "core/render/view_sphere.h"
+#include "core/geometry/view_sphere.h"
 
 namespace semgrasp {
 namespace {

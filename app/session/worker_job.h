@@ -1,7 +1,9 @@
 #pragma once
-// A long computation (building a map, planning) on its own thread, watched from the GUI thread:
-// the window polls its progress, may ask it to stop (the work sees `false` from its progress
-// callback at its next report and throws Cancelled), and takes the result or the error once done.
+// The app's one way to run work off the GUI thread (a map build, a plan or search, a grasp's
+// volume): on its own thread, watched from the GUI thread. The window polls its progress, may ask
+// it to stop (the work sees `false` from its progress callback at its next report and throws
+// Cancelled), and takes the result or the error once done; `onFinished`, when given, is called on
+// the job's thread as it ends (to post a wake-up to the GUI thread instead of polling).
 #include <atomic>
 #include <exception>
 #include <functional>
@@ -10,15 +12,15 @@
 #include <thread>
 
 #include "core/common/error.h"
-#include "core/map/map_builder.h"
+#include "core/common/progress.h"
 
 namespace semgrasp::app {
 
 template <class T>
 class WorkerJob {
  public:
-  explicit WorkerJob(std::function<T(const Progress&)> work) {
-    thread_ = std::thread([this, work = std::move(work)] {
+  explicit WorkerJob(std::function<T(const Progress&)> work, std::function<void()> onFinished = {}) {
+    thread_ = std::thread([this, work = std::move(work), notify = std::move(onFinished)] {
       const Progress progress = [this](size_t done, size_t total) {
         done_.store(done);
         total_.store(total > 0 ? total : 1);
@@ -33,6 +35,7 @@ class WorkerJob {
         error_ = e.what();
       }
       finished_.store(true);
+      if (notify) notify();
     });
   }
   ~WorkerJob() {

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "core/render/camera.h"
+#include "core/geometry/camera.h"
 
 namespace semgrasp {
 

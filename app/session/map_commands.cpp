@@ -1,4 +1,4 @@
-#include "app/gui/map_commands.h"
+#include "app/session/map_commands.h"
 
 #include "core/semantic/semantic_grasp.h"
 

@@ -1,0 +1,78 @@
+// The map document on its own, without a window: open, edit through the undo stack, the modified
+// state, the autosave beside the file, save and save-as (tests/data/v1's map as the file).
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QUndoStack>
+#include <filesystem>
+#include <gtest/gtest.h>
+
+#include "app/session/map_document.h"
+#include "core/map/map_io.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+TEST(MapDocument, EditsUndoAutosaveAndSaveWithoutAWindow) {
+  const std::string dir = test::tempDir("map-document");
+  const QString path = QString::fromStdString(dir + "/mug.sgmap");
+  std::filesystem::copy_file(test::dataDir() + "/v1/mug_v1.sgmap", path.toStdString());
+  app::MapDocument doc;
+  QSignalSpy changed(&doc, &app::MapDocument::changed);
+  EXPECT_FALSE(doc.modified()) << "no map, nothing to lose";
+  doc.open(loadMap(path.toStdString()), path, false);
+  EXPECT_EQ(changed.count(), 1);
+  EXPECT_FALSE(doc.modified());
+  size_t entry = 0;
+  while (doc.map()->entries[entry].grasps.empty()) ++entry;
+  const StoredGrasp original = doc.map()->entries[entry].grasps[0];
+
+  doc.renameGrasp(entry, 0, "pour-tea");
+  EXPECT_TRUE(doc.modified());
+  EXPECT_EQ(doc.map()->entries[entry].grasps[0].label, "pour-tea");
+  QString why;
+  ASSERT_TRUE(doc.writeAutosave(&why)) << why.toStdString();
+  EXPECT_TRUE(QFileInfo::exists(app::MapDocument::autosavePath(path)));
+  EXPECT_EQ(loadMap(app::MapDocument::autosavePath(path).toStdString()).entries[entry].grasps[0].label, "pour-tea");
+  EXPECT_EQ(loadMap(path.toStdString()).entries[entry].grasps[0].label, original.label) << "the file itself is untouched";
+
+  doc.undoStack()->undo();
+  EXPECT_FALSE(doc.modified());
+  EXPECT_EQ(doc.map()->entries[entry].grasps[0].record, original.record) << "undo restores the record byte for byte";
+  doc.undoStack()->redo();
+  doc.deleteGrasp(entry, 0);
+  EXPECT_TRUE(doc.map()->entries[entry].grasps.empty());
+  EXPECT_EQ(changed.count(), 5);  // open, rename, undo, redo, delete
+
+  ASSERT_TRUE(doc.save(&why)) << why.toStdString();
+  EXPECT_FALSE(doc.modified());
+  EXPECT_FALSE(QFileInfo::exists(app::MapDocument::autosavePath(path))) << "a save removes the autosave";
+  EXPECT_TRUE(loadMap(path.toStdString()).entries[entry].grasps.empty());
+
+  const QString other = QString::fromStdString(dir + "/copy.sgmap");
+  doc.undoStack()->undo();
+  ASSERT_TRUE(doc.saveAs(other, &why)) << why.toStdString();
+  EXPECT_EQ(doc.path(), other);
+  EXPECT_EQ(loadMap(other.toStdString()).entries[entry].grasps.size(), 1u);
+
+  // A path that cannot be written: refused with the reason, nothing else changes.
+  doc.renameGrasp(entry, 0, "again");
+  EXPECT_FALSE(doc.saveAs(QString::fromStdString(dir + "/no/such/dir/x.sgmap"), &why));
+  EXPECT_FALSE(why.isEmpty());
+  EXPECT_EQ(doc.path(), other);
+  EXPECT_TRUE(doc.modified());
+}
+
+TEST(MapDocument, ANewMapIsModifiedAndHasNoAutosave) {
+  app::MapDocument doc;
+  doc.adopt(loadMap(test::dataDir() + "/v1/mug_v1.sgmap"));
+  EXPECT_TRUE(doc.modified()) << "nothing on disk yet";
+  EXPECT_TRUE(doc.path().isEmpty());
+  QString why;
+  EXPECT_FALSE(doc.save(&why));
+  EXPECT_NE(why.toStdString().find("Save map as"), std::string::npos) << why.toStdString();
+  EXPECT_TRUE(doc.writeAutosave(&why)) << "no file to sit beside: nothing written, nothing failed";
+}
+
+}  // namespace
+}  // namespace semgrasp
