@@ -12,12 +12,7 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv, kPregraspFlags);
-  std::set<std::string> known = kPregraspOptions;
-  known.insert(kPregraspFlags.begin(), kPregraspFlags.end());
-  known.insert({"map", "label", "json", "image", "models", "hand"});
-  args.allowOnly(known);
+int run(const Args& args) {
   const std::string mapPath = args.required("map");
   const std::string label = args.required("label");
   checkGraspLabel(label);
@@ -56,10 +51,15 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "author", "author a semantic grasp: close the hand on the map's object and store it with a task label",
-    "semgrasp author --map MAP --label LABEL (--approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz)\n"
-    "                [--spread RAD] [--flex RAD] [--joints ...] [--mu 0.5] [--no-table] [--json FILE] [--image PNG]\n"
-    "  The grasp must be stable (epsilon > 0) and start free of collisions; it joins the bag of the map\n"
-    "  entry nearest its approach direction, and the map is rewritten atomically.",
+    {{Options{{"map", "MAP", "", "the source object's map; rewritten with the grasp added", true},
+              {"label", "LABEL", "", "the task label (a task of Table 1 is also checked for its constraint)", true}} +
+      pregraspOptions() +
+      Options{{"json", "FILE", "", "write the grasp document, with its label and map entry"},
+              {"image", "PNG", "", "picture of the grasp"},
+              modelsOption(),
+              handOption()}}},
+    "The grasp must be stable (epsilon > 0) and start free of collisions; it joins the bag of the map\n"
+    "entry nearest its approach direction, and the map is rewritten atomically.",
     run});
 
 }  // namespace

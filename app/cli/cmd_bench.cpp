@@ -14,9 +14,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  args.allowOnly({"object", "renderers", "threads", "json", "models", "samples"});
+int run(const Args& args) {
   const ObjectModel object = loadObject(args.str("object", "ycb_025_mug"), modelsDirFrom(args));
   const std::string renderers = args.str("renderers", "embree,osmesa");
   const int maxThreads = args.integer("threads", 2);
@@ -74,8 +72,13 @@ int run(const Argv& argv) {
 }
 
 SEMGRASP_COMMAND(CommandInfo{"bench", "benchmark map building (per backend, 1 and 2 threads) and query latency",
-                             "semgrasp bench [--object NAME] [--renderers embree,osmesa] [--threads 2] [--samples 400] [--json FILE]",
-                             run});
+                             {{Options{{"object", "NAME", "ycb_025_mug", "the object whose map is built"},
+                                       {"renderers", "embree,osmesa", "embree,osmesa", "the renderers to build with"},
+                                       {"threads", "N", "2", "the most threads to build with (1, 2, 4 ... up to N)"},
+                                       {"samples", "N", "400", "views the query stages are timed on"},
+                                       {"json", "FILE", "", "write the timings as JSON"},
+                                       modelsOption()}}},
+                             "", run});
 
 }  // namespace
 }  // namespace semgrasp::cli

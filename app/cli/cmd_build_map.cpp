@@ -11,11 +11,7 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  auto known = kMapBuildOptions;
-  known.insert({"output", "json", "models"});
-  args.allowOnly(known);
+int run(const Args& args) {
   if (args.positionals().size() != 1) throw UsageError("build-map takes exactly one OBJECT (a bundled name or a mesh path)");
   const std::string out = args.required("output");
   const MapBuildParams params = mapBuildParams(args);
@@ -52,10 +48,10 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "build-map", "render a source object's view sphere into a semantic affordance map",
-    "semgrasp build-map OBJECT -o MAP [--step-deg 2] [--lat-min 0] [--lat-max 88] [--lon-min 0] [--lon-max 358]\n"
-    "                   [--resolution 128] [--fov-x 48] [--fov-y 40] [--renderer embree|osmesa] [--threads N]\n"
-    "                   [--json FILE] [--models DIR]\n"
-    "  OBJECT: a bundled object name (semgrasp objects) or a mesh file (metres, canonical frame).",
+    {{Options{{"output", "MAP", "", "the map file to write", true}} + mapBuildOptions() +
+          Options{{"json", "FILE", "", "write a summary of the build as JSON"}, modelsOption()},
+      "OBJECT"}},
+    "OBJECT: a bundled object name (semgrasp objects) or a mesh file (metres, canonical frame).",
     run});
 
 }  // namespace

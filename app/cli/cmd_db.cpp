@@ -17,24 +17,22 @@ void printRow(const DbGrasp& g) {
               static_cast<long long>(g.planId), g.createdUtc.c_str());
 }
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  if (args.positionals().size() != 2)
-    throw UsageError("usage: semgrasp db list DB | db show DB (--object O --label L | --id N) | db export DB --id N -o FILE");
+int run(const Args& args) {
+  if (args.form().empty())  // no subcommand, or none of the forms'
+    throw UsageError(args.positionals().empty() ? "name a db subcommand (list, show, export)"
+                                                : "unknown db subcommand '" + args.positionals()[0] + "' (list, show, export)");
+  if (args.positionals().size() != 2) throw UsageError("db " + args.form() + " takes one DB");
   const std::string& sub = args.positionals()[0];
   const std::string& path = args.positionals()[1];
-  if (sub != "list" && sub != "show" && sub != "export") throw UsageError("unknown db subcommand '" + sub + "' (list, show, export)");
   if (!std::filesystem::exists(path)) throw FileError(path, "no such grasp database");
   const GraspDatabase db(path);
   if (sub == "list") {
-    args.allowOnly({});
     const auto rows = db.all();
     std::printf("%s: %zu grasps\n", path.c_str(), rows.size());
     for (const auto& g : rows) printRow(g);
     return 0;
   }
   if (sub == "show") {
-    args.allowOnly({"object", "label", "id"});
     if (args.has("id")) {
       const DbGrasp g = db.get(args.integer("id", 0));
       printRow(g);
@@ -46,7 +44,6 @@ int run(const Argv& argv) {
     for (const auto& g : rows) printRow(g);
     return 0;
   }
-  args.allowOnly({"id", "output"});
   const DbGrasp g = db.get(args.integer("id", 0));
   writeFileAtomically(args.required("output"), exportMoveItGrasp(g) + "\n");
   std::printf("grasp %lld (%s, %s) -> %s (moveit_msgs/Grasp fields)\n", static_cast<long long>(g.id), g.object.c_str(),
@@ -54,11 +51,17 @@ int run(const Argv& argv) {
   return 0;
 }
 
-SEMGRASP_COMMAND(CommandInfo{"db", "the semantic grasp database: list, show by object and task, export for MoveIt",
-                             "semgrasp db list DB\n"
-                             "semgrasp db show DB (--object OBJECT --label TASK | --id N)\n"
-                             "semgrasp db export DB --id N -o FILE.json   (fields of moveit_msgs/Grasp)",
-                             run});
+Option idOption() { return {"id", "N", "", "a grasp's id (db list shows them)", true}; }
+
+SEMGRASP_COMMAND(CommandInfo{
+    "db", "the semantic grasp database: list, show by object and task, export for MoveIt",
+    {{Options{}, "DB", "list"},
+     {Options{Option("object", "OBJECT", "", "the target the grasps were planned on", true).inGroup("which"),
+              Option("label", "TASK", "", "their task", true).under("object"), idOption().inGroup("which")},
+      "DB", "show"},
+     {Options{idOption(), {"output", "FILE.json", "", "where to write it", true}}, "DB", "export",
+      "(fields of moveit_msgs/Grasp)"}},
+    "", run});
 
 }  // namespace
 }  // namespace semgrasp::cli

@@ -100,11 +100,7 @@ std::string authorExemplars(const AffordanceMap& map, const ObjectModel& source,
   return mapPath;
 }
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  auto known = kMapBuildOptions;
-  known.insert({"cache", "json", "models", "methods", "trials", "yaw", "out", "stages", "yaws", "iterations", "samples", "seed", "hand"});
-  args.allowOnly(known);
+int run(const Args& args) {
   const std::set<std::string> stages = stagesFrom(args);
   const std::string models = modelsDirFrom(args);
   const MapBuildParams params = mapBuildParams(args);
@@ -179,15 +175,29 @@ int run(const Argv& argv) {
   return 0;
 }
 
+Options demoOptions() {
+  const PlannerParams planner;
+  return Options{{"out", "DIR", "demo-report", "the report's folder"},
+                 {"stages", "approach,plan", "approach,plan", "the stages to run"},
+                 {"methods", "NAME,...", "paper,multiview+gravity,orbit", "approach stage: the estimators compared"},
+                 {"trials", "N", "2025", "approach stage: trials per target (0: all 8100)"},
+                 {"yaw", "DEG", "0", "approach stage: turn of every target about +z"},
+                 {"yaws", "DEG,...", "0,90,200", "plan stage: the target yaws planned at"},
+                 {"seed", "N", "1", "plan stage: the planner's seed"},
+                 {"iterations", "N", std::to_string(planner.iterations), "plan stage: annealing iterations per chain"},
+                 {"samples", "N", std::to_string(planner.samples), "plan stage: sampled pre-grasps at most"},
+                 {"cache", "DIR", defaultMapCacheDir(), "where the source maps are cached"},
+                 {"json", "FILE", "", "also write report.json there"}} +
+         mapBuildOptions() + Options{modelsOption(), handOption()};
+}
+
 SEMGRASP_COMMAND(CommandInfo{
     "demo", "headless main job: maps, exemplars, approach accuracy and planned grasps on every bundled target",
-    "semgrasp demo [--out demo-report] [--stages approach,plan]\n"
-    "              approach: [--methods paper,multiview+gravity,orbit] [--trials 2025 (0: all 8100)] [--yaw DEG]\n"
-    "              plan:     [--yaws 0,90,200] [--seed 1] [--iterations 3000] [--samples 3200]\n"
-    "              [--cache DIR] [--json FILE] [map options as build-map: --step-deg --resolution --renderer --threads ...]\n"
-    "  Maps are cached in --cache (default ~/.cache/semgrasp/maps) and rebuilt when the mesh or parameters change.\n"
-    "  Exemplars come from models/objects/SOURCE/exemplars.txt. The report (report.md, report.json, images/)\n"
-    "  goes to --out.",
+    {{demoOptions()}},
+    "The map options (--step-deg ... --threads) are build-map's.\n"
+    "Maps are cached in --cache (default ~/.cache/semgrasp/maps) and rebuilt when the mesh or parameters change.\n"
+    "Exemplars come from models/objects/SOURCE/exemplars.txt. The report (report.md, report.json, images/)\n"
+    "goes to --out.",
     run});
 
 }  // namespace

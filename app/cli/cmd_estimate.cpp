@@ -10,11 +10,7 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  auto known = kApproachOptions;
-  known.insert({"map", "target", "view", "yaw", "json", "models", "depth-png"});
-  args.allowOnly(known);
+int run(const Args& args) {
   const AffordanceMap map = loadMap(args.required("map"));
   const ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
   const auto [lat, lon] = args.pair("view");
@@ -64,10 +60,16 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "estimate", "estimate the approach direction to a target from one depth view",
-    "semgrasp estimate --map MAP --target OBJECT --view LAT,LON [--k 5] [--yaw DEG] [--method NAME] [--vote paper|weighted]\n"
-    "                  [--extra-views lon:-30,30] [--gravity-prior TOL_DEG] [--renderer embree|osmesa] [--depth-png PNG] [--json FILE]\n"
-    "  --yaw turns the target about +z before viewing; truth and error are in the target's own frame.\n"
-    "  --extra-views adds views after known hand motions (orbit about the vertical by dlon, or dlat).",
+    {{Options{{"map", "MAP", "", "the source object's map", true},
+              {"target", "OBJECT", "", "the object viewed", true},
+              {"view", "LAT,LON", "", "the direction it is viewed from (degrees, world frame)", true},
+              {"yaw", "DEG", "0", "turn of the target about +z before viewing"}} +
+      approachOptions() +
+      Options{{"depth-png", "PNG", "", "the depth view as a picture"},
+              {"json", "FILE", "", "write the estimate, the truth and the neighbours as JSON"},
+              modelsOption()}}},
+    "--yaw turns the target about +z before viewing; truth and error are in the target's own frame.\n"
+    "--extra-views adds views after known hand motions (orbit about the vertical by dlon, or dlat).",
     run});
 
 }  // namespace

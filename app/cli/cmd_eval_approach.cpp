@@ -23,16 +23,13 @@ void savePlot(const ApproachEvalResult& r, const std::string& title, const std::
   drawBarChart(c).savePng(path);
 }
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  auto known = kApproachOptions;
-  known.insert({"map", "target", "yaw", "json", "models", "plot", "trials", "per-trial"});
-  args.allowOnly(known);
+int run(const Args& args) {
   const std::string mapPath = args.required("map");
   const AffordanceMap map = loadMap(mapPath);
   const ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
   ApproachEvalParams params = approachParams(args, map);
   params.yawDeg = args.number("yaw", 0.0);
+  params.threads = args.integer("threads", 0);
   const int trials = args.integer("trials", 0);
   if (trials < 0) throw InvalidArgument("--trials must be 0 (all directions) or positive");
   params.maxTrials = static_cast<size_t>(trials);
@@ -72,11 +69,18 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "eval-approach", "approach-direction accuracy on a target over every sampled view (paper Fig. 12)",
-    "semgrasp eval-approach --map MAP --target OBJECT [--k 5] [--yaw DEG] [--method NAME] [--vote paper|weighted]\n"
-    "                       [--extra-views lon:-30,30] [--gravity-prior TOL_DEG] [--trials N] [--plot PNG] [--json FILE [--per-trial yes]]\n"
-    "                       [--renderer embree|osmesa] [--threads N]\n"
-    "  Error = angle between the estimated and the true approach direction in the target's frame.\n"
-    "  --method: paper (default), weighted, multiview, gravity, multiview+gravity, orbit (see README).",
+    {{Options{{"map", "MAP", "", "the source object's map", true},
+              {"target", "OBJECT", "", "the object viewed", true},
+              {"yaw", "DEG", "0", "turn of the target about +z"}} +
+      approachOptions() +
+      Options{{"trials", "N", "0", "this many of the map's directions, spread evenly (0: all)"},
+              {"plot", "PNG", "", "the error histogram as a bar chart"},
+              {"json", "FILE", "", "write the accuracy and the histogram as JSON"},
+              Option("per-trial", "yes", "no", "also write every trial").under("json"),
+              threadsOption(),
+              modelsOption()}}},
+    "Error = angle between the estimated and the true approach direction in the target's frame.\n"
+    "--method: paper (default), weighted, multiview, gravity, multiview+gravity, orbit (see README).",
     run});
 
 }  // namespace

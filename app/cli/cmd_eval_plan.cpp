@@ -25,16 +25,19 @@ std::vector<std::string> mapsIn(const std::string& dir) {
   return maps;
 }
 
-int run(const Argv& argv) {
-  std::set<std::string> flags = kSweepFlags;
-  flags.insert({"target-parts", "no-parts", "no-ceiling"});
-  const Args args(argv, flags);
-  std::set<std::string> known{"maps", "yaws", "iterations", "samples", "seed", "top", "json", "models", "hand", "method",
-                              "offset-weight", "part-weight"};
-  known.insert(flags.begin(), flags.end());
-  for (const auto& o : kSweepOptions) known.insert("ceiling-" + o);
-  args.allowOnly(known);
-  if (args.flag("target-parts") && args.flag("no-parts")) throw UsageError("give at most one of --target-parts and --no-parts");
+// The ceiling's grid: search's options, each value option prefixed with "ceiling-" (its flags,
+// --no-table and --no-part-aims, keep their names and also apply to the ceiling only).
+Options ceilingOptions() {
+  Options out;
+  for (Option o : sweepOptions(tableCeilingSweep())) {
+    if (!o.isFlag()) o.name = "ceiling-" + o.name;
+    o.help = "the ceiling's sweep: " + o.help;
+    out.push_back(o);
+  }
+  return out;
+}
+
+int run(const Args& args) {
   const auto maps = mapsIn(args.str("maps", "build/maps"));
   PlanTableParams tp;
   tp.yaws = parseYawList(args.str("yaws", "0,90,200"));
@@ -50,11 +53,13 @@ int run(const Argv& argv) {
   tp.ceiling = !args.flag("no-ceiling");
   {  // the ceiling's grid: --ceiling-lats etc., read as search reads its own options
     Argv sweepArgv;
-    for (const auto& o : kSweepOptions)
-      if (args.has("ceiling-" + o)) sweepArgv.insert(sweepArgv.end(), {"--" + o, args.str("ceiling-" + o)});
-    for (const auto& f : kSweepFlags)
-      if (args.flag(f)) sweepArgv.push_back("--" + f);
-    tp.sweep = sweepParams(Args(sweepArgv, kSweepFlags), tableCeilingSweep());
+    for (const Option& o : sweepOptions()) {
+      const std::string name = o.isFlag() ? o.name : "ceiling-" + o.name;
+      if (!args.has(name)) continue;
+      sweepArgv.push_back("--" + o.name);
+      if (!o.isFlag()) sweepArgv.push_back(args.str(name));
+    }
+    tp.sweep = sweepParams(Args(sweepArgv, sweepOptions()), tableCeilingSweep());
   }
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   std::printf("%s\n", planTableHeader().c_str());
@@ -76,14 +81,28 @@ int run(const Argv& argv) {
   return 0;
 }
 
+Options evalPlanOptions() {
+  const PlannerParams p;
+  return Options{{"maps", "DIR", "build/maps", "a folder of source maps with exemplars"},
+                 {"yaws", "DEG,...", "0,90,200", "the target yaws planned at"},
+                 {"iterations", "N", std::to_string(p.iterations), "annealing iterations per chain"},
+                 {"seed", "N", "1", "the planner's seed"},
+                 {"samples", "N", std::to_string(p.samples), "sampled pre-grasps at most"},
+                 {"method", "NAME", kDefaultPlanMethod, "the approach estimator (as plan --method)"},
+                 {"top", "N", "2", "grasps reported per row"},
+                 {"offset-weight", "W", numberText(p.offsetWeight), "annealing energy per squared wrist offset (over its range)"},
+                 {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"},
+                 Option("target-parts", "", "", "the planner reads the target's own part regions").inGroup("parts"),
+                 Option("no-parts", "", "", "the planner reads no part regions").inGroup("parts"),
+                 {"no-ceiling", "", "", "skip the ceilings"}} +
+         ceilingOptions() + Options{{"json", "FILE", "", "write the rows as JSON"}, modelsOption(), handOption()};
+}
+
 SEMGRASP_COMMAND(CommandInfo{"eval-plan", "the paper's Table 1: plan every task on every bundled target at a few yaws",
-                             "semgrasp eval-plan [--maps build/maps] [--yaws 0,90,200] [--iterations 3000] [--seed 1]\n"
-                             "                   [--samples 3200] [--method orbit] [--top 2] [--offset-weight 2] [--part-weight 3]\n"
-                             "                   [--target-parts | --no-parts] [--no-ceiling] [--ceiling-lats ...] [--ceiling-lon-step ...]\n"
-                             "                   [--ceiling-rolls ...] [--ceiling-spreads ...] [--ceiling-flexes ...] [--json FILE]\n"
-                             "  --maps: a folder of source maps with exemplars (scripts/make-maps.sh makes it)\n"
-                             "  Beside every row: the ceiling, what `semgrasp search` finds on that target for that task\n"
-                             "  (--ceiling-* take search's grid options). Table 1 is measured with the source's parts carried over.",
+                             {{evalPlanOptions()}},
+                             "--maps: a folder of source maps with exemplars (scripts/make-maps.sh makes it)\n"
+                             "Beside every row: the ceiling, what `semgrasp search` finds on that target for that task\n"
+                             "(--ceiling-* take search's grid options). Table 1 is measured with the source's parts carried over.",
                              run});
 
 }  // namespace

@@ -11,12 +11,7 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv, kPregraspFlags);
-  std::set<std::string> known = kPregraspOptions;
-  known.insert(kPregraspFlags.begin(), kPregraspFlags.end());
-  known.insert({"object", "json", "image", "size", "models", "hand", "task"});
-  args.allowOnly(known);
+int run(const Args& args) {
   const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   const GraspWorld world(hand, object.mesh, worldOptions(args));
@@ -50,12 +45,16 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "grasp", "close the Barrett hand on an object: joints, contacts, 96 tactile readings, epsilon, volume",
-    "semgrasp grasp --object OBJECT (--approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz)\n"
-    "               [--spread RAD] [--flex RAD] [--joints s,f1p,f1d,f2p,f2d,f3p,f3d] [--mu 0.5] [--no-table]\n"
-    "               [--task LABEL] [--json FILE] [--image PNG [--size 900x700]] [--hand SIDECAR.json]\n"
-    "  --approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
-    "  moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.\n"
-    "  --task: also check a task's constraint (pour-water, answer-call, pull-push, push-sideways, hold-and-drill).",
+    {{Options{{"object", "OBJECT", "", "the object to grasp", true}} + pregraspOptions() +
+      Options{{"task", "LABEL", "", "also check the task's constraint"},
+              {"json", "FILE", "", "write the grasp document"},
+              {"image", "PNG", "", "picture of the grasp"},
+              Option("size", "WxH", "900x700", "its size in pixels").under("image"),
+              handOption(),
+              modelsOption()}}},
+    "--approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
+    "moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.\n"
+    "--task: also check a task's constraint (pour-water, answer-call, pull-push, push-sideways, hold-and-drill).",
     run});
 
 }  // namespace

@@ -12,9 +12,7 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  args.allowOnly({"out", "only"});
+int run(const Args& args) {
   if (!args.positionals().empty()) {
     throw UsageError("unexpected argument \"" + args.positionals().front() + "\"");
   }
@@ -35,10 +33,11 @@ int run(const Argv& argv) {
 SEMGRASP_COMMAND(CommandInfo{
     "make-objects",
     "write the generated bundled objects (procedural mugs, phones, handles, drills)",
-    "semgrasp make-objects [--out DIR] [--only NAME]\n"
-    "  Builds every generated object (or only NAME) and writes DIR/NAME/{NAME.obj, object.json,\n"
-    "  ATTRIBUTION.md}. DIR defaults to the models directory's objects/ folder. Real (copied)\n"
-    "  objects there are not touched. The output is byte-identical on every run.",
+    {{Options{{"out", "DIR", "the models directory's objects/", "where the object folders are written"},
+              {"only", "NAME", "", "build only this generated object"}}}},
+    "Builds every generated object (or only NAME) and writes DIR/NAME/{NAME.obj, object.json,\n"
+    "ATTRIBUTION.md}. DIR defaults to the models directory's objects/ folder. Real (copied)\n"
+    "objects there are not touched. The output is byte-identical on every run.",
     run});
 
 }  // namespace

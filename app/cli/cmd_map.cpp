@@ -11,7 +11,6 @@ namespace semgrasp::cli {
 namespace {
 
 int show(const Args& args, const std::string& path) {
-  args.allowOnly({"json"});
   const AffordanceMap map = loadMap(path);
   std::printf("%s: %s (%s), %zu entries, built %s by SemGrasp %s\n", path.c_str(), map.meta.objectName.c_str(),
               map.meta.objectClass.c_str(), map.size(), map.meta.createdUtc.c_str(), map.meta.programVersion.c_str());
@@ -35,7 +34,6 @@ int show(const Args& args, const std::string& path) {
 }
 
 int removeGrasp(const Args& args, const std::string& path) {
-  args.allowOnly({"entry", "index"});
   AffordanceMap map = loadMap(path);
   const int entry = args.integer("entry", -1);
   const int index = args.integer("index", 0);
@@ -52,19 +50,22 @@ int removeGrasp(const Args& args, const std::string& path) {
   return 0;
 }
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  if (args.positionals().size() != 2) throw UsageError("usage: semgrasp map show MAP | semgrasp map remove-grasp MAP --entry I [--index K]");
-  const std::string& sub = args.positionals()[0];
-  if (sub == "show") return show(args, args.positionals()[1]);
-  if (sub == "remove-grasp") return removeGrasp(args, args.positionals()[1]);
-  throw UsageError("unknown map subcommand '" + sub + "' (show, remove-grasp)");
+int run(const Args& args) {
+  if (args.form().empty())  // no subcommand, or none of the forms'
+    throw UsageError(args.positionals().empty() ? "name a map subcommand (show, remove-grasp)"
+                                                : "unknown map subcommand '" + args.positionals()[0] + "' (show, remove-grasp)");
+  if (args.positionals().size() != 2) throw UsageError("map " + args.form() + " takes one MAP");
+  const std::string& path = args.positionals()[1];
+  return args.form() == "show" ? show(args, path) : removeGrasp(args, path);
 }
 
-SEMGRASP_COMMAND(CommandInfo{"map", "list a map's semantic grasps, or remove one",
-                             "semgrasp map show MAP [--json FILE]\n"
-                             "semgrasp map remove-grasp MAP --entry I [--index K]",
-                             run});
+SEMGRASP_COMMAND(CommandInfo{
+    "map", "list a map's semantic grasps, or remove one",
+    {{Options{{"json", "FILE", "", "write the grasps as JSON"}}, "MAP", "show"},
+     {Options{{"entry", "I", "", "the map entry holding the grasp (map show lists them)", true},
+              {"index", "K", "0", "the grasp's place in the entry's bag"}},
+      "MAP", "remove-grasp"}},
+    "", run});
 
 }  // namespace
 }  // namespace semgrasp::cli

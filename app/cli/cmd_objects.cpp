@@ -7,9 +7,7 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  args.allowOnly({"models", "json"});
+int run(const Args& args) {
   const std::string dir = modelsDirFrom(args);
   nlohmann::json all = nlohmann::json::array();
   std::printf("%-22s %-7s %-7s %9s  %-22s %s\n", "name", "class", "role", "triangles", "size x*y*z (cm)", "parts");
@@ -36,7 +34,8 @@ int run(const Argv& argv) {
 }
 
 SEMGRASP_COMMAND(CommandInfo{"objects", "list the bundled objects (or describe the ones named)",
-                             "semgrasp objects [NAME...] [--json FILE] [--models DIR]", run});
+                             {{Options{{"json", "FILE", "", "write the list as JSON"}, modelsOption()}, "[NAME...]"}}, "",
+                             run});
 
 }  // namespace
 }  // namespace semgrasp::cli

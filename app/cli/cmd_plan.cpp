@@ -17,16 +17,11 @@
 namespace semgrasp::cli {
 namespace {
 
-int run(const Argv& argv) {
-  const Args args(argv, {"no-table", "target-parts", "no-parts"});
-  args.allowOnly({"map", "target", "task", "yaw", "top", "seed", "initial", "iterations", "chains", "threads", "samples", "method",
-                  "alpha", "offset-weight", "part-weight", "mu", "json", "image", "models", "hand", "no-table", "db",
-                  "target-parts", "no-parts"});
+int run(const Args& args) {
   const std::string mapPath = args.required("map");
   const AffordanceMap map = loadMap(mapPath);
   ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
   adoptMapClass(target, map);
-  if (args.flag("target-parts") && args.flag("no-parts")) throw UsageError("give at most one of --target-parts and --no-parts");
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   PlannerParams p;
@@ -65,15 +60,41 @@ int run(const Argv& argv) {
   return 0;
 }
 
+Options planOptions() {
+  const PlannerParams p;
+  return Options{{"map", "MAP", "", "the source object's map, holding the exemplar grasps (build-map, author)", true},
+                 {"target", "OBJECT", "", "the object to plan on", true},
+                 {"task", "LABEL", "", "the task: a label of the map's exemplars", true},
+                 {"yaw", "DEG", "0", "turn of the target about +z"},
+                 {"top", "N", "2", "grasps reported"},
+                 {"seed", "N", "1", "seed of the sampling and annealing"},
+                 {"initial", "LAT,LON", numberText(p.initial.latDeg) + "," + numberText(p.initial.lonDeg),
+                  "the hand's arbitrary initial direction (degrees, world frame)"},
+                 {"iterations", "N", std::to_string(p.iterations), "annealing iterations per chain, shared by the exemplars"},
+                 {"chains", "N", std::to_string(p.chains), "annealing chains"},
+                 {"samples", "N", std::to_string(p.samples), "sampled pre-grasps at most, shared by the exemplars"},
+                 {"threads", "N", std::to_string(p.threads), "worker threads; 0: all cores"},
+                 {"method", "NAME", kDefaultPlanMethod, "the approach estimator (as eval-approach --method)"},
+                 {"alpha", "M_PER_RAD", numberText(p.alpha), "eq. 1 joint weight, metres per radian"},
+                 {"offset-weight", "W", numberText(p.offsetWeight), "annealing energy per squared wrist offset (over its range)"},
+                 {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"},
+                 Option("target-parts", "", "", "read the target's own part regions").inGroup("parts"),
+                 Option("no-parts", "", "", "read no part regions").inGroup("parts"),
+                 frictionOption(),
+                 {"no-table", "", "", "no table: the target floats instead of standing on z = 0"},
+                 {"db", "DB", "", "also store the grasps in this grasp database"},
+                 {"json", "FILE", "", "write the planning report as JSON"},
+                 {"image", "PNG", "", "picture of the best grasp"},
+                 modelsOption(),
+                 handOption()};
+}
+
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, local search, ranking by parts and eq. 1",
-    "semgrasp plan --map MAP --target OBJECT --task LABEL [--yaw DEG] [--top 2] [--seed 1] [--initial 30,45]\n"
-    "              [--iterations 3000] [--chains 2] [--samples 3200] [--threads 0] [--method orbit] [--alpha 0.05]\n"
-    "              [--offset-weight 2] [--part-weight 3] [--target-parts | --no-parts] [--no-table] [--db DB]\n"
-    "              [--json FILE] [--image PNG]\n"
-    "  --target: a bundled name, an object folder, an object.json or a bare mesh (a bare mesh takes the map's class;\n"
-    "  its task fit is then reported as not checkable). The planner reads the source's part regions carried over to\n"
-    "  the target (the default), the target's own (--target-parts), or none (--no-parts).",
+    {{planOptions()}},
+    "--target: a bundled name, an object folder, an object.json or a bare mesh (a bare mesh takes the map's class;\n"
+    "its task fit is then reported as not checkable). The planner reads the source's part regions carried over to\n"
+    "the target (the default), the target's own (--target-parts), or none (--no-parts).",
     run});
 
 }  // namespace

@@ -86,9 +86,7 @@ QualityInput readInput(const std::string& path) {
   return in;
 }
 
-int run(const Argv& argv) {
-  const Args args(argv, {"no-volume"});
-  args.allowOnly({"contacts", "json", "no-volume"});
+int run(const Args& args) {
   const std::string path = args.required("contacts");
   QualityInput in = readInput(path);
   in.params.computeVolume = !args.flag("no-volume");
@@ -127,13 +125,15 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "quality", "epsilon and volume of the grasp wrench space of a set of contacts",
-    "semgrasp quality --contacts FILE.json [--json OUT] [--no-volume]\n"
-    "  FILE.json: {\"units\": \"m\" (or \"mm\"), \"center_of_mass\": [x,y,z], \"max_radius\": r,\n"
-    "              \"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z], \"friction\": mu}, ...],\n"
-    "              optional \"friction_edges\": 8 (3 to 32), \"friction\": 0.5 (default per contact),\n"
-    "              \"soft_finger\": false, \"torsional_friction\": 0 (a length)}\n"
-    "  Normals point into the object. max_radius: largest centre-of-mass-to-vertex distance.\n"
-    "  --no-volume skips the hull volume (most of the time).",
+    {{Options{{"contacts", "FILE.json", "", "the contact set (format above)", true},
+              {"json", "OUT", "", "write the result as JSON"},
+              {"no-volume", "", "", "skip the hull volume"}}}},
+    "FILE.json: {\"units\": \"m\" (or \"mm\"), \"center_of_mass\": [x,y,z], \"max_radius\": r,\n"
+    "            \"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z], \"friction\": mu}, ...],\n"
+    "            optional \"friction_edges\": 8 (3 to 32), \"friction\": 0.5 (default per contact),\n"
+    "            \"soft_finger\": false, \"torsional_friction\": 0 (a length)}\n"
+    "Normals point into the object. max_radius: largest centre-of-mass-to-vertex distance.\n"
+    "--no-volume skips the hull volume (most of the time).",
     run});
 
 }  // namespace

@@ -14,7 +14,6 @@ namespace {
 
 // A grasp file from `semgrasp grasp --json`: redraw the hand on its object in colour.
 int renderGrasp(const Args& args) {
-  args.allowOnly({"grasp", "output", "size", "models", "hand", "mu"});
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   const std::string path = args.required("grasp");
   const GraspRecord stored = readGraspRecord(readFileBytes(path), path);
@@ -39,10 +38,8 @@ int renderGrasp(const Args& args) {
   return 0;
 }
 
-int run(const Argv& argv) {
-  const Args args(argv);
-  if (args.has("grasp")) return renderGrasp(args);
-  args.allowOnly({"object", "view", "yaw", "output", "feature-png", "resolution", "fov-x", "fov-y", "renderer", "models"});
+int run(const Args& args) {
+  if (args.form() == "--grasp") return renderGrasp(args);
   const ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
   const auto [lat, lon] = args.pair("view");
   CameraParams cam;
@@ -71,11 +68,31 @@ int run(const Argv& argv) {
   return 0;
 }
 
+Options viewOptions() {
+  const CameraParams cam;
+  return {{"object", "OBJECT", "", "the object to view", true},
+          {"view", "LAT,LON", "", "the direction it is viewed from (degrees)", true},
+          {"output", "PNG", "", "the picture to write", true},
+          {"yaw", "DEG", "0", "turn of the object about +z before viewing"},
+          {"feature-png", "PNG", "", "its shape-context histogram as a bar chart"},
+          {"resolution", "PX", std::to_string(cam.width), "width and height of the view"},
+          {"fov-x", "DEG", numberText(cam.fovXDeg), "horizontal field of view"},
+          {"fov-y", "DEG", numberText(cam.fovYDeg), "vertical field of view"},
+          rendererOption(),
+          modelsOption()};
+}
+
+Options graspFileOptions() {
+  return {{"grasp", "GRASP.json", "", "a grasp file from grasp --json", true},
+          {"output", "PNG", "", "the picture to write", true},
+          {"size", "WxH", "900x700", "its size in pixels"},
+          frictionOption(),
+          handOption(),
+          modelsOption()};
+}
+
 SEMGRASP_COMMAND(CommandInfo{"render", "render a depth view of an object, or a grasp in colour, to PNG",
-                             "semgrasp render --object OBJECT --view LAT,LON -o PNG [--yaw DEG] [--feature-png PNG]\n"
-                             "                [--resolution 128] [--fov-x 48] [--fov-y 40] [--renderer embree|osmesa]\n"
-                             "semgrasp render --grasp GRASP.json -o PNG [--size 900x700]   (a file from grasp --json)",
-                             run});
+                             {{viewOptions()}, {graspFileOptions(), "", "--grasp", "(a file from grasp --json)"}}, "", run});
 
 }  // namespace
 }  // namespace semgrasp::cli

@@ -16,13 +16,7 @@ namespace {
 volatile std::sig_atomic_t gInterrupted = 0;
 extern "C" void onInterrupt(int) { gInterrupted = 1; }
 
-int run(const Argv& argv) {
-  std::set<std::string> flags = kSweepFlags;
-  const Args args(argv, flags);
-  std::set<std::string> known = kSweepOptions;
-  known.insert(kSweepFlags.begin(), kSweepFlags.end());
-  known.insert({"object", "task", "class", "json", "image", "models", "hand"});
-  args.allowOnly(known);
+int run(const Args& args) {
   ObjectModel object = loadObject(args.required("object"), modelsDirFrom(args));
   if (args.has("class")) {
     if (!object.info.objectClass.empty() && object.info.objectClass != args.str("class"))
@@ -71,16 +65,20 @@ int run(const Argv& argv) {
 
 SEMGRASP_COMMAND(CommandInfo{
     "search", "the ceiling: sweep a grid of pre-grasps over an object; how many are stable and fit the task",
-    "semgrasp search --object OBJECT --task LABEL [--class CLASS] [--lats 0,15,30,45,60,75,88] [--lon-step 30]\n"
-    "                [--rolls 0,45,...,315] [--spreads 0,0.8] [--flexes 0,0.6,1.2] [--no-part-aims]\n"
-    "                [--jitter 0.3] [--seed 1] [--threads 0] [--keep 10] [--mu 0.5] [--no-table]\n"
-    "                [--json FILE] [--image PNG] [--hand SIDECAR.json]\n"
-    "  Every approach direction (lat x lon) x roll x spread x pre-flexion x aim point (the bounding-box centre and\n"
-    "  each part region's centre; without parts, a quarter of the height above and below the centre) is moved in\n"
-    "  to contact and closed.\n"
-    "  --jitter moves each grid point by up to that fraction of half a step, seeded by --seed. Fit is judged by the\n"
-    "  object's own part regions (not checkable on a bare mesh, which needs --class for its tasks).\n"
-    "  Ctrl-C stops and reports (exit 130).",
+    {{Options{{"object", "OBJECT", "", "the object to sweep", true},
+              {"task", "LABEL", "", "the task fit is judged for", true},
+              {"class", "CLASS", "", "the object's class, for a bare mesh (or to confirm a bundled object's)"}} +
+      sweepOptions() +
+      Options{{"json", "FILE", "", "write the sweep report as JSON"},
+              {"image", "PNG", "", "picture of the best fitting grasp"},
+              handOption(),
+              modelsOption()}}},
+    "Every approach direction (lat x lon) x roll x spread x pre-flexion x aim point (the bounding-box centre and\n"
+    "each part region's centre; without parts, a quarter of the height above and below the centre) is moved in\n"
+    "to contact and closed.\n"
+    "--jitter moves each grid point by up to that fraction of half a step, seeded by --seed. Fit is judged by the\n"
+    "object's own part regions (not checkable on a bare mesh, which needs --class for its tasks).\n"
+    "Ctrl-C stops and reports (exit 130).",
     run});
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/usage_text.h"
 #include "core/common/error.h"
 
 namespace semgrasp::cli {
@@ -39,7 +40,7 @@ const std::map<std::string, CommandInfo>& commands() { return table(); }
 int runSemgrasp(const Argv& argv) {
   if (argv.empty() || argv[0] == "help" || argv[0] == "--help" || argv[0] == "-h") {
     if (argv.size() >= 2 && table().count(argv[1]) != 0) {
-      std::cout << table().at(argv[1]).usage << '\n';
+      std::cout << helpText(table().at(argv[1])) << '\n';
       return 0;
     }
     printHelp();
@@ -57,14 +58,15 @@ int runSemgrasp(const Argv& argv) {
   const Argv rest(argv.begin() + 1, argv.end());
   for (const auto& a : rest) {
     if (a == "--help" || a == "-h") {
-      std::cout << it->second.usage << '\n';
+      std::cout << helpText(it->second) << '\n';
       return 0;
     }
   }
   try {
-    return it->second.run(rest);
+    return it->second.run(Args::inForms(rest, it->second.forms));
   } catch (const UsageError& e) {
-    std::cerr << "semgrasp " << argv[0] << ": " << e.what() << "\nusage:\n" << it->second.usage << '\n';
+    std::cerr << "semgrasp " << argv[0] << ": " << e.what() << "\nusage:\n" << usageText(it->second)
+              << "\n(semgrasp help " << argv[0] << " lists the options with their defaults)\n";
     return kExitUsage;
   } catch (const InvalidArgument& e) {
     std::cerr << "semgrasp " << argv[0] << ": " << e.what() << '\n';

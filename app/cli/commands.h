@@ -1,10 +1,14 @@
 #pragma once
-// The sub-commands of `semgrasp`. Each cmd_*.cpp registers itself with SEMGRASP_COMMAND; a
-// command returns the exit code and reports bad input by throwing semgrasp::Error.
+// The sub-commands of `semgrasp`. Each cmd_*.cpp registers itself with SEMGRASP_COMMAND,
+// declaring its options once (app/cli/options.h); the command line reaches it already read
+// against them. A command returns the exit code and reports bad input by throwing semgrasp::Error.
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "app/cli/args.h"
+#include "app/cli/options.h"
 
 namespace semgrasp::cli {
 
@@ -12,9 +16,10 @@ using Argv = std::vector<std::string>;
 
 struct CommandInfo {
   std::string name;
-  std::string summary;  // one line for `semgrasp help`
-  std::string usage;    // full usage text for `semgrasp help NAME` / NAME --help
-  std::function<int(const Argv&)> run;
+  std::string summary;           // one line for `semgrasp help`
+  std::vector<UsageForm> forms;  // its options; the usage lines are generated from them
+  std::string notes;             // what the usage lines cannot say, printed after them
+  std::function<int(const Args&)> run;
 };
 
 bool registerCommand(CommandInfo info);

@@ -33,10 +33,12 @@ std::vector<ExemplarRecipe> loadExemplarRecipes(const std::string& path) {
     if (r.label.rfind("--", 0) == 0) throw FileError(path, where + "starts with an option; a line is LABEL then options");
     for (std::string w; words >> w;) r.options.push_back(w);
     // Every option takes a value except the pre-grasp flags (such as --no-table).
+    const Options pregrasp = pregraspOptions();
     for (size_t i = 0; i < r.options.size(); ++i) {
       const std::string& o = r.options[i];
       if (o.rfind("--", 0) != 0) throw FileError(path, where + "'" + o + "' is not an option (expected --key)");
-      if (kPregraspFlags.count(o.substr(2))) continue;
+      const Option* declared = findOption(pregrasp, o.substr(2));
+      if (declared != nullptr && declared->isFlag()) continue;
       if (i + 1 >= r.options.size() || r.options[i + 1].rfind("--", 0) == 0)
         throw FileError(path, where + o + " needs a value");
       ++i;

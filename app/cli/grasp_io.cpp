@@ -14,8 +14,24 @@ namespace semgrasp::cli {
 
 using nlohmann::json;
 
-const std::set<std::string> kPregraspOptions = {"approach", "aim", "distance", "roll", "pose", "spread", "flex", "joints", "mu"};
-const std::set<std::string> kPregraspFlags = {"no-table"};
+Option frictionOption() {
+  return {"mu", "MU", numberText(GraspEvalParams{}.friction), "Coulomb friction coefficient of every hand-object contact"};
+}
+
+Options pregraspOptions() {
+  return {Option("approach", "LAT,LON", "", "palm on the view sphere (degrees), moved in along its axis until the hand touches", true)
+              .inGroup("wrist"),
+          Option("aim", "X,Y,Z", "the bounding-box centre", "where the approach axis points (metres, object frame)").under("approach"),
+          Option("distance", "M", "clear of the object", "how far from the aim point the palm starts (metres)").under("approach"),
+          Option("roll", "DEG", "0", "turn of the palm about the approach axis").under("approach"),
+          Option("pose", "x,y,z,qw,qx,qy,qz", "", "wrist (hand root link) pose in the object frame, used as is", true)
+              .inGroup("wrist"),
+          {"spread", "RAD", "0", "finger spread before closing"},
+          {"flex", "RAD", "0", "finger flexion before closing"},
+          {"joints", "s,f1p,f1d,f2p,f2d,f3p,f3d", "", "every joint before closing (radians); replaces --spread and --flex"},
+          frictionOption(),
+          {"no-table", "", "", "no table: the object floats instead of standing on z = 0"}};
+}
 
 namespace {
 
@@ -55,9 +71,7 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
   Pregrasp pre;
   Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
   std::ostringstream desc;
-  if (args.has("pose") == args.has("approach"))
-    throw UsageError("give exactly one of --approach LAT,LON and --pose x,y,z,qw,qx,qy,qz");
-  if (args.has("pose")) {
+  if (args.has("pose")) {  // else --approach: Args saw to exactly one of them
     const auto v = numbers(args.str("pose"), "--pose");
     if (v.size() != 7) throw UsageError("--pose takes 7 numbers: x,y,z,qw,qx,qy,qz (metres, unit quaternion)");
     const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);

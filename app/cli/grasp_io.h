@@ -1,21 +1,22 @@
 #pragma once
-// Grasps on the command line: the pre-grasp options shared by `grasp` (and later `author`),
-// and the grasp document as JSON.
+// Grasps on the command line: the pre-grasp options shared by `grasp` and `author`, and the
+// grasp document as JSON.
 #include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/options.h"
 #include "core/grasp/grasp_outcome.h"
 #include "core/grasp/grasp_picture.h"
 #include "core/mesh/object_model.h"
 
 namespace semgrasp::cli {
 
-// --approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz ; --spread RAD
-// [--flex RAD] | --joints 7 values ; --no-table ; --mu MU
-extern const std::set<std::string> kPregraspOptions;
-extern const std::set<std::string> kPregraspFlags;
+// (--approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG] | --pose x,y,z,qw,qx,qy,qz) [--spread RAD]
+// [--flex RAD] [--joints ...] [--mu MU] [--no-table]: what pregraspFromArgs, worldOptions and
+// graspEvalParams read. (Groups are functions: commands declare them from static initialisers.)
+Options pregraspOptions();
+Option frictionOption();  // --mu, read by graspEvalParams
 
 struct Pregrasp {
   HandState state;

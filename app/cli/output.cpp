@@ -54,8 +54,23 @@ json toJson(const ApproachEvalResult& r, bool withTrials) {
   return j;
 }
 
-const std::set<std::string> kMapBuildOptions = {"step-deg", "lat-min", "lat-max", "lon-min", "lon-max",
-                                                "resolution", "fov-x", "fov-y", "renderer", "threads"};
+Option threadsOption() { return {"threads", "N", "0", "worker threads; 0: all cores"}; }
+
+Option rendererOption() { return {"renderer", "embree|osmesa", "embree", "the depth renderer"}; }
+
+Options mapBuildOptions() {
+  const MapBuildParams p;
+  return {{"step-deg", "DEG", numberText(p.sphere.stepDeg), "step of the view sphere's latitudes and longitudes"},
+          {"lat-min", "DEG", numberText(p.sphere.latMinDeg), "lowest latitude of a view (0: the horizon)"},
+          {"lat-max", "DEG", numberText(p.sphere.latMaxDeg), "highest latitude of a view"},
+          {"lon-min", "DEG", numberText(p.sphere.lonMinDeg), "first longitude of a view"},
+          {"lon-max", "DEG", "360 minus the step", "last longitude of a view"},
+          {"resolution", "PX", std::to_string(p.camera.width), "width and height of a depth view"},
+          {"fov-x", "DEG", numberText(p.camera.fovXDeg), "horizontal field of view"},
+          {"fov-y", "DEG", numberText(p.camera.fovYDeg), "vertical field of view"},
+          rendererOption(),
+          threadsOption()};
+}
 
 MapBuildParams mapBuildParams(const Args& a) {
   MapBuildParams p;
@@ -75,7 +90,18 @@ MapBuildParams mapBuildParams(const Args& a) {
   return p;
 }
 
-const std::set<std::string> kApproachOptions = {"k", "vote", "extra-views", "gravity-prior", "renderer", "threads", "method"};
+Options approachOptions() {
+  std::string methods;
+  for (const auto& n : approachMethodNames()) methods += (methods.empty() ? "" : ", ") + n;
+  return {{"method", "NAME", "paper", "the estimator's preset: " + methods + "; the options below refine it"},
+          {"k", "N", "the method's", "nearest map entries that vote"},
+          {"vote", "paper|weighted", "the method's", "how the neighbours vote"},
+          {"extra-views", "AXIS:DEG,...", "the method's",
+           "more views after known hand motions: AXIS lon orbits about the vertical, lat tilts; items joined by ';' "
+           "(degrees, multiples of the map's step)"},
+          {"gravity-prior", "TOL_DEG", "the method's", "keep neighbours within this many degrees of the known latitude"},
+          rendererOption()};
+}
 
 ApproachEvalParams approachParams(const Args& a, const AffordanceMap& map) {
   // --method names a preset; the single options below refine it.
@@ -92,7 +118,6 @@ ApproachEvalParams approachParams(const Args& a, const AffordanceMap& map) {
     if (!(p.estimator.latToleranceDeg >= 0)) throw InvalidArgument("--gravity-prior takes a tolerance in degrees >= 0");
   }
   p.renderer = parseRendererKind(a.str("renderer", "embree"));
-  p.threads = a.integer("threads", 0);
   return p;
 }
 
@@ -114,5 +139,9 @@ std::string describeMethod(const ApproachEvalParams& p, double stepDeg) {
 }
 
 std::string modelsDirFrom(const Args& args) { return args.str("models", defaultModelsDir()); }
+
+Option modelsOption() { return {"models", "DIR", defaultModelsDir(), "the models directory: bundled objects by name"}; }
+
+Option handOption() { return {"hand", "SIDECAR.json", "the bundled Barrett BH8-282", "the hand model's sidecar file"}; }
 
 }  // namespace semgrasp::cli

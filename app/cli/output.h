@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/options.h"
 #include "core/map/approach_methods.h"
 #include "core/map/map_builder.h"
 
@@ -33,16 +34,24 @@ nlohmann::json toJson(const MapMetadata& meta);
 nlohmann::json toJson(const ApproachEvalResult& r, bool withTrials);
 
 // --step-deg --lat-min --lat-max --lon-min --lon-max --resolution --fov-x --fov-y --renderer --threads
+// (The option groups are functions: commands declare them from static initialisers.)
 MapBuildParams mapBuildParams(const Args& args);
-extern const std::set<std::string> kMapBuildOptions;
-// --k --vote --extra-views (needs the map for its step)
+Options mapBuildOptions();
+// --method --k --vote --extra-views --gravity-prior --renderer (needs the map for its step)
 ApproachEvalParams approachParams(const Args& args, const AffordanceMap& map);
-extern const std::set<std::string> kApproachOptions;
+Options approachOptions();
 
 // "5 views (extra at dlon -60 ...), k = 5, paper vote, gravity prior +-4 deg"
 std::string describeMethod(const ApproachEvalParams& params, double stepDeg);
 
 // The models directory: --models DIR or the default.
 std::string modelsDirFrom(const Args& args);
+Option modelsOption();
+// --hand SIDECAR.json, which every command that closes the hand reads as
+// HandModel::load(args.str("hand", HandModel::defaultPath())).
+Option handOption();
+// --threads N, 0 meaning every core; --renderer embree|osmesa, read by parseRendererKind.
+Option threadsOption();
+Option rendererOption();
 
 }  // namespace semgrasp::cli

@@ -9,9 +9,20 @@
 
 namespace semgrasp::cli {
 
-const std::set<std::string> kSweepOptions = {"lats", "lon-step", "rolls", "spreads", "flexes", "jitter",
-                                             "seed", "threads",  "keep",  "mu"};
-const std::set<std::string> kSweepFlags = {"no-table", "no-part-aims"};
+Options sweepOptions(const SweepParams& base) {
+  return {{"lats", "DEG,...", numberListText(base.grid.latDeg), "approach latitudes of the grid"},
+          {"lon-step", "DEG", numberText(base.grid.lonStepDeg), "longitude step of the grid"},
+          {"rolls", "DEG,...", numberListText(base.grid.rollDeg), "palm rolls about the approach axis"},
+          {"spreads", "RAD,...", numberListText(base.grid.spreadRad), "finger spreads"},
+          {"flexes", "RAD,...", numberListText(base.grid.flexRad), "finger flexions before closing"},
+          {"no-part-aims", "", "", "aim at the bounding-box centre (and above and below it) only, not at the part regions"},
+          {"jitter", "FRACTION", numberText(base.jitter), "moves each grid point by up to this fraction of half a step"},
+          {"seed", "N", std::to_string(base.seed), "seed of the jitter"},
+          {"threads", "N", std::to_string(base.threads), "worker threads; 0: all cores"},
+          {"keep", "N", std::to_string(base.keep), "fitting grasps kept per task, best epsilon first"},
+          frictionOption(),
+          {"no-table", "", "", "no table: the object floats instead of standing on z = 0"}};
+}
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
   std::vector<double> out;
