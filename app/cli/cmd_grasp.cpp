@@ -50,8 +50,8 @@ SEMGRASP_COMMAND(CommandInfo{
               {"json", "FILE", "", "write the grasp document"},
               {"image", "PNG", "", "picture of the grasp"},
               Option("size", "WxH", "900x700", "its size in pixels").under("image"),
-              handOption(),
-              modelsOption()}}},
+              modelsOption(),
+              handOption()}}},
     "--approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
     "moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.\n"
     "--task: also check a task's constraint (pour-water, answer-call, pull-push, push-sideways, hold-and-drill).",

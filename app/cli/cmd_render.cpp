@@ -87,8 +87,8 @@ Options graspFileOptions() {
           {"output", "PNG", "", "the picture to write", true},
           {"size", "WxH", "900x700", "its size in pixels"},
           frictionOption(),
-          handOption(),
-          modelsOption()};
+          modelsOption(),
+          handOption()};
 }
 
 SEMGRASP_COMMAND(CommandInfo{"render", "render a depth view of an object, or a grasp in colour, to PNG",

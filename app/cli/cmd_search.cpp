@@ -71,8 +71,8 @@ SEMGRASP_COMMAND(CommandInfo{
       sweepOptions() +
       Options{{"json", "FILE", "", "write the sweep report as JSON"},
               {"image", "PNG", "", "picture of the best fitting grasp"},
-              handOption(),
-              modelsOption()}}},
+              modelsOption(),
+              handOption()}}},
     "Every approach direction (lat x lon) x roll x spread x pre-flexion x aim point (the bounding-box centre and\n"
     "each part region's centre; without parts, a quarter of the height above and below the centre) is moved in\n"
     "to contact and closed.\n"
