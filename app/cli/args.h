@@ -17,8 +17,8 @@ class Args {
   // Reads argv as written in one form with these options. `form` names it (UsageForm::select).
   Args(const std::vector<std::string>& argv, Options options, std::string form = "");
 
-  // Reads argv in the form it is written in: the one whose subcommand is the first positional,
-  // else the one whose selecting option is given, else the one without a selector. When none
+  // Reads argv in the form it is written in: the first whose selector matches (its subcommand is
+  // the first positional, or its option is given), else the one without a selector. When none
   // applies (an unknown or missing subcommand) the options of every form are accepted and form()
   // is "", for the command to say what is wrong with its positionals.
   static Args inForms(const std::vector<std::string>& argv, const std::vector<UsageForm>& forms);
