@@ -97,14 +97,18 @@ GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<I
       SQLITE_OK)
     impl_->fail("cannot open the grasp database");
   sqlite3_busy_timeout(impl_->db, 30000);  // concurrent writers wait for each other
-  // The first read tells a foreign or corrupt file apart.
+  // The first read tells a foreign or corrupt file apart. The version and the table count are read
+  // in one transaction: another process creating the schema meanwhile is then seen whole or not at all.
+  impl_->exec("BEGIN", "cannot read the grasp database");
   const int version = std::atoi(
       impl_->scalar("PRAGMA user_version", "not a SemGrasp grasp database, or damaged (not readable as SQLite)").c_str());
+  const std::string tables = impl_->scalar("SELECT count(*) FROM sqlite_master", "cannot read the database's tables");
+  impl_->exec("COMMIT", "cannot read the grasp database");
   if (version > kDatabaseSchemaVersion)
     throw FileError(path, "grasp database schema " + std::to_string(version) + " is newer than this program's (" +
                               std::to_string(kDatabaseSchemaVersion) + ")");
   // Someone else's SQLite file (version 0 with tables of its own) is refused, not written into.
-  if (version == 0 && impl_->scalar("SELECT count(*) FROM sqlite_master", "cannot read the database's tables") != "0")
+  if (version == 0 && tables != "0")
     throw FileError(path, "not a SemGrasp grasp database (an SQLite database with other tables; it was not changed)");
   // Damaged pages are found now, with their file named, not halfway through a query.
   const std::string pages = impl_->scalar("PRAGMA quick_check", "grasp database is damaged (its pages cannot be checked)");
@@ -113,8 +117,11 @@ GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<I
   impl_->exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
   if (version == 0) {
     impl_->exec("BEGIN IMMEDIATE", "cannot lock the database");
-    impl_->exec(kSchema, "cannot create the schema");
-    impl_->exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
+    // Another process may have created it since the read above: then it is there, whole.
+    if (impl_->scalar("PRAGMA user_version", "cannot read the schema version") == "0") {
+      impl_->exec(kSchema, "cannot create the schema");
+      impl_->exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
+    }
     impl_->exec("COMMIT", "cannot create the schema");
   }
   // A file that has our version number must have our tables.
