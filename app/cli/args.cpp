@@ -164,4 +164,12 @@ std::pair<double, double> Args::pair(const std::string& key) const {
   return {parseNumber(key, s.substr(0, comma)), parseNumber(key, s.substr(comma + 1))};
 }
 
+const std::string& subcommandOf(const Args& args, const std::string& command, const std::string& list, const std::string& file) {
+  if (args.form().empty())  // no subcommand, or none of the forms'
+    throw UsageError(args.positionals().empty() ? "name a " + command + " subcommand (" + list + ")"
+                                                : "unknown " + command + " subcommand '" + args.positionals()[0] + "' (" + list + ")");
+  if (args.positionals().size() != 2) throw UsageError(command + " " + args.form() + " takes one " + file);
+  return args.positionals()[0];
+}
+
 }  // namespace semgrasp::cli

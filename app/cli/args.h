@@ -46,4 +46,8 @@ class Args {
   std::set<std::string> flags_set_;
 };
 
+// For a command whose forms are subcommands (db, map): the subcommand, after refusing none, an
+// unknown one (naming `list`, e.g. "list, show, export") or other than one `file` after it.
+const std::string& subcommandOf(const Args& args, const std::string& command, const std::string& list, const std::string& file);
+
 }  // namespace semgrasp::cli

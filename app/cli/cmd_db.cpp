@@ -18,11 +18,7 @@ void printRow(const DbGrasp& g) {
 }
 
 int run(const Args& args) {
-  if (args.form().empty())  // no subcommand, or none of the forms'
-    throw UsageError(args.positionals().empty() ? "name a db subcommand (list, show, export)"
-                                                : "unknown db subcommand '" + args.positionals()[0] + "' (list, show, export)");
-  if (args.positionals().size() != 2) throw UsageError("db " + args.form() + " takes one DB");
-  const std::string& sub = args.positionals()[0];
+  const std::string& sub = subcommandOf(args, "db", "list, show, export", "DB");
   const std::string& path = args.positionals()[1];
   if (!std::filesystem::exists(path)) throw FileError(path, "no such grasp database");
   const GraspDatabase db(path);

@@ -51,10 +51,7 @@ int removeGrasp(const Args& args, const std::string& path) {
 }
 
 int run(const Args& args) {
-  if (args.form().empty())  // no subcommand, or none of the forms'
-    throw UsageError(args.positionals().empty() ? "name a map subcommand (show, remove-grasp)"
-                                                : "unknown map subcommand '" + args.positionals()[0] + "' (show, remove-grasp)");
-  if (args.positionals().size() != 2) throw UsageError("map " + args.form() + " takes one MAP");
+  subcommandOf(args, "map", "show, remove-grasp", "MAP");
   const std::string& path = args.positionals()[1];
   return args.form() == "show" ? show(args, path) : removeGrasp(args, path);
 }
