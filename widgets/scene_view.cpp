@@ -1,7 +1,5 @@
 #include "widgets/scene_view.h"
 
-#include <QKeyEvent>
-#include <QMouseEvent>
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
@@ -17,6 +15,8 @@
 #include <vtkSphereSource.h>
 #include <algorithm>
 #include <cmath>
+
+#include "widgets/scene_interaction.h"
 
 namespace semgrasp::widgets {
 
@@ -66,6 +66,8 @@ struct SceneView::Impl {
   std::vector<vtkSmartPointer<vtkActor>> parts, links;
   std::shared_ptr<const HandModel> hand;
   std::unique_ptr<WristHandles> handles;
+  // Declared after the handles it uses, so destroyed before them (a QObject child would outlive them).
+  std::unique_ptr<SceneInteraction> interaction;
   bool handlesWanted = false;
   bool cameraMoved = false;  // by the person since the last resetCamera
   bool partsVisible = true;
@@ -89,6 +91,10 @@ SceneView::SceneView(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_uni
   renderer()->AddActor(impl_->table);
   renderer()->AddActor(impl_->grid);
   impl_->handles = std::make_unique<WristHandles>(renderer());
+  impl_->interaction = std::make_unique<SceneInteraction>(*this, *impl_->handles);
+  connect(impl_->interaction.get(), &SceneInteraction::wristDragged, this, &SceneView::wristDragged);
+  connect(impl_->interaction.get(), &SceneInteraction::wristDragFinished, this, &SceneView::wristDragFinished);
+  connect(impl_->interaction.get(), &SceneInteraction::cameraTouched, this, [this] { impl_->cameraMoved = true; });
   resetCamera();
 }
 
@@ -227,11 +233,6 @@ void SceneView::resizeGL(int w, int h) {
   if (!impl_->cameraMoved) resetCamera();
 }
 
-void SceneView::wheelEvent(QWheelEvent* e) {
-  impl_->cameraMoved = true;
-  VtkGlWidget::wheelEvent(e);
-}
-
 void SceneView::setWristHandlesVisible(bool visible) {
   impl_->handlesWanted = visible;
   updateWristHandlesVisibility();
@@ -241,116 +242,10 @@ bool SceneView::wristHandlesVisible() const { return impl_->handles->visible(); 
 const WristHandles& SceneView::wristHandles() const { return *impl_->handles; }
 
 void SceneView::updateWristHandlesVisibility() {
-  WristHandles& h = *impl_->handles;
   const bool show = impl_->handlesWanted && impl_->hand != nullptr;
-  if (!show && h.dragging()) {
-    h.endDrag();
-    emit wristDragFinished();
-  }
-  if (!show) unsetCursor();
-  h.setVisible(show);
+  if (!show) impl_->interaction->handlesHiding();
+  impl_->handles->setVisible(show);
   requestRender();
-}
-
-Eigen::Vector2d SceneView::displayOf(const QPointF& p) const {
-  // As VtkGlWidget hands positions to the interactor: device pixels, y up from the bottom row.
-  const double dpr = devicePixelRatioF();
-  return {std::round(p.x() * dpr), interactor()->GetSize()[1] - std::round(p.y() * dpr) - 1.0};
-}
-
-bool SceneView::beginWristDrag(QMouseEvent* e) {
-  WristHandles& h = *impl_->handles;
-  if (e->button() != Qt::LeftButton || !h.visible()) return false;
-  const Eigen::Vector2d d = displayOf(e->position());
-  if (!h.beginDrag(d.x(), d.y())) return false;
-  setCursor(Qt::ClosedHandCursor);
-  requestRender();
-  e->accept();
-  return true;
-}
-
-void SceneView::hoverWristHandles(const Eigen::Vector2d& display) {
-  WristHandles& h = *impl_->handles;
-  const WristHandles::Handle under = h.visible() ? h.pick(display.x(), display.y()) : WristHandles::Handle::None;
-  if (under == h.highlight()) return;
-  h.setHighlight(under);
-  if (under == WristHandles::Handle::None)
-    unsetCursor();
-  else
-    setCursor(Qt::OpenHandCursor);
-  requestRender();
-}
-
-void SceneView::mousePressEvent(QMouseEvent* e) {
-  if (impl_->handles->dragging()) return;  // other buttons during a drag do nothing
-  if (beginWristDrag(e)) return;
-  impl_->cameraMoved = true;
-  VtkGlWidget::mousePressEvent(e);
-}
-
-void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
-  if (impl_->handles->dragging()) return;
-  if (!beginWristDrag(e)) VtkGlWidget::mouseDoubleClickEvent(e);
-}
-
-void SceneView::mouseMoveEvent(QMouseEvent* e) {
-  WristHandles& h = *impl_->handles;
-  const Eigen::Vector2d d = displayOf(e->position());
-  if (h.dragging()) {
-    const Eigen::Isometry3d wrist = h.updateDrag(d.x(), d.y(), (e->modifiers() & Qt::ShiftModifier) != 0);
-    requestRender();
-    emit wristDragged(wrist);
-    return;
-  }
-  if (e->buttons() == Qt::NoButton) hoverWristHandles(d);  // not while the camera turns
-  VtkGlWidget::mouseMoveEvent(e);
-}
-
-void SceneView::mouseReleaseEvent(QMouseEvent* e) {
-  WristHandles& h = *impl_->handles;
-  if (!h.dragging()) {
-    VtkGlWidget::mouseReleaseEvent(e);
-    return;
-  }
-  if (e->button() != Qt::LeftButton) return;
-  h.endDrag();
-  h.setHighlight(WristHandles::Handle::None);
-  unsetCursor();
-  hoverWristHandles(displayOf(e->position()));  // still over the handle: lit and open hand again
-  requestRender();
-  emit wristDragFinished();
-}
-
-void SceneView::keyPressEvent(QKeyEvent* e) {
-  WristHandles& h = *impl_->handles;
-  if (!h.dragging() || e->key() != Qt::Key_Escape) {
-    VtkGlWidget::keyPressEvent(e);
-    return;
-  }
-  const Eigen::Isometry3d start = h.dragStart();
-  h.endDrag();
-  h.setPose(start);
-  h.setHighlight(WristHandles::Handle::None);
-  unsetCursor();
-  requestRender();
-  emit wristDragged(start);
-  emit wristDragFinished();
-}
-
-void SceneView::enterEvent(QEnterEvent* e) {
-  // Entering straight onto a handle lights it: the first motion may arrive as the enter alone.
-  if (!impl_->handles->dragging()) hoverWristHandles(displayOf(e->position()));
-  VtkGlWidget::enterEvent(e);
-}
-
-void SceneView::leaveEvent(QEvent* e) {
-  WristHandles& h = *impl_->handles;
-  if (!h.dragging() && h.highlight() != WristHandles::Handle::None) {
-    h.setHighlight(WristHandles::Handle::None);
-    unsetCursor();
-    requestRender();
-  }
-  VtkGlWidget::leaveEvent(e);
 }
 
 }  // namespace semgrasp::widgets

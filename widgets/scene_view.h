@@ -40,7 +40,8 @@ class SceneView : public VtkGlWidget {
   // palm); rings turn it about those axes through the wrist origin. Shift snaps to 5 mm or 5
   // degrees; Escape during a drag puts the wrist back. A left press off the handles turns the
   // camera as usual. The view never moves the hand itself: its owner answers wristDragged with
-  // setHandState. The handles are sized from the object (arrows 3 to 6 cm).
+  // setHandState. The handles are sized from the object (arrows 3 to 6 cm). The view only draws
+  // them: widgets/scene_interaction.h decides what the mouse and keys mean.
   void setWristHandlesVisible(bool visible);
   bool wristHandlesVisible() const;
   const WristHandles& wristHandles() const;  // pose, picking and grab points (tests, tooltips)
@@ -55,20 +56,9 @@ class SceneView : public VtkGlWidget {
   void wristDragFinished();  // the button was released (or the drag cancelled with Escape)
 
  protected:
-  void mousePressEvent(QMouseEvent* e) override;
-  void mouseDoubleClickEvent(QMouseEvent* e) override;
-  void mouseMoveEvent(QMouseEvent* e) override;
-  void mouseReleaseEvent(QMouseEvent* e) override;
-  void keyPressEvent(QKeyEvent* e) override;
-  void enterEvent(QEnterEvent* e) override;
-  void leaveEvent(QEvent* e) override;
-  void wheelEvent(QWheelEvent* e) override;
   void resizeGL(int w, int h) override;  // re-frames the object while the person has not moved the camera
 
  private:
-  Eigen::Vector2d displayOf(const QPointF& p) const;  // Qt widget position -> VTK display pixels
-  bool beginWristDrag(QMouseEvent* e);
-  void hoverWristHandles(const Eigen::Vector2d& display);
   void updateWristHandlesVisibility();
   struct Impl;
   std::unique_ptr<Impl> impl_;
