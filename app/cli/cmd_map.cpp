@@ -36,15 +36,7 @@ int show(const Args& args, const std::string& path) {
 int removeGrasp(const Args& args, const std::string& path) {
   AffordanceMap map = loadMap(path);
   const int entry = args.integer("entry", -1);
-  const int index = args.integer("index", 0);
-  if (entry < 0 || static_cast<size_t>(entry) >= map.size())
-    throw InvalidArgument("--entry must name an entry 0.." + std::to_string(map.size() - 1) + " (see semgrasp map show)");
-  auto& bag = map.entries[static_cast<size_t>(entry)].grasps;
-  if (index < 0 || static_cast<size_t>(index) >= bag.size())
-    throw InvalidArgument("entry " + std::to_string(entry) + " holds " + std::to_string(bag.size()) + " grasps; no #" +
-                          std::to_string(index));
-  const std::string label = bag[static_cast<size_t>(index)].label;
-  bag.erase(bag.begin() + index);
+  const std::string label = removeGrasp(map, entry, args.integer("index", 0)).label;
   saveMap(map, path);
   std::printf("removed '%s' from entry %d of %s\n", label.c_str(), entry, path.c_str());
   return 0;

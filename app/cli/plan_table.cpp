@@ -50,9 +50,8 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
     const AffordanceMap map = loadMap(path);
     PlannerParams planner = tp.planner;
     planner.estimator = approachMethod(tp.method, map.meta.sphere.stepDeg);
-    std::set<std::string> labels;
-    for (const auto& e : map.entries)
-      for (const auto& g : e.grasps) labels.insert(g.label);
+    const std::vector<std::string> all = map.labels();
+    const std::set<std::string> labels(all.begin(), all.end());
     for (const std::string& target : listObjects(modelsDir)) {
       const ObjectModel obj = loadObject(target, modelsDir);
       if (obj.info.objectClass != map.meta.objectClass || obj.info.role != "target") continue;

@@ -74,11 +74,9 @@ void MainWindow::refreshMapViews() {
       }
     }
   }
-  if (doc_->map()) {
-    for (const auto& e : doc_->map()->entries)
-      for (const auto& g : e.grasps)
-        if (!tasks.contains(QString::fromStdString(g.label))) tasks << QString::fromStdString(g.label);
-  }
+  if (doc_->map())
+    for (const std::string& label : doc_->map()->labels())
+      if (!tasks.contains(QString::fromStdString(label))) tasks << QString::fromStdString(label);
   planning_->setChoices(planTargets_, tasks);
 }
 

@@ -26,8 +26,7 @@ DeleteGraspCommand::DeleteGraspCommand(std::shared_ptr<AffordanceMap> map, size_
 }
 
 void DeleteGraspCommand::redo() {
-  auto& bag = map_->entries[entry_].grasps;
-  bag.erase(bag.begin() + static_cast<std::ptrdiff_t>(index_));
+  removeGrasp(*map_, static_cast<long>(entry_), static_cast<long>(index_));
   changed_();
 }
 

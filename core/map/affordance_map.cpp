@@ -1,6 +1,7 @@
 #include "core/map/affordance_map.h"
 
 #include <cmath>
+#include <set>
 
 #include "core/common/error.h"
 
@@ -56,6 +57,25 @@ void AffordanceMap::validate(const std::string& label) const {
   for (const float f : features) {
     if (!std::isfinite(f) || f < 0.0f || f > 1.0f + 1e-5f) throw FileError(label, "feature value out of [0, 1] or not finite");
   }
+}
+
+std::vector<std::string> AffordanceMap::labels() const {
+  std::set<std::string> all;
+  for (const MapEntry& e : entries)
+    for (const StoredGrasp& g : e.grasps) all.insert(g.label);
+  return {all.begin(), all.end()};
+}
+
+StoredGrasp removeGrasp(AffordanceMap& map, long entry, long index) {
+  if (entry < 0 || static_cast<size_t>(entry) >= map.size())
+    throw InvalidArgument("--entry must name an entry 0.." + std::to_string(map.size() - 1) + " (see semgrasp map show)");
+  auto& bag = map.entries[static_cast<size_t>(entry)].grasps;
+  if (index < 0 || static_cast<size_t>(index) >= bag.size())
+    throw InvalidArgument("entry " + std::to_string(entry) + " holds " + std::to_string(bag.size()) + " grasps; no #" +
+                          std::to_string(index));
+  StoredGrasp g = std::move(bag[static_cast<size_t>(index)]);
+  bag.erase(bag.begin() + index);
+  return g;
 }
 
 }  // namespace semgrasp

@@ -44,6 +44,7 @@ class AffordanceMap {
   std::vector<float> features;  // entries.size() x featureSize(), row-major
 
   size_t size() const { return entries.size(); }
+  std::vector<std::string> labels() const;  // of every grasp in the bags, sorted, each once
   int featureSize() const { return meta.feature.size(); }
   const float* feature(size_t i) const { return features.data() + i * static_cast<size_t>(featureSize()); }
 
@@ -64,5 +65,9 @@ class AffordanceMap {
   std::vector<float> binMajor_;  // featureSize() x entries
   std::vector<float> sums_;      // per entry, the sum of its feature (1, or 0 for an empty view)
 };
+
+// Takes grasp #index out of entry `entry`'s bag and returns it (the CLI's remove-grasp and the
+// app's Delete). InvalidArgument naming the entries or the bag's size when either is out of range.
+StoredGrasp removeGrasp(AffordanceMap& map, long entry, long index);
 
 }  // namespace semgrasp

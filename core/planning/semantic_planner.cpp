@@ -19,15 +19,12 @@ namespace semgrasp {
 
 std::vector<std::pair<size_t, size_t>> findExemplars(const AffordanceMap& map, const std::string& label) {
   std::vector<std::pair<size_t, size_t>> found;
-  std::set<std::string> labels;
   for (size_t i = 0; i < map.size(); ++i)
-    for (size_t k = 0; k < map.entries[i].grasps.size(); ++k) {
-      labels.insert(map.entries[i].grasps[k].label);
+    for (size_t k = 0; k < map.entries[i].grasps.size(); ++k)
       if (map.entries[i].grasps[k].label == label) found.emplace_back(i, k);
-    }
   if (found.empty()) {
     std::string known;
-    for (const auto& l : labels) known += (known.empty() ? "" : ", ") + l;
+    for (const auto& l : map.labels()) known += (known.empty() ? "" : ", ") + l;
     throw InvalidArgument("the map of " + map.meta.objectName + " holds no grasp labelled '" + label + "' (it holds: " +
                           (known.empty() ? "no grasps at all; add some with semgrasp author" : known) + ")");
   }
