@@ -5,6 +5,8 @@
 // MuJoCo mug with the source's parts carried over, as Table 1 is.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "app/cli/commands.h"
 #include "core/planning/plan_report.h"
 #include "core/common/error.h"
@@ -43,6 +45,12 @@ class PlannerCore : public ::testing::Test {
   }
   static PlanResult plan(const PlannerParams& p, const Progress& progress = {}) {
     return planSemanticGrasp(*map_, test::barrett(), yawedMesh(target_->mesh, 90.0), "pour-water", p, progress, *prior_);
+  }
+  // Two plans: with `p`, then with `p` changed by `change`.
+  static std::pair<PlanResult, PlanResult> twoPlans(PlannerParams p, const std::function<void(PlannerParams&)>& change) {
+    PlanResult a = plan(p);
+    change(p);
+    return {std::move(a), plan(p)};
   }
   static AffordanceMap* map_;
   static ObjectModel* target_;
@@ -106,9 +114,7 @@ TEST_F(PlannerCore, ACancelStopsTheSearchBeforeItsBudgetIsSpent) {
 TEST_F(PlannerCore, TheSameSeedGivesTheSameGraspsWithOneAndTwoThreads) {
   PlannerParams p = small();
   p.threads = 1;
-  const PlanResult a = plan(p);
-  p.threads = 2;
-  const PlanResult b = plan(p);
+  const auto [a, b] = twoPlans(p, [](PlannerParams& q) { q.threads = 2; });
   ASSERT_GE(a.grasps.size(), 1u) << a.reason;
   ASSERT_EQ(a.grasps.size(), b.grasps.size());
   for (size_t i = 0; i < a.grasps.size(); ++i) {
@@ -122,9 +128,7 @@ TEST_F(PlannerCore, TheSameSeedGivesTheSameGraspsWithOneAndTwoThreads) {
 TEST_F(PlannerCore, ADifferentSeedGivesADifferentSearch) {
   PlannerParams p = small();
   p.top = 6;
-  const PlanResult a = plan(p);
-  p.seed = 2;
-  const PlanResult b = plan(p);
+  const auto [a, b] = twoPlans(p, [](PlannerParams& q) { q.seed = 2; });
   ASSERT_GE(a.grasps.size(), 1u) << a.reason;
   ASSERT_GE(b.grasps.size(), 1u) << b.reason;
   // Same budget, same work counted; but the grasps found are not the same ones.
