@@ -102,31 +102,26 @@ TEST(ImageBaselines, TheTactileColoursMatchTheirBaseline) {
       << "compare test-output/tactile_mug_grasp.png with the baseline";
 }
 
+// The picture with one thing removed against the stored whole one: it must fail the budget, by twice.
+void expectFails(const std::string& name, const QImage& without, const char* what) {
+  const double f = test::changedFraction(QImage(QString::fromStdString(test::dataDir() + "/baselines/" + name)), without);
+  std::printf("without the %s: %.3f %% of pixels changed\n", what, 100 * f);
+  EXPECT_GT(f, 2 * kBudget) << what;
+}
+
 TEST(ImageBaselines, RemovingThePartOutlinesFailsTheBaseline) {
   SEMGRASP_NEED_GL_PLATFORM();
-  const Shown shown;
-  const double f = test::changedFraction(QImage(QString::fromStdString(test::dataDir() + "/baselines/scene_mug_grasp.png")),
-                                         sceneImage(shown, Without::Parts));
-  std::printf("without the part outlines: %.3f %% of pixels changed\n", 100 * f);
-  EXPECT_GT(f, 2 * kBudget);
+  expectFails("scene_mug_grasp.png", sceneImage(Shown(), Without::Parts), "part outlines");
 }
 
 TEST(ImageBaselines, RemovingTheContactsFailsTheBaseline) {
   SEMGRASP_NEED_GL_PLATFORM();
-  const Shown shown;
-  const double f = test::changedFraction(QImage(QString::fromStdString(test::dataDir() + "/baselines/contacts_mug_grasp.png")),
-                                         sceneImage(shown, Without::Contacts, false));
-  std::printf("without the contacts: %.3f %% of pixels changed\n", 100 * f);
-  EXPECT_GT(f, 2 * kBudget);
+  expectFails("contacts_mug_grasp.png", sceneImage(Shown(), Without::Contacts, false), "contacts");
 }
 
 TEST(ImageBaselines, RemovingTheTactileColoursFailsTheBaseline) {
   SEMGRASP_NEED_GL_PLATFORM();
-  const Shown shown;
-  const double f = test::changedFraction(QImage(QString::fromStdString(test::dataDir() + "/baselines/tactile_mug_grasp.png")),
-                                         tactileImage(shown, false));
-  std::printf("without the tactile colours: %.3f %% of pixels changed\n", 100 * f);
-  EXPECT_GT(f, 2 * kBudget);
+  expectFails("tactile_mug_grasp.png", tactileImage(Shown(), false), "tactile colours");
 }
 
 }  // namespace
