@@ -4,6 +4,7 @@
 
 #include "core/common/error.h"
 #include "core/common/internal/json_text.h"
+#include "core/grasp/internal/grasp_document.h"
 #include "core/common/internal/json_pose.h"
 #include "core/contact/grasp_placement.h"
 
@@ -13,9 +14,8 @@ using nlohmann::json;
 using json_io::vec3;
 using json_io::vec3Json;
 
-namespace {
-
-json outcomeJson(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g, const GraspEvalParams& params) {
+json json_io::graspDocument(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g,
+                            const GraspEvalParams& params) {
   const HandModel& hand = world.hand();
   json j;
   j["format"] = kGraspFormat;
@@ -70,13 +70,9 @@ json outcomeJson(const GraspWorld& world, const ObjectModel& object, const Grasp
   return j;
 }
 
-}  // namespace
-
 std::string graspRecordJson(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g,
-                            const GraspEvalParams& params, const std::string& extra) {
-  json j = outcomeJson(world, object, g, params);
-  if (!extra.empty()) j.update(json::parse(extra));
-  return j.dump();
+                            const GraspEvalParams& params) {
+  return json_io::graspDocument(world, object, g, params).dump();
 }
 
 GraspRecord readGraspRecord(const std::string& text, const std::string& context) {

@@ -30,10 +30,9 @@ struct GraspRecord {
 };
 
 // The whole document of an evaluated grasp: the record's keys plus contacts, tactile cells and
-// pads, finger stops, start collisions and timings. `extra` is a JSON object (text) whose keys
-// are added (a plan's distance, constraint and exemplar; "" for none).
+// pads, finger stops, start collisions and timings.
 std::string graspRecordJson(const GraspWorld& world, const ObjectModel& object, const GraspOutcome& g,
-                            const GraspEvalParams& params, const std::string& extra = "");
+                            const GraspEvalParams& params);
 
 // Reads any version this program knows (version 1). Throws FileError(context, ...) naming what is
 // wrong: not JSON, another format, an unknown version, a missing key, a pose that is not a pose.

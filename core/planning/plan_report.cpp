@@ -4,7 +4,7 @@
 
 #include "core/common/error.h"
 #include "core/grasp/grasp_picture.h"
-#include "core/grasp/grasp_record.h"
+#include "core/grasp/internal/grasp_document.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace semgrasp {
@@ -28,7 +28,9 @@ DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::
   row.epsilon = g.quality.epsilon;
   row.volume = g.quality.volume;
   row.distance = distance;
-  row.grasp = graspRecordJson(world, target, g, params, nlohmann::json{{"constraint_ok", constraintOk}}.dump());
+  nlohmann::json doc = json_io::graspDocument(world, target, g, params);
+  doc["constraint_ok"] = constraintOk;
+  row.grasp = doc.dump();
   return row;
 }
 
@@ -99,7 +101,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
       c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
     else
       c.detail = target.info.name + " has no part regions for " + task;
-    nlohmann::json j = nlohmann::json::parse(graspRecordJson(world, target, g.outcome, p.grasp));
+    nlohmann::json j = json_io::graspDocument(world, target, g.outcome, p.grasp);
     j["distance"] = g.distance;
     j["exemplar"] = {{"entry", r.exemplars[g.exemplar].entry}, {"index", r.exemplars[g.exemplar].index}};
     j["constraint_ok"] = c.ok;

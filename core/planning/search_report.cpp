@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
-#include "core/grasp/grasp_record.h"
+#include "core/grasp/internal/grasp_document.h"
 
 namespace semgrasp {
 
@@ -22,13 +22,12 @@ json gridJson(const SweepParams& p) {
           {"spread_rad", p.grid.spreadRad}, {"flex_rad", p.grid.flexRad}, {"part_aims", p.grid.partAims},
           {"jitter", p.jitter}, {"seed", p.seed}, {"table", p.table}, {"friction", p.grasp.friction}};
 }
-}  // namespace
 
-std::string sweepReportJson(const GraspWorld& world, const ObjectModel& object, const SweepResult& r, const TaskSweep& t,
-                            const SweepParams& p) {
+json sweepDocument(const GraspWorld& world, const ObjectModel& object, const SweepResult& r, const TaskSweep& t,
+                   const SweepParams& p) {
   json grasps = json::array();
   for (const SweptGrasp& g : t.best) {
-    json j = json::parse(graspRecordJson(world, object, g.outcome, p.grasp));
+    json j = json_io::graspDocument(world, object, g.outcome, p.grasp);
     j["constraint_ok"] = g.constraintOk;
     j["constraint"] = g.constraint;
     j["pregrasp"] = {{"approach", {g.pose.direction.latDeg, g.pose.direction.lonDeg}},
@@ -42,8 +41,13 @@ std::string sweepReportJson(const GraspWorld& world, const ObjectModel& object, 
   return json{{"object", object.info.name}, {"task", t.task},         {"checkable", t.checkable},
               {"total", r.total},           {"closed", r.closed},     {"stable", r.stable},
               {"fitting", t.fitting},       {"seconds", r.seconds},   {"cancelled", r.cancelled},
-              {"grid", gridJson(p)},        {"grasps", grasps}}
-      .dump();
+              {"grid", gridJson(p)},        {"grasps", grasps}};
+}
+}  // namespace
+
+std::string sweepReportJson(const GraspWorld& world, const ObjectModel& object, const SweepResult& r, const TaskSweep& t,
+                            const SweepParams& p) {
+  return sweepDocument(world, object, r, t, p).dump();
 }
 
 PlanReport searchAndReport(std::shared_ptr<const HandModel> hand, const ObjectModel& target, const std::string& task,
@@ -60,7 +64,7 @@ PlanReport searchAndReport(std::shared_ptr<const HandModel> hand, const ObjectMo
   rep.closed = r.closed;
   rep.stable = r.stable;
   rep.fitting = t.fitting;
-  json doc = json::parse(sweepReportJson(world, target, r, t, params));
+  json doc = sweepDocument(world, target, r, t, params);
   doc["search"] = true;
   rep.json = doc.dump();
   for (const SweptGrasp& g : t.best) {
