@@ -68,7 +68,7 @@ bool DatabasePanel::reload() {
   bool ok = true;
   if (!path_.isEmpty() && QFileInfo::exists(path_)) {
     try {
-      const GraspDatabase db(path_.toStdString());
+      const GraspDatabase db(path_.toStdString(), DbAccess::ReadOnly);
       all_ = db.all();
     } catch (const std::exception& e) {
       error_ = QString::fromStdString(e.what());

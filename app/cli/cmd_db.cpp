@@ -1,6 +1,5 @@
 // semgrasp db list | show | export: the semantic grasp database, as a robot would query it.
 #include <cstdio>
-#include <filesystem>
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
@@ -20,8 +19,7 @@ void printRow(const DbGrasp& g) {
 int run(const Args& args) {
   const std::string& sub = subcommandOf(args, "db", "list, show, export", "DB");
   const std::string& path = args.positionals()[1];
-  if (!std::filesystem::exists(path)) throw FileError(path, "no such grasp database");
-  const GraspDatabase db(path);
+  const GraspDatabase db(path, DbAccess::ReadOnly);
   if (sub == "list") {
     const auto rows = db.all();
     std::printf("%s: %zu grasps\n", path.c_str(), rows.size());

@@ -2,6 +2,7 @@
 // and move to the exemplar's direction, then search locally (sampled pre-grasps and annealing) and
 // rank the stable grasps by the carried-over parts and eq. 1.
 #include <cstdio>
+#include <optional>
 
 #include "app/cli/commands.h"
 #include "app/cli/grasp_io.h"
@@ -45,15 +46,17 @@ int run(const Args& args) {
   const std::string method = args.str("method", kDefaultPlanMethod);
   const PriorChoice prior = partPriorFor(map, target, yaw, args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : "source",
                                          modelsDirFrom(args));
+  // Opened first: a database that cannot take the grasps is refused before minutes of planning.
+  std::optional<GraspDatabase> db;
+  if (args.has("db")) db.emplace(args.str("db"));
   PlanReport rep;
   {
     ProgressBar bar("plan " + target.info.name + " " + task);
     rep = planAndReport(map, mapPath, hand, target, task, yaw, p, method, bar.callback(), {args.str("image")}, prior);
   }
   printPlan(rep, target, task, yaw, p);
-  if (args.has("db") && !rep.rows.empty()) {
-    GraspDatabase db(args.str("db"));
-    const int64_t plan = db.insertPlan(rep.rows);
+  if (db && !rep.rows.empty()) {
+    const int64_t plan = db->insertPlan(rep.rows);
     std::printf("  stored %zu grasps as plan %lld in %s\n", rep.rows.size(), static_cast<long long>(plan), args.str("db").c_str());
   }
   if (args.has("json")) writeJson(args.str("json"), nlohmann::json::parse(rep.json));

@@ -1,8 +1,11 @@
 #include "core/database/grasp_database.h"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
@@ -21,6 +24,21 @@ const char* kSchema =
     " volume REAL NOT NULL, distance REAL NOT NULL, grasp TEXT NOT NULL, source TEXT NOT NULL,"
     " params TEXT NOT NULL, created_utc TEXT NOT NULL);"
     "CREATE INDEX IF NOT EXISTS grasps_by_task ON grasps(object, label, rank);";
+
+// A file: URI opening `path` in SQLite's immutable mode; '%', '?' and '#' would end or escape the path.
+std::string immutableUri(const std::string& path) {
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?immutable=1";
+}
 
 const char* kColumns =
     "id, plan_id, object, object_hash, label, rank, epsilon, volume, distance, grasp, source, params, created_utc";
@@ -50,6 +68,32 @@ struct GraspDatabase::Impl {
   };
   void prepare(Stmt& st, const char* sql) const {
     if (sqlite3_prepare_v2(db, sql, -1, &st.s, nullptr) != SQLITE_OK) fail("cannot prepare a query");
+  }
+  void open(const std::string& name, int flags) {
+    sqlite3_close_v2(db);
+    db = nullptr;
+    if (sqlite3_open_v2(name.c_str(), &db, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK)
+      fail("cannot open the grasp database");
+    sqlite3_busy_timeout(db, 30000);  // concurrent writers wait for each other
+  }
+  void readHeader(int* version, std::string* tables) const {
+    exec("BEGIN", "cannot read the grasp database");
+    *version = std::atoi(scalar("PRAGMA user_version", "not a SemGrasp grasp database, or damaged (not readable as SQLite)").c_str());
+    *tables = scalar("SELECT count(*) FROM sqlite_master", "cannot read the database's tables");
+    exec("COMMIT", "cannot read the grasp database");
+  }
+  // Creates the schema in a new file; then takes the write lock once, so that a file this process
+  // may not write is refused now, before anything is computed to be stored in it.
+  void createOrCheckWritable(bool create) const {
+    exec("PRAGMA journal_mode=WAL", "cannot set the journal mode");
+    exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
+    exec("BEGIN IMMEDIATE", "cannot take the write lock (grasps cannot be stored in it)");
+    // Another process may have created the schema since the first read: then it is there, whole.
+    if (create && scalar("PRAGMA user_version", "cannot read the schema version") == "0") {
+      exec(kSchema, "cannot create the schema");
+      exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
+    }
+    exec("COMMIT", create ? "cannot create the schema" : "cannot write (grasps cannot be stored in it)");
   }
   // The first column of the first row of `sql` as text ("" for no row or NULL); `what` names a failure.
   std::string scalar(const char* sql, const std::string& what) const {
@@ -91,19 +135,38 @@ struct GraspDatabase::Impl {
   }
 };
 
-GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<Impl>()), path_(path) {
+GraspDatabase::GraspDatabase(const std::string& path, DbAccess access) : impl_(std::make_unique<Impl>()), path_(path) {
   impl_->path = path;
-  if (sqlite3_open_v2(path.c_str(), &impl_->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX, nullptr) !=
-      SQLITE_OK)
-    impl_->fail("cannot open the grasp database");
-  sqlite3_busy_timeout(impl_->db, 30000);  // concurrent writers wait for each other
+  const bool readOnly = access == DbAccess::ReadOnly;
+  std::error_code ec;
+  if (readOnly && !std::filesystem::exists(path, ec)) throw FileError(path, "no such grasp database");
+  // A file this process may not write is read as it stands: a WAL reader would otherwise create
+  // -wal and -shm files beside it that it could not remove again.
+  if (readOnly && ::access(path.c_str(), W_OK) != 0)
+    impl_->open(immutableUri(path), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+  else
+    impl_->open(path, readOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  // SQLite opens a file it may not write read-only without a word; refused before any read, which
+  // would leave -wal and -shm files that this connection could not remove.
+  if (!readOnly && sqlite3_db_readonly(impl_->db, "main") == 1)
+    throw FileError(path, "is read-only (no permission to write it): grasps cannot be stored in it");
   // The first read tells a foreign or corrupt file apart. The version and the table count are read
   // in one transaction: another process creating the schema meanwhile is then seen whole or not at all.
-  impl_->exec("BEGIN", "cannot read the grasp database");
-  const int version = std::atoi(
-      impl_->scalar("PRAGMA user_version", "not a SemGrasp grasp database, or damaged (not readable as SQLite)").c_str());
-  const std::string tables = impl_->scalar("SELECT count(*) FROM sqlite_master", "cannot read the database's tables");
-  impl_->exec("COMMIT", "cannot read the grasp database");
+  int version = 0;
+  std::string tables;
+  try {
+    impl_->readHeader(&version, &tables);
+  } catch (const FileError&) {
+    const int code = sqlite3_errcode(impl_->db);
+    if (code != SQLITE_CANTOPEN && code != SQLITE_READONLY) throw;
+    if (!readOnly)
+      throw FileError(path, "cannot be written here: SQLite cannot create its journal files beside it (" +
+                                std::string(sqlite3_errmsg(impl_->db)) + "; is the folder writable?)");
+    // A WAL database in a folder this process cannot write: its readers cannot create the -shm
+    // file, so it is read as it stands.
+    impl_->open(immutableUri(path), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+    impl_->readHeader(&version, &tables);
+  }
   if (version > kDatabaseSchemaVersion)
     throw FileError(path, "grasp database schema " + std::to_string(version) + " is newer than this program's (" +
                               std::to_string(kDatabaseSchemaVersion) + ")");
@@ -113,16 +176,10 @@ GraspDatabase::GraspDatabase(const std::string& path) : impl_(std::make_unique<I
   // Damaged pages are found now, with their file named, not halfway through a query.
   const std::string pages = impl_->scalar("PRAGMA quick_check", "grasp database is damaged (its pages cannot be checked)");
   if (pages != "ok") throw FileError(path, "grasp database is damaged (SQLite quick_check: " + pages + ")");
-  impl_->exec("PRAGMA journal_mode=WAL", "cannot set the journal mode");
-  impl_->exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
-  if (version == 0) {
-    impl_->exec("BEGIN IMMEDIATE", "cannot lock the database");
-    // Another process may have created it since the read above: then it is there, whole.
-    if (impl_->scalar("PRAGMA user_version", "cannot read the schema version") == "0") {
-      impl_->exec(kSchema, "cannot create the schema");
-      impl_->exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
-    }
-    impl_->exec("COMMIT", "cannot create the schema");
+  if (readOnly) {
+    if (version == 0) throw FileError(path, "not a SemGrasp grasp database (an empty file: no plan was ever stored in it)");
+  } else {
+    impl_->createOrCheckWritable(version == 0);
   }
   // A file that has our version number must have our tables.
   {

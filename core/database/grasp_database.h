@@ -30,11 +30,19 @@ struct DbGrasp {
   int64_t planId = 0;      // grasps of one plan share it
 };
 
+// ReadWrite opens or creates the file and takes the write lock once to prove it can store a plan,
+// so a read-only file or folder is refused before a plan is computed, not after. ReadOnly never
+// creates or changes anything. A file this process may not write, or one in a folder it may not
+// write, is read as it stands in the main file (SQLite's immutable mode, since a WAL reader would
+// otherwise create -wal and -shm files beside it): plans that another user's process is storing
+// at that moment may be missed, and are seen once it has finished.
+enum class DbAccess { ReadWrite, ReadOnly };
+
 class GraspDatabase {
  public:
-  // Opens or creates. Throws FileError naming the file for a file that is not a SemGrasp
-  // database, is corrupt, or has a newer schema.
-  explicit GraspDatabase(const std::string& path);
+  // Throws FileError naming the file for a file that is missing (ReadOnly), is not a SemGrasp
+  // database, is corrupt, has a newer schema, or cannot be written (ReadWrite).
+  explicit GraspDatabase(const std::string& path, DbAccess access = DbAccess::ReadWrite);
   ~GraspDatabase();
   GraspDatabase(const GraspDatabase&) = delete;
   GraspDatabase& operator=(const GraspDatabase&) = delete;

@@ -151,4 +151,15 @@ TEST_F(PlanCli, RefusesWhatItCannotPlan) {
   EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "mujoco_mug"}, cli::kExitUsage, "missing required option --task"));
 }
 
+// A database that cannot take the grasps is refused before the plan is computed, not after it.
+TEST_F(PlanCli, ADatabaseThatCannotStoreIsRefusedBeforePlanning) {
+  const std::string db = dir_ + "/no/such/folder/plans.db";
+  ::testing::internal::CaptureStdout();
+  const test::CliRun r = test::runCli({"plan", "--map", map_, "--target", "mujoco_mug", "--task", "pour-water", "--db", db});
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(r.code, cli::kExitInput);
+  EXPECT_NE(r.err.find(db + ": cannot open the grasp database"), std::string::npos) << r.err;
+  EXPECT_EQ(printed, "") << "the plan ran first";
+}
+
 }  // namespace semgrasp

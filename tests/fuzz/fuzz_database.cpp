@@ -1,4 +1,5 @@
-// Opening a grasp database and reading it: SQLite's own checks, ours (schema, quick_check).
+// Opening a grasp database and reading it: SQLite's own checks, ours (schema, quick_check), first
+// as `db list` reads (never writing), then as `plan --db` opens it to store a plan.
 #include <filesystem>
 
 #include "core/common/error.h"
@@ -10,10 +11,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::filesystem::remove(path + "-wal");
   std::filesystem::remove(path + "-shm");
   semgrasp::fuzz::writeInput(data, size, "g.db");
-  try {
-    semgrasp::GraspDatabase db(path);
-    db.all();
-  } catch (const semgrasp::Error&) {
+  for (const auto access : {semgrasp::DbAccess::ReadOnly, semgrasp::DbAccess::ReadWrite}) {
+    try {
+      const semgrasp::GraspDatabase db(path, access);
+      db.all();
+    } catch (const semgrasp::Error&) {
+    }
   }
   return 0;
 }

@@ -1,31 +1,38 @@
 // The hand: its sidecar JSON and the URDF it names. The first byte picks which of the two is
-// fuzzed; the other is the bundled Barrett's, with its meshes linked beside.
+// fuzzed; the other is the bundled Barrett's, with its meshes linked beside. Each of the two has
+// a folder of its own, set up once, so that an input costs one plain write of the fuzzed file.
 #include <filesystem>
+#include <fstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/hand/hand_model.h"
 #include "tests/fuzz/fuzz_support.h"
 
+namespace {
+namespace fs = std::filesystem;
+
+// A folder holding the bundled `fixed` file (hand.json or bh282.urdf) and a link to the meshes.
+std::string folderWith(const std::string& name, const std::string& fixed) {
+  const fs::path bundled = fs::path(semgrasp::HandModel::defaultPath()).parent_path();
+  const fs::path dir = fs::path(semgrasp::fuzz::workDir()) / name;
+  fs::create_directories(dir);
+  std::error_code ec;
+  fs::create_directory_symlink(bundled / "meshes", dir / "meshes", ec);
+  const fs::path from = bundled / (fixed == "hand.json" ? "bh282.hand.json" : fixed);
+  semgrasp::writeFileAtomically((dir / fixed).string(), semgrasp::readFileBytes(from.string()));
+  return dir.string();
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  namespace fs = std::filesystem;
-  static const fs::path bundled = fs::path(semgrasp::HandModel::defaultPath()).parent_path();
-  static const bool ready = [] {
-    std::error_code ec;
-    fs::create_directory_symlink(bundled / "meshes", semgrasp::fuzz::workDir() + "/meshes", ec);
-    return true;
-  }();
-  (void)ready;
+  static const std::string urdfDir = folderWith("urdf", "hand.json"), sidecarDir = folderWith("sidecar", "bh282.urdf");
   if (size == 0) return 0;
   const bool urdf = data[0] % 2 == 1;
-  const std::string dir = semgrasp::fuzz::workDir();
-  if (urdf) {
-    semgrasp::writeFileAtomically(dir + "/hand.json", semgrasp::readFileBytes(bundled / "bh282.hand.json"));
-    semgrasp::fuzz::writeInput(data + 1, size - 1, "bh282.urdf");
-  } else {
-    semgrasp::writeFileAtomically(dir + "/bh282.urdf", semgrasp::readFileBytes(bundled / "bh282.urdf"));
-    semgrasp::fuzz::writeInput(data + 1, size - 1, "hand.json");
-  }
+  const std::string& dir = urdf ? urdfDir : sidecarDir;
+  std::ofstream(dir + (urdf ? "/bh282.urdf" : "/hand.json"), std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
   try {
     semgrasp::HandModel::load(dir + "/hand.json");
   } catch (const semgrasp::Error&) {

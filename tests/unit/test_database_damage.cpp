@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -160,6 +161,105 @@ TEST(DatabaseDamage, AWriterKilledMidPlanLeavesNoTornPlan) {
     expectWholePlans(path, &plans);
     EXPECT_GT(plans, 5u) << "round " << round << ": committed plans were lost";
   }
+}
+
+namespace {
+
+// Runs `check` ("" when it passed, else what failed) as the user nobody in a child process when
+// this test runs as root, since root ignores file permissions; otherwise in this process.
+std::string asAnotherUser(const std::function<std::string()>& check) {
+  if (::geteuid() != 0) return check();
+  int fds[2];
+  if (::pipe(fds) != 0) return "no pipe";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::string out;
+    if (::setgid(65534) != 0 || ::setuid(65534) != 0) {
+      out = "cannot become the user nobody";
+    } else {
+      try {
+        out = check();
+      } catch (const std::exception& e) {
+        out = std::string("threw: ") + e.what();
+      }
+    }
+    if (out.empty()) out = "ok";
+    if (::write(fds[1], out.data(), out.size()) < 0) ::_exit(2);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string got;
+  char buf[512];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return got == "ok" ? "" : got.empty() ? "the child died" : got;
+}
+
+// The checks of a database that may not be written: it reads whole, it refuses to store a plan
+// with its file named, and it is left as it was, with no journal files beside it.
+void expectReadOnlyWorks(const std::string& path, size_t rows) {
+  const std::string before = readFileBytes(path);
+  const std::string failed = asAnotherUser([&]() -> std::string {
+    if (const size_t n = GraspDatabase(path, DbAccess::ReadOnly).all().size(); n != rows)
+      return "read " + std::to_string(n) + " rows, not " + std::to_string(rows);
+    try {
+      GraspDatabase(path).insertPlan(plan(99));
+      return "a plan was stored";
+    } catch (const FileError& e) {
+      const std::string what = e.what();
+      if (what.find(path) == std::string::npos || what.find("cannot be") == std::string::npos)
+        return "refused without the file or the reason: " + what;
+    }
+    return "";
+  });
+  EXPECT_EQ(failed, "");
+  EXPECT_EQ(readFileBytes(path), before) << "the file changed";
+  EXPECT_FALSE(fs::exists(path + "-wal")) << "a journal was left";
+  EXPECT_FALSE(fs::exists(path + "-shm")) << "a journal was left";
+}
+
+}  // namespace
+
+TEST(DatabaseDamage, AReadOnlyFileIsReadAndRefusedForWriting) {
+  const std::string dir = test::tempDir("db-rofile");
+  const std::string path = goodDatabase(dir, 2);
+  fs::permissions(dir, fs::perms::all);  // the folder may be written, not the file
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  expectReadOnlyWorks(path, 2 * kRowsPerPlan);
+  fs::permissions(path, fs::perms::owner_all);
+}
+
+TEST(DatabaseDamage, ADatabaseInAReadOnlyFolderIsReadAndRefusedForWriting) {
+  const std::string dir = test::tempDir("db-rodir");
+  const std::string path = goodDatabase(dir, 2);
+  // The file itself may be written: SQLite still cannot make its -wal and -shm files beside it.
+  fs::permissions(path, fs::perms::all & ~(fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec));
+  const auto readable = fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read;
+  fs::permissions(dir, readable | fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec);
+  expectReadOnlyWorks(path, 2 * kRowsPerPlan);
+  fs::permissions(dir, fs::perms::owner_all);
+}
+
+TEST(DatabaseDamage, ReadingNeverCreatesADatabase) {
+  const std::string dir = test::tempDir("db-nocreate");
+  try {
+    GraspDatabase(dir + "/typo.db", DbAccess::ReadOnly);
+    ADD_FAILURE() << "opened a file that is not there";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("no such grasp database"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir + "/typo.db"));
+  writeFileAtomically(dir + "/empty.db", "");
+  try {
+    GraspDatabase(dir + "/empty.db", DbAccess::ReadOnly);
+    ADD_FAILURE() << "read an empty file as a database";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("an empty file"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(fs::file_size(dir + "/empty.db"), 0u);
 }
 
 }  // namespace semgrasp
