@@ -20,6 +20,9 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(map object_json hand contacts grasp_json recipes mesh database)
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
+# Inputs are written to a tmpfs where there is one: SQLite's syncs and the file writes then cost
+# nothing (fuzz_database runs 2.5 times as many inputs as on disk).
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 # Third-party leaks only, each with its reason in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
 findings=build/fuzz/findings
