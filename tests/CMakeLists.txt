@@ -27,6 +27,11 @@ function(semgrasp_test_suite folder label)
 endfunction()
 
 semgrasp_test_suite(unit unit)
+# GCC 12 warns "may be used uninitialized" inside libstdc++'s <regex> once it is instrumented by
+# the sanitizers; the same code is clean in the plain build. Only this file uses <regex>.
+if(SEMGRASP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(unit/test_layering.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 semgrasp_test_suite(render render)
 semgrasp_test_suite(cli unit)
 semgrasp_test_suite(slow slow)
