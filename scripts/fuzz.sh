@@ -24,7 +24,7 @@ cmake --build --preset fuzz -j "$(nproc)"
 # nothing (fuzz_database runs 2.5 times as many inputs as on disk).
 if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 # Third-party leaks only, each with its reason in the file.
-export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 findings=build/fuzz/findings
 mkdir -p "$findings"
 status=0

@@ -51,6 +51,16 @@ if(SEMGRASP_BUILD_GUI)
       SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}"
       SEMGRASP_APP_BIN="$<TARGET_FILE:semgrasp-app>")
+    if(SEMGRASP_SANITIZE)
+      # tests/gui/keep_dri_driver.cpp: Mesa's DRI driver stays loaded until LeakSanitizer runs.
+      find_file(SEMGRASP_DRI_DRIVER swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      if(SEMGRASP_DRI_DRIVER)
+        target_compile_definitions(semgrasp_gui_tests PRIVATE SEMGRASP_DRI_DRIVER="${SEMGRASP_DRI_DRIVER}"
+                                   SEMGRASP_ASAN_RUNTIME="${asan_runtime}")
+      endif()
+    endif()
     add_dependencies(semgrasp_gui_tests semgrasp-app)
     semgrasp_warnings(semgrasp_gui_tests)
     # One X server serves the whole run, and it has one pointer: GUI tests run one at a time

@@ -12,6 +12,7 @@
 
 #include "app/gui/main_window.h"
 #include "tests/gui/gui_support.h"
+#include "tests/gui/keep_dri_driver.h"
 #include "tests/support/test_support.h"
 #include "widgets/hand_panel.h"
 #include "widgets/scene_view.h"
@@ -93,15 +94,15 @@ TEST(MainWindow, ScreenshotsFromTheWindowAndTheCommandLine) {
   }
   const std::string png = dir + "/app_screenshot.png";
   std::filesystem::remove(png);
-  const std::string cmd = std::string(SEMGRASP_APP_BIN) + " phone_handset --screenshot " + png + " 2>/dev/null";
+  const std::string cmd = test::sanitizedAppCommand(SEMGRASP_APP_BIN) + " phone_handset --screenshot " + png + " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const QImage shot(QString::fromStdString(png));
   ASSERT_FALSE(shot.isNull());
   EXPECT_GT(shot.width(), 800);
-  EXPECT_EQ(std::system((std::string(SEMGRASP_APP_BIN) + " no_such_object --screenshot " + dir + "/x.png 2>/dev/null").c_str()) == 0,
+  EXPECT_EQ(std::system((test::sanitizedAppCommand(SEMGRASP_APP_BIN) + " no_such_object --screenshot " + dir + "/x.png 2>/dev/null").c_str()) == 0,
             false)
       << "a bad file on the command line fails the screenshot run";
-  EXPECT_NE(std::system((std::string(SEMGRASP_APP_BIN) + " ycb_025_mug --target no_such_target --screenshot " + dir + "/y.png 2>/dev/null").c_str()), 0)
+  EXPECT_NE(std::system((test::sanitizedAppCommand(SEMGRASP_APP_BIN) + " ycb_025_mug --target no_such_target --screenshot " + dir + "/y.png 2>/dev/null").c_str()), 0)
       << "so does a target that does not exist";
 }
 

@@ -23,12 +23,12 @@ class FullMugMap : public ::testing::Test {
     delete source_;
   }
   static ApproachEvalResult run(const std::string& method, double yaw, const std::string& target = "mujoco_mug",
-                                size_t trials = 2025) {
+                                size_t trials = 2025, bool reducible = true) {
     ApproachEvalParams p = approachMethod(method, map_->meta.sphere.stepDeg);
     p.yawDeg = yaw;
     // 2025: 11 whole latitude rings spread from 0 to 80 deg (trialSubset); a fifth of them under
-    // the sanitizers, where the floors still hold (about 4 points of margin on every one).
-    p.maxTrials = test::reducedSizes() ? trials / 5 : trials;
+    // the sanitizers where the floors still hold on those rings (`reducible`).
+    p.maxTrials = reducible && test::reducedSizes() ? trials / 5 : trials;
     return evaluateApproach(*map_, loadObject(target, test::modelsDir()), p);
   }
   static ObjectModel* source_;
@@ -40,7 +40,9 @@ AffordanceMap* FullMugMap::map_ = nullptr;
 TEST_F(FullMugMap, HasThePapersSampling) { EXPECT_EQ(map_->size(), 8100u); }
 
 TEST_F(FullMugMap, PaperMethodOnAnotherMug) {
-  const ApproachEvalResult r = run("paper", 0);
+  // Every trial even under the sanitizers: the single view's accuracy changes with latitude, and
+  // on the 5 rings of a fifth it measured 59 % / 73 %, not the sphere's figure.
+  const ApproachEvalResult r = run("paper", 0, "mujoco_mug", 2025, false);
   // Measured: about 79 % under 10 deg, 87 % under 20 deg (the issue quotes 73 % / 86 %).
   EXPECT_GE(r.within20, 0.82);
   EXPECT_GE(r.within10, 0.72);
