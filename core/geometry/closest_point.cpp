@@ -34,6 +34,10 @@ MeshPoint closestPointOnMesh(const TriangleMesh& mesh, const Eigen::Vector3d& p)
     const Eigen::Vector3d& a = mesh.vertices[static_cast<size_t>(tri[0])];
     const Eigen::Vector3d& b = mesh.vertices[static_cast<size_t>(tri[1])];
     const Eigen::Vector3d& c = mesh.vertices[static_cast<size_t>(tri[2])];
+    // A triangle whose box is no nearer than the best so far cannot be strictly nearer: the
+    // answer is the same as without this test, at a fraction of the work.
+    const Eigen::Vector3d gap = (a.cwiseMin(b).cwiseMin(c) - p).cwiseMax(p - a.cwiseMax(b).cwiseMax(c)).cwiseMax(0.0);
+    if (gap.squaredNorm() >= bestSq) continue;
     const Eigen::Vector3d q = closestPointOnTriangle(p, a, b, c);
     const double sq = (q - p).squaredNorm();
     if (sq < bestSq) {

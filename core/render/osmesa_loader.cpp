@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <type_traits>
 
 #include "core/common/error.h"
@@ -54,6 +55,12 @@ std::mutex& contextMutex() {
   return m;
 }
 
+namespace {
+std::atomic<int> live{0};
+}  // namespace
+
+int liveContexts() { return live.load(); }
+
 Context::Context(int depthBits) {
   const Api& gl = api();
   {
@@ -61,11 +68,13 @@ Context::Context(int depthBits) {
     context_ = gl.createContextExt(OSMESA_RGBA, depthBits, 0, 0, nullptr);
   }
   if (context_ == nullptr) unavailable("OSMesaCreateContextExt failed");
+  ++live;
 }
 
 Context::~Context() {
   const std::lock_guard lock(contextMutex());
   api().destroyContext(context_);
+  --live;
 }
 
 Binding::Binding(const Context& context, void* buffer, GLenum type, int w, int h) {

@@ -59,6 +59,10 @@ std::mutex& contextMutex();
 
 // An OSMESA_RGBA context asking for `depthBits` of depth (llvmpipe gives at most 24; check
 // GL_DEPTH_BITS once bound), destroyed with the object. Not bound to any thread; see Binding.
+// How many Contexts exist now: every renderer must destroy its own (tests check it, since Mesa
+// loses some bytes per context anyway and a leak report alone cannot tell the two apart).
+int liveContexts();
+
 class Context {
  public:
   explicit Context(int depthBits);

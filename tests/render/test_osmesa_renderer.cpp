@@ -8,6 +8,8 @@
 
 #include "core/common/error.h"
 #include "core/render/depth_renderer.h"
+#include "core/render/osmesa_loader.h"
+#include "core/render/scene_renderer.h"
 #include "core/geometry/view_sphere.h"
 #include "tests/support/test_support.h"
 
@@ -118,6 +120,23 @@ TEST(OSMesaRenderer, SizeChangesGiveTheSameImagesAsFreshRenderers) {
   EXPECT_EQ(b1.depth.size(), 64u * 48u);
   EXPECT_EQ(a1.depth, a2.depth);
   EXPECT_EQ(b1.depth, makeOSMesaRenderer(box)->render(b).depth);
+}
+
+// Mesa loses about 200 bytes per context even when it is destroyed (tests/lsan.supp), so a
+// leak report cannot show that ours are: the count of live contexts does.
+TEST(OSMesaRenderer, EveryContextIsDestroyed) {
+  const int before = osmesa::liveContexts();
+  const TriangleMesh box = test::boxMesh({-0.04, -0.03, 0.0}, {0.04, 0.03, 0.12});
+  {
+    auto renderer = makeOSMesaRenderer(box);
+    EXPECT_EQ(osmesa::liveContexts(), before + 1);
+    renderer->render(viewCamera(box.bounds(), {30, 40}, {}));
+  }
+  EXPECT_EQ(osmesa::liveContexts(), before) << "the depth renderer's context";
+  Scene scene;
+  scene.meshes.push_back({&box, Eigen::Isometry3d::Identity(), {0.8f, 0.1f, 0.1f}, {}, 1.0f});
+  renderScenePixels(scene, viewCamera(box.bounds(), {30, 40}, {}));
+  EXPECT_EQ(osmesa::liveContexts(), before) << "the scene renderer's context";
 }
 
 TEST(OSMesaRenderer, TwoThreadsGiveTheSameImagesAsOne) {
