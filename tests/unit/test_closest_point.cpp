@@ -6,7 +6,7 @@
 #include <random>
 
 #include "core/geometry/closest_point.h"
-#include "core/mesh/mesh_loader.h"
+#include "core/mesh/object_model.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -24,7 +24,7 @@ TEST(ClosestPoint, KnownAnswersOnABox) {
 }
 
 TEST(ClosestPoint, SameAsEveryTriangleOnARealMesh) {
-  const TriangleMesh mug = loadMesh(test::modelsDir() + "/objects/mujoco_mug/mug.obj");
+  const TriangleMesh mug = loadObject("mujoco_mug", test::modelsDir()).mesh;
   ASSERT_GT(mug.triangles.size(), 500u);
   const Eigen::AlignedBox3d box = mug.bounds();
   const Eigen::Vector3d lo = box.min(), hi = box.max();
