@@ -3,10 +3,11 @@
 #include <stdexcept>
 
 #include "core/common/error.h"
-#include "core/common/internal/json_text.h"
-#include "core/grasp/internal/grasp_document.h"
+#include "core/common/internal/json_int.h"
 #include "core/common/internal/json_pose.h"
+#include "core/common/internal/json_text.h"
 #include "core/contact/grasp_placement.h"
+#include "core/grasp/internal/grasp_document.h"
 
 namespace semgrasp {
 
@@ -79,7 +80,7 @@ GraspRecord readGraspRecord(const std::string& text, const std::string& context)
   const json j = json_io::parseText(text, context);
   try {
     if (!j.is_object() || j.value("format", "") != kGraspFormat) throw std::runtime_error("not a grasp file from semgrasp grasp --json");
-    const int version = j.at("version").get<int>();
+    const int version = json_io::wholeNumber(j.at("version"), "version");
     if (version != kGraspVersion)
       throw std::runtime_error("grasp file version " + std::to_string(version) + " is not supported (this program reads 1)");
     GraspRecord r;

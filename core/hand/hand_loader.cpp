@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/internal/json_int.h"
 #include "core/common/internal/json_text.h"
 #include "core/geometry/closest_point.h"
 #include "core/hand/hand_model.h"
@@ -67,7 +68,7 @@ class HandModelBuilder {
     const json j = json_io::parseText(readFileBytes(sidecar_), sidecar_);
     try {
       if (j.value("format", "") != "semgrasp-hand") throw std::runtime_error("not a SemGrasp hand sidecar (format)");
-      const int version = j.at("version").get<int>();
+      const int version = json_io::wholeNumber(j.at("version"), "version");
       if (version != kSidecarVersion)
         throw std::runtime_error("sidecar version " + std::to_string(version) + " is not supported (this build reads " +
                                  std::to_string(kSidecarVersion) + ")");
@@ -214,7 +215,7 @@ class HandModelBuilder {
   void loadTactile(const json& t) {
     m_.tactile_.thicknessM = t.at("thickness").get<double>();
     m_.tactile_.stiffnessNPerM3 = t.at("stiffness").get<double>();
-    m_.tactile_.samplesPerSide = t.value("samples_per_side", 3);
+    m_.tactile_.samplesPerSide = json_io::wholeNumber(t, "samples_per_side", 3);
     if (!(m_.tactile_.thicknessM > 0) || !(m_.tactile_.stiffnessNPerM3 > 0) || m_.tactile_.samplesPerSide < 1)
       throw std::runtime_error("tactile thickness, stiffness and samples_per_side must be positive");
     for (const json& p : t.at("pads")) {

@@ -6,6 +6,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/checksum.h"
 #include "core/common/error.h"
+#include "core/common/internal/json_int.h"
 
 namespace semgrasp {
 using nlohmann::json;
@@ -81,10 +82,11 @@ MapMetadata metaFromJson(const json& j) {
   m.sphere = {s.at("step_deg").get<double>(), s.at("lat_min_deg").get<double>(), s.at("lat_max_deg").get<double>(),
               s.at("lon_min_deg").get<double>(), s.at("lon_max_deg").get<double>()};
   const json& c = j.at("camera");
-  m.camera = {c.at("width").get<int>(), c.at("height").get<int>(), c.at("fov_x_deg").get<double>(), c.at("fov_y_deg").get<double>()};
+  m.camera = {json_io::wholeNumber(c.at("width"), "camera width"), json_io::wholeNumber(c.at("height"), "camera height"), c.at("fov_x_deg").get<double>(), c.at("fov_y_deg").get<double>()};
   const json& f = j.at("feature");
   if (f.at("kind").get<std::string>() != "shape-context-3d") throw Error("unknown feature kind " + f.at("kind").dump());
-  m.feature = {f.at("bins_d").get<int>(), f.at("bins_alpha").get<int>(), f.at("bins_beta").get<int>()};
+  m.feature = {json_io::wholeNumber(f.at("bins_d"), "bins_d"), json_io::wholeNumber(f.at("bins_alpha"), "bins_alpha"),
+               json_io::wholeNumber(f.at("bins_beta"), "bins_beta")};
   m.renderer = j.at("renderer").get<std::string>();
   m.programVersion = j.at("program_version").get<std::string>();
   m.createdUtc = j.at("created_utc").get<std::string>();

@@ -8,6 +8,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/internal/json_int.h"
 #include "core/common/internal/json_text.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/object_setup.h"
@@ -35,7 +36,7 @@ ObjectModel loadFromJson(const fs::path& jsonPath) {
   const json j = json_io::parseText(readFileBytes(file), file);
   try {
     if (j.value("format", "") != "semgrasp-object") throw FileError(file, "not a SemGrasp object file (\"format\" must be \"semgrasp-object\")");
-    const int version = j.value("version", 0);
+    const int version = json_io::wholeNumber(j, "version", 0);
     if (version != kObjectFormatVersion) {
       throw FileError(file, "object format version " + std::to_string(version) + " is not supported (this program reads version " +
                                 std::to_string(kObjectFormatVersion) + ")");
@@ -58,7 +59,9 @@ ObjectModel loadFromJson(const fs::path& jsonPath) {
       }
     }
     return canonicalObject(std::move(info));
-  } catch (const json::exception& e) {
+  } catch (const FileError&) {
+    throw;
+  } catch (const std::exception& e) {  // JSON types and ranges
     throw FileError(file, std::string("bad object description: ") + e.what());
   }
 }

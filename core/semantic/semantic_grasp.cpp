@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/common/internal/json_int.h"
 #include "core/common/internal/json_pose.h"
 #include "core/contact/grasp_placement.h"
 
@@ -89,8 +90,8 @@ SemanticGrasp fromRecord(const std::string& record, const std::string& context) 
   try {
     const json j = json::parse(record);
     if (j.value("format", "") != "semgrasp-sg") throw std::runtime_error("not a semantic grasp record");
-    if (j.at("version").get<int>() != 1)
-      throw std::runtime_error("semantic grasp record version " + std::to_string(j.at("version").get<int>()) +
+    if (const int version = json_io::wholeNumber(j.at("version"), "version"); version != 1)
+      throw std::runtime_error("semantic grasp record version " + std::to_string(version) +
                                " is not supported (this program reads 1)");
     SemanticGrasp sg;
     sg.label = j.at("label").get<std::string>();
@@ -106,12 +107,12 @@ SemanticGrasp fromRecord(const std::string& record, const std::string& context) 
     if (sg.jointNames.size() != sg.joints.size()) throw std::runtime_error("joint names and values differ in number");
     for (const auto& t : j.at("tactile_contacts")) {
       TactileContact tc;
-      tc.pad = t.at("pad").get<int>();
+      tc.pad = json_io::wholeNumber(t.at("pad"), "pad");
       tc.padName = t.at("pad_name").get<std::string>();
       tc.position = vec3(t.at("position"));
       tc.normal = vec3(t.at("normal"));
       tc.force = t.at("force").get<double>();
-      tc.cells = t.at("cells").get<int>();
+      tc.cells = json_io::wholeNumber(t.at("cells"), "cells");
       sg.tactileContacts.push_back(tc);
     }
     sg.epsilon = j.at("epsilon").get<double>();

@@ -155,6 +155,10 @@ void expectFileError(const std::string& sidecar, const std::string& mention) {
 TEST(HandModel, BrokenFilesGiveClearErrors) {
   expectFileError("/nonexistent/hand.json", "cannot open");
   expectFileError(copyHandWith("hand_version", "\"version\": 1", "\"version\": 7", false), "version 7");
+  // Whole numbers that do not fit an int are refused, not cast (found by fuzzing a grasp file).
+  expectFileError(copyHandWith("hand_version_big", "\"version\": 1", "\"version\": 1e35", false), "version must be a whole number");
+  expectFileError(copyHandWith("hand_samples", "\"samples_per_side\": 3", "\"samples_per_side\": 2.5", false),
+                  "samples_per_side must be a whole number");
   expectFileError(copyHandWith("hand_ratio", "0.344262295]", "0.5]", false), "mimics");
   expectFileError(copyHandWith("hand_json", "\"dofs\"", "\"dofs\" x", false), "not valid JSON");
   expectFileError(copyHandWith("hand_mesh", "meshes/finger.dae", "meshes/missing.dae", true), "missing.dae");
