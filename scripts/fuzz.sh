@@ -22,17 +22,21 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
 # Inputs are written to a tmpfs where there is one: SQLite's syncs and the file writes then cost
 # nothing (fuzz_database runs 2.5 times as many inputs as on disk).
-if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+# Each target gets a scratch folder of its own there, removed after it.
+base=${TMPDIR:-/tmp}
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then base=/dev/shm; fi
 # Third-party leaks only, each with its reason in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 findings=build/fuzz/findings
 mkdir -p "$findings"
 status=0
 for target in "${targets[@]}"; do
-  work=$(mktemp -d)
+  scratch=$(mktemp -d -p "$base")
+  work="$scratch/corpus"
+  mkdir "$work"
   cp tests/fuzz/corpus/"$target"/* "$work"/
   log=build/fuzz/fuzz_$target.log
-  if build/fuzz/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096 \
+  if TMPDIR="$scratch" build/fuzz/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096 \
        -artifact_prefix="$findings/$target-" -print_final_stats=1 "$work" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
     took=$(grep -o 'in [0-9]* second' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
@@ -42,6 +46,6 @@ for target in "${targets[@]}"; do
     grep -E -m 20 "ERROR|SUMMARY|terminate|what\(\)|#[0-9]+ 0x" "$log" || tail -20 "$log"
     status=1
   fi
-  rm -rf "$work"
+  rm -rf "$scratch"
 done
 exit "$status"
