@@ -1,8 +1,8 @@
 // The hand: its sidecar JSON and the URDF it names. The first byte picks which of the two is
 // fuzzed; the other is the bundled Barrett's, with its meshes linked beside. Each of the two has
-// a folder of its own, set up once, so that an input costs one plain write of the fuzzed file.
+// a folder of its own under the work folder, set up once, so that an input costs one plain write
+// of the fuzzed file.
 #include <filesystem>
-#include <fstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -30,11 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string urdfDir = folderWith("urdf", "hand.json"), sidecarDir = folderWith("sidecar", "bh282.urdf");
   if (size == 0) return 0;
   const bool urdf = data[0] % 2 == 1;
-  const std::string& dir = urdf ? urdfDir : sidecarDir;
-  std::ofstream(dir + (urdf ? "/bh282.urdf" : "/hand.json"), std::ios::binary | std::ios::trunc)
-      .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  semgrasp::fuzz::writeInput(data + 1, size - 1, urdf ? "urdf/bh282.urdf" : "sidecar/hand.json");
   try {
-    semgrasp::HandModel::load(dir + "/hand.json");
+    semgrasp::HandModel::load((urdf ? urdfDir : sidecarDir) + "/hand.json");
   } catch (const semgrasp::Error&) {
   }
   return 0;
