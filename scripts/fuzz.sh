@@ -4,18 +4,23 @@
 # corpus (tests/fuzz/corpus/TARGET). Exits non-zero on any finding: a crash, a sanitizer
 # report, a leak, or an exception that is not a refusal; the input is kept in
 # build/fuzz/findings. By hand, run a million executions each: scripts/fuzz.sh --runs 1000000.
-# Usage: scripts/fuzz.sh [SECONDS | --runs N] [TARGET ...]   (default 5 s, every target)
+# --jobs J runs J fuzzing processes per target on one shared corpus, each for the whole limit
+# (so --runs N --jobs J makes N*J executions): a slow reader then uses every core.
+# Usage: scripts/fuzz.sh [SECONDS | --runs N] [--jobs J] [TARGET ...]   (default 5 s, 1 job, every target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-limit=(-max_total_time="${1:-5}")
-what="${1:-5} s"
-if [ "${1:-}" = "--runs" ]; then
-  limit=(-runs="$2")
-  what="a limit of $2 executions"
-  shift 2
-elif [ $# -gt 0 ]; then
-  shift
-fi
+limit=(-max_total_time=5)
+what="5 s"
+jobs=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --runs) limit=(-runs="$2"); what="a limit of $2 executions"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    [0-9]*) limit=(-max_total_time="$1"); what="$1 s"; shift ;;
+    *) break ;;
+  esac
+done
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --jobs needs a whole number above 0, not '$jobs'" >&2; exit 2; }
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(map object_json hand contacts grasp_json recipes mesh database)
 cmake --preset fuzz >/dev/null
@@ -27,7 +32,10 @@ base=${TMPDIR:-/tmp}
 if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then base=/dev/shm; fi
 # Third-party leaks only, each with its reason in the file.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
-findings=build/fuzz/findings
+# Large shadow regions are cleared with memset, not remapped: the same checks, and the OBJ importer's
+# 16 MiB buffer per file (assimp 5.2) then costs 12 % less.
+export ASAN_OPTIONS="clear_shadow_mmap_threshold=1099511627776${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+findings=$PWD/build/fuzz/findings
 mkdir -p "$findings"
 status=0
 for target in "${targets[@]}"; do
@@ -35,15 +43,32 @@ for target in "${targets[@]}"; do
   work="$scratch/corpus"
   mkdir "$work"
   cp tests/fuzz/corpus/"$target"/* "$work"/
-  log=build/fuzz/fuzz_$target.log
-  if TMPDIR="$scratch" build/fuzz/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096 \
-       -artifact_prefix="$findings/$target-" -print_final_stats=1 "$work" >"$log" 2>&1; then
-    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-    took=$(grep -o 'in [0-9]* second' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
-    echo "fuzz_$target: $runs executions in $took s ($what), no finding"
+  log=$PWD/build/fuzz/fuzz_$target.log
+  run=(build/fuzz/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096
+       -artifact_prefix="$findings/$target-" -print_final_stats=1)
+  rm -f build/fuzz/fuzz_"$target".job-*.log
+  if [ "$jobs" -gt 1 ]; then
+    # libFuzzer writes job K's output to fuzz-K.log in the working folder.
+    run=("$PWD/${run[0]}" "${run[@]:1}" -jobs="$jobs" -workers="$jobs")
+    ok=0
+    (cd "$scratch" && TMPDIR="$scratch" "${run[@]}" "$work" >"$log" 2>&1) || ok=1
+    for ((k = 0; k < jobs; ++k)); do
+      mv "$scratch/fuzz-$k.log" "build/fuzz/fuzz_$target.job-$k.log" 2>/dev/null || true
+    done
+    logs=(build/fuzz/fuzz_"$target".job-*.log)
   else
-    echo "fuzz_$target: FINDING (log: $log, input: $findings/$target-*)"
-    grep -E -m 20 "ERROR|SUMMARY|terminate|what\(\)|#[0-9]+ 0x" "$log" || tail -20 "$log"
+    ok=0
+    TMPDIR="$scratch" "${run[@]}" "$work" >"$log" 2>&1 || ok=1
+    logs=("$log")
+  fi
+  if [ "$ok" -eq 0 ]; then
+    runs=$(cat "${logs[@]}" | grep -a -o 'stat::number_of_executed_units: *[0-9]*' | grep -o '[0-9]*$' |
+           awk '{ s += $1 } END { print (NR ? s : "?") }')
+    took=$(grep -a -o 'in [0-9]* second' "${logs[0]}" | tail -1 | grep -o '[0-9]*' || echo "?")
+    echo "fuzz_$target: $runs executions in $took s ($what, $jobs job(s)), no finding"
+  else
+    echo "fuzz_$target: FINDING (log: ${logs[*]}, input: $findings/$target-*)"
+    cat "${logs[@]}" | grep -a -E -m 20 "ERROR|SUMMARY|terminate|what\(\)|#[0-9]+ 0x" || tail -20 "${logs[0]}"
     status=1
   fi
   rm -rf "$scratch"
