@@ -4,22 +4,29 @@
 # corpus (tests/fuzz/corpus/TARGET). Exits non-zero on any finding: a crash, a sanitizer
 # report, a leak, or an exception that is not a refusal; the input is kept in
 # build/fuzz/findings. By hand, run a million executions each: scripts/fuzz.sh --runs 1000000.
+# SECONDS and --runs N may be given together; the first limit reached ends the run.
 # --jobs J runs J fuzzing processes per target on one shared corpus, each for the whole limit
-# (so --runs N --jobs J makes N*J executions): a slow reader then uses every core.
-# Usage: scripts/fuzz.sh [SECONDS | --runs N] [--jobs J] [TARGET ...]   (default 5 s, 1 job, every target)
+# (so --runs N --jobs J makes up to N*J executions): a slow reader then uses every core.
+# --keep keeps each target's grown corpus in build/fuzz/corpus/TARGET and starts the next --keep
+# run from it (with the seeds), so a long campaign can be made of several runs.
+# Usage: scripts/fuzz.sh [SECONDS] [--runs N] [--jobs J] [--keep] [TARGET ...]
+#        (default 5 s, 1 job, a fresh copy of the seeds, every target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-limit=(-max_total_time=5)
-what="5 s"
+limit=()
+what=""
 jobs=1
+keep=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    --runs) limit=(-runs="$2"); what="a limit of $2 executions"; shift 2 ;;
+    --runs) limit+=(-runs="$2"); what="${what:+$what, }a limit of $2 executions"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
-    [0-9]*) limit=(-max_total_time="$1"); what="$1 s"; shift ;;
+    --keep) keep=1; shift ;;
+    [0-9]*) limit+=(-max_total_time="$1"); what="${what:+$what, }$1 s"; shift ;;
     *) break ;;
   esac
 done
+[ ${#limit[@]} -gt 0 ] || { limit=(-max_total_time=5); what="5 s"; }
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --jobs needs a whole number above 0, not '$jobs'" >&2; exit 2; }
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(map object_json hand contacts grasp_json recipes mesh database)
@@ -43,6 +50,8 @@ for target in "${targets[@]}"; do
   work="$scratch/corpus"
   mkdir "$work"
   cp tests/fuzz/corpus/"$target"/* "$work"/
+  kept=build/fuzz/corpus/$target
+  if [ "$keep" -eq 1 ] && [ -d "$kept" ]; then cp "$kept"/* "$work"/ 2>/dev/null || true; fi
   log=$PWD/build/fuzz/fuzz_$target.log
   run=(build/fuzz/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096
        -artifact_prefix="$findings/$target-" -print_final_stats=1)
@@ -70,6 +79,9 @@ for target in "${targets[@]}"; do
     echo "fuzz_$target: FINDING (log: ${logs[*]}, input: $findings/$target-*)"
     cat "${logs[@]}" | grep -a -E -m 20 "ERROR|SUMMARY|terminate|what\(\)|#[0-9]+ 0x" || tail -20 "${logs[0]}"
     status=1
+  fi
+  if [ "$keep" -eq 1 ]; then
+    rm -rf "$kept.new" && mkdir -p "$kept.new" && cp "$work"/* "$kept.new"/ && rm -rf "$kept" && mv "$kept.new" "$kept"
   fi
   rm -rf "$scratch"
 done
