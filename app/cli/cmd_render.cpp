@@ -1,5 +1,6 @@
 // semgrasp render: one depth view of an object as a PNG, with its shape-context histogram.
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli/commands.h"
 #include "app/cli/grasp_io.h"
@@ -12,13 +13,25 @@
 namespace semgrasp::cli {
 namespace {
 
+// The object a grasp file was made on: where it was loaded from when that still exists (a bare mesh
+// or an object folder given by path), else its name (a bundled or own object, or an older file).
+std::string graspObject(const GraspRecord& stored) {
+  std::error_code ec;
+  const std::string& source = stored.objectSource;
+  if (!source.empty() && (source.find('/') == std::string::npos || std::filesystem::exists(source, ec))) return source;
+  return stored.object;
+}
+
 // A grasp file from `semgrasp grasp --json`: redraw the hand on its object in colour.
 int renderGrasp(const Args& args) {
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   const std::string path = args.required("grasp");
   const GraspRecord stored = readGraspRecord(readFileBytes(path), path);
   const HandState state = recordState(stored, *hand, path);
-  const ObjectModel object = loadObject(stored.object, modelsDirFrom(args));
+  const ObjectModel object = loadObject(graspObject(stored), modelsDirFrom(args));
+  if (!stored.objectHash.empty() && object.contentHash != stored.objectHash)
+    throw FileError(path, "was made on another mesh of " + stored.object + " (hash " + stored.objectHash + "); " +
+                              object.info.source + " now has hash " + object.contentHash);
   WorldOptions opts;
   opts.table = stored.table;
   const GraspWorld world(hand, object.mesh, opts);

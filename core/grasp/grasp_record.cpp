@@ -27,6 +27,7 @@ json json_io::graspDocument(const GraspWorld& world, const ObjectModel& object, 
       "palm_offset, approach axis = palm +z; tactile contacts in the hand root frame";
   j["object"] = object.info.name;
   j["object_hash"] = object.mesh.contentHash();
+  if (!object.info.source.empty()) j["object_source"] = object.info.source;
   j["hand"] = hand.name();
   j["table"] = world.options().table;
   j["wrist"] = json_io::poseJson(g.grasp.state.wrist);
@@ -86,6 +87,7 @@ GraspRecord readGraspRecord(const std::string& text, const std::string& context)
     GraspRecord r;
     r.object = j.at("object").get<std::string>();
     r.objectHash = j.value("object_hash", "");
+    r.objectSource = j.value("object_source", "");
     r.hand = j.value("hand", "");
     r.table = j.value("table", true);
     r.wrist = json_io::pose(j.at("wrist"));

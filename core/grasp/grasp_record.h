@@ -20,6 +20,7 @@ inline constexpr int kGraspVersion = 1;
 // What a reader gets back: enough to redraw, compare and export the grasp.
 struct GraspRecord {
   std::string object, objectHash, hand;
+  std::string objectSource;  // how to load the object again (ObjectInfo::source); "" in older files
   bool table = true;
   Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
   std::vector<std::string> jointNames;  // the hand's reported joints, in order

@@ -95,18 +95,37 @@ Eigen::Vector3d makeCanonical(TriangleMesh& mesh, const Eigen::Matrix3d& rotatio
   return t;
 }
 
+namespace {
+
+ObjectModel withSource(ObjectModel object, std::string source) {
+  object.info.source = std::move(source);
+  return object;
+}
+
+std::string absolutePath(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  if (ec) return p.string();
+  a = a.lexically_normal();
+  if (!a.has_filename() && a.has_parent_path()) a = a.parent_path();  // "dir/." names dir
+  return a.string();
+}
+
+}  // namespace
+
 ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsDir) {
   std::error_code ec;
   const fs::path asGiven(nameOrPath);
   const fs::path bundled = fs::path(modelsDir) / "objects" / nameOrPath / "object.json";
-  if (nameOrPath.find('/') == std::string::npos && fs::exists(bundled, ec)) return loadFromJson(bundled);
+  if (nameOrPath.find('/') == std::string::npos && fs::exists(bundled, ec)) return withSource(loadFromJson(bundled), nameOrPath);
   const fs::path mine = fs::path(userModelsDir()) / "objects" / nameOrPath / "object.json";
-  if (nameOrPath.find('/') == std::string::npos && !nameOrPath.empty() && fs::exists(mine, ec)) return loadFromJson(mine);
+  if (nameOrPath.find('/') == std::string::npos && !nameOrPath.empty() && fs::exists(mine, ec))
+    return withSource(loadFromJson(mine), nameOrPath);
   if (fs::is_directory(asGiven, ec)) {
     if (!fs::exists(asGiven / "object.json", ec)) throw FileError(nameOrPath, "directory holds no object.json");
-    return loadFromJson(asGiven / "object.json");
+    return withSource(loadFromJson(asGiven / "object.json"), absolutePath(asGiven));
   }
-  if (asGiven.extension() == ".json") return loadFromJson(asGiven);
+  if (asGiven.extension() == ".json") return withSource(loadFromJson(asGiven), absolutePath(asGiven));
   if (!fs::exists(asGiven, ec)) {
     std::string known;
     for (const auto& n : listObjects(modelsDir)) known += (known.empty() ? "" : ", ") + n;
@@ -116,6 +135,7 @@ ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsD
   ObjectModel obj;
   obj.info.name = asGiven.stem().string();
   obj.info.meshPath = nameOrPath;
+  obj.info.source = absolutePath(asGiven);
   obj.mesh = loadMesh(nameOrPath, 1.0);
   obj.contentHash = obj.mesh.contentHash();
   return obj;

@@ -23,6 +23,7 @@ struct ObjectInfo {
   std::string objectClass;  // "mug", "phone", "handle", "drill", or "" if unknown
   std::string role;         // "source", "target" or "" (bare meshes)
   std::string meshPath;     // resolved path of the mesh file
+  std::string source;       // how loadObject finds it again: a bundled or own object's name, else the absolute path
   std::string attribution;  // where the geometry came from
   double scale = 1.0;       // file units -> metres
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // file axes -> canonical axes

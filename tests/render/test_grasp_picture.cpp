@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
 #include "core/contact/grasp_placement.h"
 #include "core/grasp/grasp_scene.h"
+#include "core/mesh/mesh_loader.h"
 #include "core/mesh/object_model.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp {
@@ -22,6 +26,31 @@ TEST(GraspPicture, GraspImageAndRenderFromJson) {
   EXPECT_GT(std::filesystem::file_size(dir + "/grasp_mug.png"), 10000u);
   ASSERT_EQ(cli::runSemgrasp({"render", "--grasp", json, "-o", dir + "/grasp_mug_rendered.png", "--size", "320x240"}), 0);
   EXPECT_TRUE(std::filesystem::exists(dir + "/grasp_mug_rendered.png"));
+}
+
+// A grasp made on a bare mesh named by a relative path is redrawn from another folder (the file
+// keeps the mesh's absolute path), and refused once the mesh there has changed.
+TEST(GraspPicture, ABareMeshGraspIsRedrawnFromElsewhereAndRefusedOnAChangedMesh) {
+  const std::string dir = test::tempDir("grasp-bare-mesh");
+  TriangleMesh cup = loadObject("ycb_025_mug", test::modelsDir()).mesh;
+  saveObj(cup, dir + "/cup.obj");
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const int made = cli::runSemgrasp({"grasp", "--object", "cup.obj", "--approach", "20,180", "--roll", "90", "--json", "cup.json"});
+  std::filesystem::current_path(before);
+  ASSERT_EQ(made, 0);
+  const std::string json = dir + "/cup.json";
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc.at("object"), "cup");
+  EXPECT_EQ(doc.at("object_source"), (std::filesystem::canonical(dir) / "cup.obj").string());
+  ASSERT_EQ(cli::runSemgrasp({"render", "--grasp", json, "-o", dir + "/cup.png", "--size", "320x240"}), 0);
+  EXPECT_GT(std::filesystem::file_size(dir + "/cup.png"), 1000u);
+
+  cup.scale(1.1);
+  saveObj(cup, dir + "/cup.obj");
+  EXPECT_TRUE(test::refused({"render", "--grasp", json, "-o", dir + "/cup2.png"}, 3, "was made on another mesh of cup"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/cup2.png"));
 }
 
 TEST(GraspPicture, HandBlueContactsRedTactileYellowToRed) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "core/common/error.h"
@@ -41,6 +42,26 @@ TEST(ObjectModel, BareMeshIsTakenAsMetresAndCanonical) {
   const ObjectModel o = loadObject(dir + "/m.obj", test::modelsDir());
   EXPECT_LT((o.mesh.bounds().min() - Eigen::Vector3d(0.01, 0.02, 0.03)).norm(), 1e-7) << o.mesh.bounds().min().transpose();
   EXPECT_EQ(o.info.name, "m");
+}
+
+// What a grasp file records to find its object again: a name for a bundled object, else the
+// absolute path of what was given (a folder, an object.json, a bare mesh), wherever it was given from.
+TEST(ObjectModel, ItsSourceLoadsItAgain) {
+  const std::string dir = test::tempDir("object-source");
+  saveObj(test::boxMesh({0, 0, 0}, {0.04, 0.02, 0.01}), dir + "/m.obj");
+  write(dir + "/object.json", R"({"format":"semgrasp-object","version":1,"name":"b","mesh":"m.obj"})");
+  EXPECT_EQ(loadObject("ycb_025_mug", test::modelsDir()).info.source, "ycb_025_mug");
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const ObjectModel folder = loadObject(".", test::modelsDir()), file = loadObject("./object.json", test::modelsDir()),
+                    bare = loadObject("m.obj", test::modelsDir());
+  std::filesystem::current_path(before);
+  const std::filesystem::path here = std::filesystem::canonical(dir);  // what the working folder reads as
+  EXPECT_EQ(folder.info.source, here.string());
+  EXPECT_EQ(file.info.source, (here / "object.json").string());
+  EXPECT_EQ(bare.info.source, (here / "m.obj").string());
+  for (const ObjectModel* o : {&folder, &file, &bare})
+    EXPECT_EQ(loadObject(o->info.source, test::modelsDir()).contentHash, o->contentHash) << o->info.source;
 }
 
 TEST(ObjectModel, BadDescriptionsNameTheFileAndTheProblem) {
