@@ -43,8 +43,10 @@ TriangleMesh loadMesh(const std::string& path, double scale) {
   Assimp::Importer importer;
   // Keep the file's own axes: the object's metadata states the rotation to its canonical frame.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_SortByPType);
+  // ValidateDataStructure runs before the other steps and refuses what an importer built wrong
+  // (a face with no index, an index past the vertices): Triangulate would abort on it instead.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                                     aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr) throw FileError(path, std::string("unreadable mesh: ") + importer.GetErrorString());
   if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) throw FileError(path, "file holds no mesh");
   TriangleMesh mesh;

@@ -78,6 +78,15 @@ TEST(MeshLoading, BadFilesGiveClearErrorsNamingTheFile) {
   expectFileError(dir + "/huge.obj", "scale must be a positive number", -1.0);
 }
 
+// Found by fuzz_mesh: assimp 5.2's OFF importer builds a face with no indices from these 31 bytes,
+// and its triangulation step then aborts the process. Validating the scene first refuses it.
+TEST(MeshLoading, AFaceTheImporterBuiltWrongIsRefusedNotAborted) {
+  const std::string dir = test::tempDir("mesh-importer-wrong");
+  const char bytes[] = "2 3\0\0md0mv`:\0\0\0md4\n 1 20 0\x89\xff\xdf\x92z";
+  std::ofstream(dir + "/face.off", std::ios::binary).write(bytes, sizeof bytes - 1);
+  expectFileError(dir + "/face.off", "unreadable mesh: Validation failed");
+}
+
 TEST(MeshValidation, DropsZeroAreaTrianglesAndUnusedVertices) {
   TriangleMesh m = test::boxMesh({0, 0, 0}, {1, 1, 1});
   m.vertices.emplace_back(5, 5, 5);  // unused: must not widen the bounds
