@@ -72,7 +72,7 @@ int run(const Args& args) {
     c.title = "shape context (10 d x 6 alpha x 6 beta)";
     c.width = 1080;
     for (size_t i = 0; i < f.size(); ++i) {
-      c.values.push_back(f[i]);
+      c.values.push_back(static_cast<double>(f[i]));  // features are float
       c.labels.push_back(i % 36 == 0 ? "D" + std::to_string(i / 36) : "");
     }
     drawBarChart(c).savePng(args.str("feature-png"));
