@@ -18,6 +18,21 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+ObjectModel withSource(ObjectModel object, std::string source) {
+  object.info.source = std::move(source);
+  return object;
+}
+
+std::string absolutePath(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  if (ec) return p.string();
+  a = a.lexically_normal();
+  if (!a.has_filename() && a.has_parent_path()) a = a.parent_path();  // "dir/." names dir
+  return a.string();
+}
+
 constexpr int kObjectFormatVersion = 1;
 
 Eigen::Vector3d vec3(const json& j, const std::string& file, const std::string& key) {
@@ -94,24 +109,6 @@ Eigen::Vector3d makeCanonical(TriangleMesh& mesh, const Eigen::Matrix3d& rotatio
   mesh.transform(shift);
   return t;
 }
-
-namespace {
-
-ObjectModel withSource(ObjectModel object, std::string source) {
-  object.info.source = std::move(source);
-  return object;
-}
-
-std::string absolutePath(const fs::path& p) {
-  std::error_code ec;
-  fs::path a = fs::absolute(p, ec);
-  if (ec) return p.string();
-  a = a.lexically_normal();
-  if (!a.has_filename() && a.has_parent_path()) a = a.parent_path();  // "dir/." names dir
-  return a.string();
-}
-
-}  // namespace
 
 ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsDir) {
   std::error_code ec;
