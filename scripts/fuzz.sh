@@ -29,9 +29,16 @@ done
 [ ${#limit[@]} -gt 0 ] || { limit=(-max_total_time=5); what="5 s"; }
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --jobs needs a whole number above 0, not '$jobs'" >&2; exit 2; }
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(map object_json hand contacts grasp_json recipes mesh database)
+all_targets=(map object_json hand contacts grasp_json recipes mesh database)
+[ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
+for target in "${targets[@]}"; do
+  [[ " ${all_targets[*]} " == *" $target "* ]] ||
+    { echo "fuzz.sh: no fuzz target '$target'; there are: ${all_targets[*]}" >&2; exit 2; }
+done
+build=build/fuzz
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "$(nproc)"
+# Only the fuzz targets (and what they link), not the rest of the tree.
+cmake --build --preset fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 # Inputs are written to a tmpfs where there is one: SQLite's syncs and the file writes then cost
 # nothing (fuzz_database runs 2.5 times as many inputs as on disk).
 # Each target gets a scratch folder of its own there, removed after it.
@@ -42,7 +49,7 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 # Large shadow regions are cleared with memset, not remapped: the same checks, and the OBJ importer's
 # 16 MiB buffer per file (assimp 5.2) then costs 12 % less.
 export ASAN_OPTIONS="clear_shadow_mmap_threshold=1099511627776${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-findings=$PWD/build/fuzz/findings
+findings=$PWD/$build/findings
 mkdir -p "$findings"
 status=0
 for target in "${targets[@]}"; do
@@ -50,21 +57,21 @@ for target in "${targets[@]}"; do
   work="$scratch/corpus"
   mkdir "$work"
   cp tests/fuzz/corpus/"$target"/* "$work"/
-  kept=build/fuzz/corpus/$target
+  kept=$build/corpus/$target
   if [ "$keep" -eq 1 ] && [ -d "$kept" ]; then cp "$kept"/* "$work"/ 2>/dev/null || true; fi
-  log=$PWD/build/fuzz/fuzz_$target.log
-  run=(build/fuzz/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096
+  log=$PWD/$build/fuzz_$target.log
+  run=("$build"/tests/fuzz/fuzz_"$target" "${limit[@]}" -timeout=20 -rss_limit_mb=4096
        -artifact_prefix="$findings/$target-" -print_final_stats=1)
-  rm -f build/fuzz/fuzz_"$target".job-*.log
+  rm -f "$build"/fuzz_"$target".job-*.log
   if [ "$jobs" -gt 1 ]; then
     # libFuzzer writes job K's output to fuzz-K.log in the working folder.
     run=("$PWD/${run[0]}" "${run[@]:1}" -jobs="$jobs" -workers="$jobs")
     ok=0
     (cd "$scratch" && TMPDIR="$scratch" "${run[@]}" "$work" >"$log" 2>&1) || ok=1
     for ((k = 0; k < jobs; ++k)); do
-      mv "$scratch/fuzz-$k.log" "build/fuzz/fuzz_$target.job-$k.log" 2>/dev/null || true
+      mv "$scratch/fuzz-$k.log" "$build/fuzz_$target.job-$k.log" 2>/dev/null || true
     done
-    logs=(build/fuzz/fuzz_"$target".job-*.log)
+    logs=("$build"/fuzz_"$target".job-*.log)
   else
     ok=0
     TMPDIR="$scratch" "${run[@]}" "$work" >"$log" 2>&1 || ok=1
