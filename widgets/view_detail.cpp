@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/features/shape_context.h"
+#include "core/render/depth_image.h"
 #include "core/render/depth_renderer.h"
 #include "core/geometry/view_sphere.h"
 
@@ -14,26 +15,11 @@ namespace {
 constexpr double kMargin = 8.0;  // px around and between the parts
 const QColor kBar(52, 101, 164);  // as core's bar chart
 
-// Light green (near) to red (far) over the object's own depth range, background black: the
-// colouring of saveDepthPng and the paper's Fig. 4.
+// The core's depth colouring (depthFalseColour), as a QImage.
 QImage depthToImage(const DepthImage& d) {
-  QImage out(d.camera.width, d.camera.height, QImage::Format_RGB32);
-  out.fill(Qt::black);
-  float lo = 1e30f, hi = 0.0f;
-  for (const float z : d.depth)
-    if (z > 0.0f) {
-      lo = std::min(lo, z);
-      hi = std::max(hi, z);
-    }
-  for (int v = 0; v < d.camera.height; ++v)
-    for (int u = 0; u < d.camera.width; ++u) {
-      const float z = d.at(u, v);
-      if (z <= 0.0f) continue;
-      const float t = hi > lo ? (z - lo) / (hi - lo) : 0.0f;
-      out.setPixel(u, v, qRgb(static_cast<int>(120 + 135 * t), static_cast<int>(230 * (1 - t) + 20),
-                              static_cast<int>(60 * (1 - t))));
-    }
-  return out;
+  const RgbImage rgb = depthFalseColour(d);
+  return QImage(rgb.data(), rgb.width(), rgb.height(), 3 * rgb.width(), QImage::Format_RGB888)
+      .convertToFormat(QImage::Format_RGB32);
 }
 
 // The fresh feature as bars, the map's stored value of each bin as a black tick on it (they

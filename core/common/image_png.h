@@ -16,6 +16,8 @@ class RgbImage {
   // Text in a built-in 5x7 pixel font (digits, letters, a few signs), scaled by `scale`.
   void drawText(int x, int y, const std::string& text, int scale, uint8_t r, uint8_t g, uint8_t b);
   void savePng(const std::string& path) const;  // atomic
+  // The pixels, row-major, 3 bytes (r, g, b) each, rows not padded: for handing to a GUI toolkit.
+  const uint8_t* data() const { return px_.data(); }
 
  private:
   int w_, h_;

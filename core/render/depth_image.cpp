@@ -10,7 +10,7 @@ size_t DepthImage::hitCount() const {
   return static_cast<size_t>(std::count_if(depth.begin(), depth.end(), [](float d) { return d > 0.0f; }));
 }
 
-void saveDepthPng(const DepthImage& image, const std::string& path) {
+RgbImage depthFalseColour(const DepthImage& image) {
   float lo = 1e30f, hi = 0.0f;
   for (const float d : image.depth) {
     if (d > 0.0f) {
@@ -24,13 +24,14 @@ void saveDepthPng(const DepthImage& image, const std::string& path) {
     for (int u = 0; u < w; ++u) {
       const float d = image.at(u, v);
       if (d <= 0.0f) continue;
-      // Light green (near) to red (far), as the paper's Fig. 4.
       const float t = hi > lo ? (d - lo) / (hi - lo) : 0.0f;
       out.set(u, v, static_cast<uint8_t>(120 + 135 * t), static_cast<uint8_t>(230 * (1 - t) + 20),
               static_cast<uint8_t>(60 * (1 - t)));
     }
   }
-  out.savePng(path);
+  return out;
 }
+
+void saveDepthPng(const DepthImage& image, const std::string& path) { depthFalseColour(image).savePng(path); }
 
 }  // namespace semgrasp

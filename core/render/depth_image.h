@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/common/image_png.h"
 #include "core/geometry/camera.h"
 
 namespace semgrasp {
@@ -19,7 +20,12 @@ struct DepthImage {
   Eigen::Vector3d point(int u, int v) const { return camera.pixelRay(u, v) * at(u, v); }
 };
 
-// Writes a false-colour PNG (near = light, far = dark, background black), for looking at.
+// The depth in false colour, for looking at: light green (near) to red (far) over the image's own
+// depth range, as the paper's Fig. 4; background black. The one colouring of depth in SemGrasp:
+// the PNGs and the app's view detail both show it.
+RgbImage depthFalseColour(const DepthImage& image);
+
+// depthFalseColour written as a PNG (atomically).
 void saveDepthPng(const DepthImage& image, const std::string& path);
 
 }  // namespace semgrasp
