@@ -8,6 +8,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
+#include "core/contact/view_sphere_approach.h"
 #include "core/grasp/grasp_record.h"
 
 namespace semgrasp::cli {
@@ -82,14 +83,13 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
   } else {
     const auto [lat, lon] = args.pair("approach");
     const Eigen::AlignedBox3d box = object.mesh.bounds();
-    const double radius = 0.5 * box.diagonal().norm();
     Eigen::Vector3d aim = box.center();
     if (args.has("aim")) {
       const auto v = numbers(args.str("aim"), "--aim");
       if (v.size() != 3) throw UsageError("--aim takes 3 numbers: x,y,z in metres, object frame");
       aim = Eigen::Vector3d(v[0], v[1], v[2]);
     }
-    const double distance = args.number("distance", radius + 0.12 + (aim - box.center()).norm());
+    const double distance = args.number("distance", approachStartDistance(box, aim));
     if (!(distance > 0) || !std::isfinite(distance)) throw InvalidArgument("--distance must be a positive number of metres");
     const double rollDeg = args.number("roll", 0.0);
     wrist = wristOnViewSphere(hand, aim, {lat, lon}, distance, rollDeg * M_PI / 180.0);

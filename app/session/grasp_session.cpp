@@ -2,7 +2,7 @@
 
 #include <QMetaObject>
 
-#include "core/contact/grasp_placement.h"
+#include "core/contact/view_sphere_approach.h"
 
 namespace semgrasp::app {
 
@@ -41,11 +41,10 @@ void GraspSession::setPregrasp(const HandState& state) {
 void GraspSession::placeOn(const ViewDirection& dir) {
   if (!object_) return;
   const Eigen::AlignedBox3d box = object_->mesh.bounds();
-  const double radius = 0.5 * box.diagonal().norm();
-  HandState s = hand_->stateFromDofs(wristOnViewSphere(*hand_, box.center(), dir, radius + 0.12, M_PI / 2),
-                                     Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())));
-  approachToContact(*world_, s, radius + 0.12, 0.5e-3, nullptr);
-  setPregrasp(s);
+  // Aimed at the box centre, rolled a quarter-turn, stopped 0.5 mm short: the app's start pose.
+  const ViewSphereApproach a{dir, box.center(), M_PI / 2, approachStartDistance(box, box.center())};
+  setPregrasp(approachFromViewSphere(*world_, a, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())),
+                                     0.5e-3));
 }
 
 void GraspSession::close() {

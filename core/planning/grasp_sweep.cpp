@@ -7,7 +7,7 @@
 
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
-#include "core/contact/grasp_placement.h"
+#include "core/contact/view_sphere_approach.h"
 #include "core/grasp/task_constraints.h"
 
 namespace semgrasp {
@@ -15,7 +15,6 @@ namespace semgrasp {
 namespace {
 
 constexpr double kAimMergeM = 0.005;    // aims closer than this are one aim
-constexpr double kStartClearM = 0.12;   // the palm starts this far outside the bounding sphere
 
 void requireFinite(const std::vector<double>& v, const char* what) {
   if (v.empty()) throw InvalidArgument(std::string("sweep grid: ") + what + " needs at least one value");
@@ -94,16 +93,13 @@ std::vector<SweepPose> sweepPoses(const ObjectModel& object, const SweepParams& 
 GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params) {
   const HandModel& hand = world.hand();
   const Eigen::AlignedBox3d box = world.object().mesh().bounds();
-  const double distance = 0.5 * box.diagonal().norm() + kStartClearM + (pose.aim - box.center()).norm();
-  const Eigen::Isometry3d wrist = wristOnViewSphere(hand, pose.aim, pose.direction, distance, pose.rollDeg * M_PI / 180.0);
   Eigen::VectorXd dofs(static_cast<Eigen::Index>(hand.dofs().size()));
   for (size_t d = 0; d < hand.dofs().size(); ++d) {
     const HandDof& dof = hand.dofs()[d];
     dofs[static_cast<Eigen::Index>(d)] = std::clamp(dof.closes ? pose.flexRad : pose.spreadRad, dof.lower, dof.upper);
   }
-  HandState s = hand.stateFromDofs(wrist, dofs);
-  approachToContact(world, s, distance, params.autoGrasp.contactDistance, nullptr);
-  return closeAndEvaluate(world, s, params);
+  const ViewSphereApproach a{pose.direction, pose.aim, pose.rollDeg * M_PI / 180.0, approachStartDistance(box, pose.aim)};
+  return closeAndEvaluate(world, approachFromViewSphere(world, a, dofs, params.autoGrasp.contactDistance), params);
 }
 
 SweepResult sweepGrasps(std::shared_ptr<const HandModel> hand, const ObjectModel& object, const std::vector<std::string>& tasks,
