@@ -80,8 +80,10 @@ for target in "${targets[@]}"; do
   if [ "$ok" -eq 0 ]; then
     runs=$(cat "${logs[@]}" | grep -a -o 'stat::number_of_executed_units: *[0-9]*' | grep -o '[0-9]*$' |
            awk '{ s += $1 } END { print (NR ? s : "?") }')
-    took=$(grep -a -o 'in [0-9]* second' "${logs[0]}" | tail -1 | grep -o '[0-9]*' || echo "?")
-    echo "fuzz_$target: $runs executions in $took s ($what, $jobs job(s)), no finding"
+    # The run took as long as its slowest job.
+    took=$(cat "${logs[@]}" | grep -a -o 'Done [0-9]* runs in [0-9]* second' | grep -o '[0-9]* second' |
+           grep -o '[0-9]*' | sort -n | tail -1 || true)
+    echo "fuzz_$target: $runs executions in ${took:-?} s ($what, $jobs job(s)), no finding"
   else
     echo "fuzz_$target: FINDING (log: ${logs[*]}, input: $findings/$target-*)"
     cat "${logs[@]}" | grep -a -E -m 20 "ERROR|SUMMARY|terminate|what\(\)|#[0-9]+ 0x" || tail -20 "${logs[0]}"
