@@ -1,8 +1,8 @@
 #pragma once
 // A pre-grasp from outside the object: the palm on the view sphere around an aim point (the frame
 // of wristOnViewSphere), the joints set, then the hand moved in along its approach axis (+z) until
-// it touches. The planner's sweep, `semgrasp grasp --approach` and the app's "place hand" all start
-// a hand this way, so they start it at the same distance.
+// it touches. The planner's sweep and the app's "place hand" call it; `semgrasp grasp --approach`
+// takes its default start distance from it and moves in the same way (runGrasp).
 #include <Eigen/Geometry>
 
 #include "core/contact/grasp_world.h"
@@ -10,8 +10,8 @@
 
 namespace semgrasp {
 
-// The palm starts this far outside the object's bounding sphere (metres), so an open hand is clear
-// of the object from every direction before it moves in.
+// The palm starts this far outside the object's bounding sphere (metres), so the open hand starts
+// clear of the object (the test checks it from five directions on the mug) and then moves in.
 constexpr double kApproachClearM = 0.12;
 
 // The palm's start distance from `aim` (metres): the bounding sphere's radius, plus
