@@ -81,8 +81,8 @@ for target in "${targets[@]}"; do
     runs=$(cat "${logs[@]}" | grep -a -o 'stat::number_of_executed_units: *[0-9]*' | grep -o '[0-9]*$' |
            awk '{ s += $1 } END { print (NR ? s : "?") }')
     # The run took as long as its slowest job.
-    took=$(cat "${logs[@]}" | grep -a -o 'Done [0-9]* runs in [0-9]* second' | grep -o '[0-9]* second' |
-           grep -o '[0-9]*' | sort -n | tail -1 || true)
+    took=$(cat "${logs[@]}" | grep -a -o 'Done [0-9]* runs in [0-9]* second' |
+           awk '$5 > m { m = $5 } END { if (NR) print m }' || true)
     echo "fuzz_$target: $runs executions in ${took:-?} s ($what, $jobs job(s)), no finding"
   else
     echo "fuzz_$target: FINDING (log: ${logs[*]}, input: $findings/$target-*)"

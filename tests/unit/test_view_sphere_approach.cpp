@@ -1,5 +1,5 @@
 // The one start of a hand from outside the object (approachFromViewSphere): clear at its start
-// distance from every direction, then moved in to contact along the approach axis.
+// distance from five directions around the mug, then moved in to contact along the approach axis.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +30,7 @@ TEST(ViewSphereApproach, TheStartDistanceIsTheBoundingRadiusPlusTheClearancePlus
   EXPECT_NEAR(approachStartDistance(box, box.center() + Eigen::Vector3d(0, 0.05, 0)), radius + kApproachClearM + 0.05, 1e-12);
 }
 
-TEST(ViewSphereApproach, StartsClearAndStopsWithinTheGapFromEveryDirection) {
+TEST(ViewSphereApproach, StartsClearAndStopsWithinTheGapFromFiveDirections) {
   const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
   const GraspWorld world(test::barrett(), mug.mesh, {});
   const Eigen::AlignedBox3d box = mug.mesh.bounds();
