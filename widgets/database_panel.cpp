@@ -26,7 +26,7 @@ DatabasePanel::DatabasePanel(QWidget* parent) : QWidget(parent) {
   object_->setObjectName("dbObject");
   label_ = new QComboBox(this);
   label_->setObjectName("dbLabel");
-  table_ = makeRowTable(this, "dbGrasps", {"id", "object", "label", "rank", "ε", "eq. 1 distance"});
+  table_ = makeRowTable(this, "dbGrasps", {"id", "object", "label", "rank", "ε", "eq. 1 distance", "robustness"});
   preview_ = new QPushButton("Preview", this);
   preview_->setObjectName("dbPreview");
   export_ = new QPushButton("Export JSON…", this);
@@ -113,6 +113,7 @@ void DatabasePanel::filter() {
     table_->setItem(r, 3, new QTableWidgetItem(QString::number(g.rank)));
     table_->setItem(r, 4, new QTableWidgetItem(QString::number(g.epsilon, 'f', 4)));
     table_->setItem(r, 5, new QTableWidgetItem(QString::number(g.distance, 'f', 4)));
+    table_->setItem(r, 6, new QTableWidgetItem(g.robustness >= 0.0 ? QString::number(g.robustness, 'f', 2) : QString("–")));
   }
 }
 

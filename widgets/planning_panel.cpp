@@ -31,7 +31,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);
-  table_ = makeRowTable(this, "planResults", {"rank", "ε", "volume", "eq. 1 distance", "task"});
+  table_ = makeRowTable(this, "planResults", {"rank", "ε", "robustness", "volume", "eq. 1 distance", "task"});
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   auto* form = new QFormLayout;
@@ -90,11 +90,15 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
     const PlanRow& p = rows[static_cast<size_t>(r)];
     table_->setItem(r, 0, new QTableWidgetItem(QString::number(r + 1)));
     table_->setItem(r, 1, new QTableWidgetItem(QString::number(p.epsilon, 'f', 4)));
-    table_->setItem(r, 2, new QTableWidgetItem(QString::number(p.volume, 'g', 4)));
-    table_->setItem(r, 3, new QTableWidgetItem(std::isfinite(p.distance) ? QString::number(p.distance, 'f', 4) : QString("∞")));
+    // Robustness: the share of re-executions under pose error that held and fit ("–": not measured).
+    auto* robust = new QTableWidgetItem(p.robustness >= 0.0 ? QString::number(p.robustness, 'f', 2) : QString("–"));
+    robust->setToolTip("re-executions with the wrist moved by a seeded pose error that stayed stable and fitting");
+    table_->setItem(r, 2, robust);
+    table_->setItem(r, 3, new QTableWidgetItem(QString::number(p.volume, 'g', 4)));
+    table_->setItem(r, 4, new QTableWidgetItem(std::isfinite(p.distance) ? QString::number(p.distance, 'f', 4) : QString("∞")));
     auto* task = new QTableWidgetItem(p.constraintOk ? "holds" : "FAILS");
     task->setToolTip(p.constraint);
-    table_->setItem(r, 4, task);
+    table_->setItem(r, 5, task);
   }
   table_->clearSelection();
   summary_->setText(summary);

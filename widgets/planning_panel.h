@@ -1,7 +1,8 @@
 #pragma once
 // Planning on a target: pick the target and the task, run (Plan) or sweep the ceiling (Search),
 // watch the progress, cancel; the ranked
-// results (rank, epsilon, eq. 1 distance, whether the task constraint holds) appear in a table.
+// results (rank, epsilon, robustness, volume, eq. 1 distance, whether the task constraint holds)
+// appear in a table.
 // The panel only shows and asks; its owner runs the planner off the GUI thread.
 #include <QStringList>
 #include <QWidget>
@@ -17,6 +18,7 @@ namespace semgrasp::widgets {
 
 struct PlanRow {
   double epsilon = 0.0, volume = 0.0, distance = 0.0;
+  double robustness = -1.0;  // -1: not measured
   bool constraintOk = false;
   QString constraint;
 };

@@ -11,8 +11,10 @@ namespace semgrasp::cli {
 namespace {
 
 void printRow(const DbGrasp& g) {
-  std::printf("  id %-5lld %-22s %-15s rank %d  epsilon %.4f  volume %.4g  distance %.4f  plan %lld  %s\n",
-              static_cast<long long>(g.id), g.object.c_str(), g.label.c_str(), g.rank, g.epsilon, g.volume, g.distance,
+  char robust[16] = "-";
+  if (g.robustness >= 0.0) std::snprintf(robust, sizeof robust, "%.2f", g.robustness);
+  std::printf("  id %-5lld %-22s %-15s rank %d  epsilon %.4f  robustness %s  volume %.4g  distance %.4f  plan %lld  %s\n",
+              static_cast<long long>(g.id), g.object.c_str(), g.label.c_str(), g.rank, g.epsilon, robust, g.volume, g.distance,
               static_cast<long long>(g.planId), g.createdUtc.c_str());
 }
 

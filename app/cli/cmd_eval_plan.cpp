@@ -49,6 +49,7 @@ int run(const Args& args) {
   tp.planner.offsetWeight = args.number("offset-weight", tp.planner.offsetWeight);
   tp.planner.samples = args.integer("samples", tp.planner.samples);
   tp.planner.partWeight = args.number("part-weight", tp.planner.partWeight);
+  readMarginOptions(args, tp.planner);
   tp.partsMode = args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : "source";
   tp.ceiling = !args.flag("no-ceiling");
   {  // the ceiling's grid: --ceiling-lats etc., read as search reads its own options
@@ -66,15 +67,21 @@ int run(const Args& args) {
   const PlanTable t = runPlanTable(maps, modelsDirFrom(args), hand, tp);
   std::printf("%d of %d (target, task, yaw) rows have both top grasps stable, fitting the task, in under %g s\n", t.fullRows,
               t.totalRows, tp.barSeconds);
-  if (tp.ceiling)
+  if (tp.ceiling) {
     std::printf("%d of the %d rows whose ceiling holds at least 2 fitting grasps meet that bar (planning %.0f s, ceilings %.0f s)\n",
                 t.servedRows, t.servableRows, t.planSeconds, t.ceilingSeconds);
+    std::printf("%d of %d rows also have both top grasps at %.0f %% or more of the ceiling's best epsilon and robustness %.2f or more\n",
+                t.strongRows, t.totalRows, 100.0 * tp.marginBar, tp.robustnessBar);
+  }
   if (args.has("json"))
     writeJson(args.str("json"), {{"rows", t.rows},
                                  {"all_ok", t.fullRows},
                                  {"total", t.totalRows},
                                  {"servable", t.servableRows},
                                  {"served", t.servedRows},
+                                 {"strong", t.strongRows},
+                                 {"margin_bar", tp.marginBar},
+                                 {"robustness_bar", tp.robustnessBar},
                                  {"part_prior", tp.partsMode},
                                  {"plan_seconds", t.planSeconds},
                                  {"ceiling_seconds", t.ceilingSeconds}});
@@ -95,6 +102,7 @@ Options evalPlanOptions() {
                  Option("target-parts", "", "", "the planner reads the target's own part regions").inGroup("parts"),
                  Option("no-parts", "", "", "the planner reads no part regions").inGroup("parts"),
                  {"no-ceiling", "", "", "skip the ceilings"}} +
+         marginOptions() +
          ceilingOptions() + Options{{"json", "FILE", "", "write the rows as JSON"}, modelsOption(), handOption()};
 }
 

@@ -5,8 +5,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
+#include "app/cli/robustness_io.h"
 #include "core/common/error.h"
 #include "core/grasp/task_constraints.h"
+#include "core/planning/plan_report.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -29,6 +31,21 @@ int run(const Args& args) {
     j["constraint_ok"] = c.ok;
     j["constraint"] = c.detail;
   }
+  const RobustnessParams rp = robustnessParams(args, 0);
+  if (rp.tries > 0) {
+    // Re-executed from the pre-grasp's posture; with --task, held means stable and fitting.
+    FitTest fits;
+    if (args.has("task"))
+      fits = [&](const HandState& s, const std::vector<Contact>& c) {
+        return checkTaskConstraint(args.str("task"), object, *hand, s, c).ok;
+      };
+    const Robustness r = measureRobustness(world, g.grasp.state, hand->dofsOf(pre.state), params, rp, fits);
+    std::printf("robustness %.2f: %d of %d re-executions held (%s), %d stable, mean epsilon %.4f; %s\n", r.fraction(), r.held,
+                r.tries, args.has("task") ? "stable and fitting the task" : "stable", r.stable, r.meanEpsilon,
+                describeRobustness(rp).c_str());
+    j["robustness"] = {{"fraction", r.fraction()}, {"held", r.held}, {"stable", r.stable}, {"tries", r.tries},
+                       {"mean_epsilon", r.meanEpsilon}, {"model", nlohmann::json::parse(robustnessModelJson(rp))}};
+  }
   if (args.has("json")) {
     writeJson(args.str("json"), j);
     std::printf("grasp -> %s\n", args.str("json").c_str());
@@ -46,7 +63,8 @@ int run(const Args& args) {
 SEMGRASP_COMMAND(CommandInfo{
     "grasp", "close the Barrett hand on an object: joints, contacts, 96 tactile readings, epsilon, volume",
     {{Options{{"object", "OBJECT", "", "the object to grasp", true}} + pregraspOptions() +
-      Options{{"task", "LABEL", "", "also check the task's constraint"},
+      Options{{"task", "LABEL", "", "also check the task's constraint"}} + robustnessOptions(0) +
+      Options{
               {"json", "FILE", "", "write the grasp document"},
               {"image", "PNG", "", "picture of the grasp"},
               Option("size", "WxH", "900x700", "its size in pixels").under("image"),
@@ -54,7 +72,9 @@ SEMGRASP_COMMAND(CommandInfo{
               handOption()}}},
     "--approach: palm on the view sphere (degrees; lat 0 = horizon), approach axis at the object's centre,\n"
     "moved in along it until the hand touches; --pose: wrist (hand root link) pose in the object frame, used as is.\n"
-    "--task: also check a task's constraint (pour-water, answer-call, pull-push, push-sideways, hold-and-drill).",
+    "--task: also check a task's constraint (pour-water, answer-call, pull-push, push-sideways, hold-and-drill).\n"
+    "--robustness N: re-execute the grasp N times with the wrist moved by a seeded error (--pose-error), backed off,\n"
+    "moved in to contact and closed; the fraction that stays stable (and, with --task, fits) is its robustness.",
     run});
 
 }  // namespace

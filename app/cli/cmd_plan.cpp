@@ -8,6 +8,7 @@
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
 #include "app/cli/plan_io.h"
+#include "app/cli/robustness_io.h"
 #include "core/common/error.h"
 #include "core/map/approach_methods.h"
 #include "core/database/grasp_database.h"
@@ -38,6 +39,7 @@ int run(const Args& args) {
   p.offsetWeight = args.number("offset-weight", p.offsetWeight);
   p.table = !args.flag("no-table");
   p.grasp = graspEvalParams(args);
+  readMarginOptions(args, p);
   if (args.has("initial")) {
     const auto [lat, lon] = args.pair("initial");
     p.initial = {lat, lon};
@@ -80,8 +82,9 @@ Options planOptions() {
                  {"method", "NAME", kDefaultPlanMethod, "the approach estimator (as eval-approach --method)"},
                  {"alpha", "M_PER_RAD", numberText(p.alpha), "eq. 1 joint weight, metres per radian"},
                  {"offset-weight", "W", numberText(p.offsetWeight), "annealing energy per squared wrist offset (over its range)"},
-                 {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"},
-                 Option("target-parts", "", "", "read the target's own part regions").inGroup("parts"),
+                 {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"}} +
+         marginOptions() +
+         Options{Option("target-parts", "", "", "read the target's own part regions").inGroup("parts"),
                  Option("no-parts", "", "", "read no part regions").inGroup("parts"),
                  frictionOption(),
                  {"no-table", "", "", "no table: the target floats instead of standing on z = 0"},

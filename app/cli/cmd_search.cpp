@@ -39,14 +39,33 @@ int run(const Args& args) {
   const TaskSweep& t = r.tasks.front();
   std::printf("%s%ld of %ld closed, %ld stable (epsilon > 0), ", r.cancelled ? "interrupted: " : "", r.closed, r.total, r.stable);
   if (t.checkable)
-    std::printf("%ld stable and fitting %s; %.1f s\n", t.fitting, task.c_str(), r.seconds);
+    std::printf("%ld stable and fitting %s; refinement: %ld more of %ld closes; best epsilon %.4f (the grid alone %.4f), "
+                "best robustness %.2f; %.1f s\n",
+                t.fitting, task.c_str(), t.refinedFitting, t.refined, t.bestEpsilon(), t.gridBestEpsilon, t.bestRobustness(), r.seconds);
   else
     std::printf("fit not checkable (%s has no part regions for %s); %.1f s\n", object.info.name.c_str(), task.c_str(), r.seconds);
   for (size_t i = 0; i < t.best.size(); ++i) {
     const SweptGrasp& g = t.best[i];
-    std::printf("  #%zu epsilon %.4f  --approach %.1f,%.1f --roll %.1f --spread %.2f --flex %.2f --aim %.4f,%.4f,%.4f  (%s)\n",
-                i + 1, g.outcome.quality.epsilon, g.pose.direction.latDeg, g.pose.direction.lonDeg, g.pose.rollDeg,
-                g.pose.spreadRad, g.pose.flexRad, g.pose.aim.x(), g.pose.aim.y(), g.pose.aim.z(), g.constraint.c_str());
+    char rob[32] = "-";
+    if (g.robustness >= 0.0) std::snprintf(rob, sizeof rob, "%.2f", g.robustness);
+    if (g.foundBy == "grid") {
+      std::printf("  #%zu epsilon %.4f  robustness %s  --approach %.1f,%.1f --roll %.1f --spread %.2f --flex %.2f --aim %.4f,%.4f,%.4f  (%s)\n",
+                  i + 1, g.outcome.quality.epsilon, rob, g.pose.direction.latDeg, g.pose.direction.lonDeg, g.pose.rollDeg,
+                  g.pose.spreadRad, g.pose.flexRad, g.pose.aim.x(), g.pose.aim.y(), g.pose.aim.z(), g.constraint.c_str());
+      continue;
+    }
+    // A refined grasp closes from its own pre-grasp, given as a wrist pose and joints.
+    const Eigen::Quaterniond q(g.start.wrist.linear());
+    const Eigen::Vector3d w = g.start.wrist.translation();
+    std::string joints;
+    for (int ji : hand->reportedJoints()) {
+      char b[24];
+      std::snprintf(b, sizeof b, "%s%.4f", joints.empty() ? "" : ",", g.start.joints[hand->joints()[static_cast<size_t>(ji)].stateIndex]);
+      joints += b;
+    }
+    std::printf("  #%zu epsilon %.4f  robustness %s  (%s) --pose %.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f --joints %s  (%s)\n", i + 1,
+                g.outcome.quality.epsilon, rob, g.foundBy.c_str(), w.x(), w.y(), w.z(), q.w(), q.x(), q.y(), q.z(), joints.c_str(),
+                g.constraint.c_str());
   }
   WorldOptions wo;
   wo.table = p.table;

@@ -3,9 +3,34 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/robustness_io.h"
+#include "core/common/error.h"
 #include "core/geometry/view_sphere.h"
 
 namespace semgrasp::cli {
+
+Options marginOptions() {
+  const PlannerParams p;
+  return Options{{"refine-rounds", "N", std::to_string(p.refineRounds), "rounds of small moves around the strongest grasps predicted to fit"},
+                 {"refine-size", "N", std::to_string(p.refineSize), "closes per refinement round"},
+                 {"robust-candidates", "N", std::to_string(p.robustCandidates),
+                  "the strongest grasps predicted to fit whose robustness is measured and ranked on"},
+                 {"similarity-weight", "W", numberText(p.similarityWeight),
+                  "ranking: margin x robustness units per metre of eq. 1 + part term"},
+                 {"no-margin-centres", "", "", "centre the sampled rounds by eq. 1, not by epsilon"}} +
+         robustnessOptions(p.robustness.tries);
+}
+
+void readMarginOptions(const Args& args, PlannerParams& p) {
+  p.refineRounds = args.integer("refine-rounds", p.refineRounds);
+  p.refineSize = args.integer("refine-size", p.refineSize);
+  p.robustCandidates = args.integer("robust-candidates", p.robustCandidates);
+  p.similarityWeight = args.number("similarity-weight", p.similarityWeight);
+  p.centreOnMargin = !args.flag("no-margin-centres");
+  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustCandidates < 0)
+    throw UsageError("--refine-rounds, --refine-size and --robust-candidates must not be negative");
+  p.robustness = robustnessParams(args, p.robustness.tries);
+}
 
 void printPlan(const PlanReport& rep, const ObjectModel& target, const std::string& task, double yaw, const PlannerParams& p) {
   const PlanResult& r = rep.result;
@@ -16,16 +41,26 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);
   std::printf("  %ld sampled pre-grasps, %ld annealing states (%ld collided, %ld backed off free); %ld closed, %ld with contacts, "
-              "%ld stable, %ld predicted to fit; %.1f s\n",
+              "%ld stable, %ld predicted to fit; %ld refinement closes, %ld re-executions; %.1f s\n",
               r.stats.samples, r.stats.states, r.stats.collisions, r.stats.backedOff, r.stats.closed, r.stats.withContacts,
-              r.stats.stable, r.stats.predictedFit, r.seconds);
+              r.stats.stable, r.stats.predictedFit, r.stats.refined, r.stats.reexecuted, r.seconds);
+  if (p.robustness.tries > 0) std::printf("  robustness: %s\n", describeRobustness(seededRobustness(p.robustness, p.seed)).c_str());
   const nlohmann::json doc = nlohmann::json::parse(rep.json);
   const std::string mode = doc.at("part_prior").at("mode").get<std::string>();
   std::printf("  part prior: %s (%s)\n", mode.c_str(), doc.at("part_prior").at("note").get<std::string>().c_str());
+  auto fraction = [](double v) {
+    char buf[16];
+    if (v < 0.0) return std::string("-");
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return std::string(buf);
+  };
   for (size_t i = 0; i < r.grasps.size(); ++i) {
-    std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  task %s (%s)\n", i + 1, r.grasps[i].outcome.quality.epsilon,
-                r.grasps[i].outcome.quality.volume, r.grasps[i].distance,
-                !rep.checkable ? "not checkable" : rep.checks[i].ok ? "holds" : "FAILS", rep.checks[i].detail.c_str());
+    const PlannedGrasp& g = r.grasps[i];
+    const double checked = i < rep.checkedRobustness.size() ? rep.checkedRobustness[i] : -1.0;
+    std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  eps/best %.2f  robustness %s (by its own parts %s)  task %s (%s)\n",
+                i + 1, g.outcome.quality.epsilon, g.outcome.quality.volume, g.distance, g.margin, fraction(g.robustness).c_str(),
+                fraction(checked).c_str(), !rep.checkable ? "not checkable" : rep.checks[i].ok ? "holds" : "FAILS",
+                rep.checks[i].detail.c_str());
   }
   if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());
 }

@@ -2,9 +2,16 @@
 // A planning report (core/planning/plan_report.h) printed as `semgrasp plan` does.
 #include <string>
 
+#include "app/cli/args.h"
+#include "app/cli/options.h"
 #include "core/planning/plan_report.h"
 
 namespace semgrasp::cli {
+
+// The planner's margin options, shared by plan and eval-plan: --refine-rounds, --refine-size,
+// --robust-candidates, --similarity-weight, --no-margin-centres, and robustnessOptions.
+Options marginOptions();
+void readMarginOptions(const Args& args, PlannerParams& p);
 
 void printPlan(const PlanReport& report, const ObjectModel& target, const std::string& task, double yawDeg,
                const PlannerParams& params);

@@ -19,6 +19,8 @@ struct PlanTableParams {
   std::string method = kDefaultPlanMethod;
   std::string imageDir;   // when set: IMAGE_DIR/TARGET_TASK_yawY_N.png for grasps 1 and 2 of every row
   double barSeconds = 10.0;
+  double marginBar = 0.5;       // a strong row: both top-2 reach this share of the ceiling's best epsilon ...
+  double robustnessBar = 0.75;  // ... and this robustness (judged by the target's own parts)
   std::string partsMode = "source";  // the planner's part prior: source, target or none
   bool ceiling = true;               // sweep each target once (all its tasks) and print the ceiling beside its rows
   SweepParams sweep;                 // the ceiling's grid
@@ -29,6 +31,7 @@ struct PlanTable {
   std::vector<std::string> lines;                 // printed rows
   int fullRows = 0, totalRows = 0;                // rows with both top grasps stable, fitting, in time
   int servableRows = 0, servedRows = 0;           // rows whose ceiling holds >= 2 fitting grasps; of them, full rows
+  int strongRows = 0;                             // full rows whose top-2 also meet the margin and robustness bars
   double ceilingSeconds = 0.0, planSeconds = 0.0;
 };
 

@@ -4,13 +4,14 @@
 #include <sstream>
 
 #include "app/cli/grasp_io.h"
+#include "app/cli/robustness_io.h"
 #include "core/planning/search_report.h"
 #include "core/common/error.h"
 
 namespace semgrasp::cli {
 
 Options sweepOptions(const SweepParams& base) {
-  return {{"lats", "DEG,...", numberListText(base.grid.latDeg), "approach latitudes of the grid"},
+  return Options{{"lats", "DEG,...", numberListText(base.grid.latDeg), "approach latitudes of the grid"},
           {"lon-step", "DEG", numberText(base.grid.lonStepDeg), "longitude step of the grid"},
           {"rolls", "DEG,...", numberListText(base.grid.rollDeg), "palm rolls about the approach axis"},
           {"spreads", "RAD,...", numberListText(base.grid.spreadRad), "finger spreads"},
@@ -20,8 +21,12 @@ Options sweepOptions(const SweepParams& base) {
           {"seed", "N", std::to_string(base.seed), "seed of the jitter"},
           {"threads", "N", std::to_string(base.threads), "worker threads; 0: all cores"},
           {"keep", "N", std::to_string(base.keep), "fitting grasps kept per task, best epsilon first"},
+          {"refine-rounds", "N", std::to_string(base.refineRounds), "rounds of small moves around the strongest fitting grasps"},
+          {"refine-size", "N", std::to_string(base.refineSize), "closes per refinement round"},
+          {"robust-top", "N", std::to_string(base.robustTop), "the best fitting grasps whose robustness is measured"},
           frictionOption(),
-          {"no-table", "", "", "no table: the object floats instead of standing on z = 0"}};
+          {"no-table", "", "", "no table: the object floats instead of standing on z = 0"}} +
+         robustnessOptions(base.robustness.tries);
 }
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
@@ -59,6 +64,12 @@ SweepParams sweepParams(const Args& a, SweepParams base) {
   if (p.keep < 0) throw InvalidArgument("--keep must not be negative");
   p.grasp = graspEvalParams(a);
   p.table = !a.flag("no-table");
+  p.refineRounds = a.integer("refine-rounds", p.refineRounds);
+  p.refineSize = a.integer("refine-size", p.refineSize);
+  p.robustTop = a.integer("robust-top", p.robustTop);
+  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustTop < 0)
+    throw UsageError("--refine-rounds, --refine-size and --robust-top must not be negative");
+  p.robustness = robustnessParams(a, p.robustness.tries);
   return p;
 }
 

@@ -96,6 +96,9 @@ void MainWindow::finishPlanning() {
     row.epsilon = r.grasps[i].outcome.quality.epsilon;
     row.volume = r.grasps[i].outcome.quality.volume;
     row.distance = r.grasps[i].distance;
+    // The figure judged by the target's own parts where it has them, else the planner's.
+    const double checked = i < report_->checkedRobustness.size() ? report_->checkedRobustness[i] : -1.0;
+    row.robustness = checked >= 0.0 ? checked : r.grasps[i].robustness;
     row.constraintOk = report_->checks[i].ok;
     row.constraint = QString::fromStdString(report_->checks[i].detail);
     rows.push_back(row);

@@ -22,7 +22,7 @@ const char* kSchema =
     " id INTEGER PRIMARY KEY, plan_id INTEGER NOT NULL REFERENCES plans(id), object TEXT NOT NULL,"
     " object_hash TEXT NOT NULL, label TEXT NOT NULL, rank INTEGER NOT NULL, epsilon REAL NOT NULL,"
     " volume REAL NOT NULL, distance REAL NOT NULL, grasp TEXT NOT NULL, source TEXT NOT NULL,"
-    " params TEXT NOT NULL, created_utc TEXT NOT NULL);"
+    " params TEXT NOT NULL, created_utc TEXT NOT NULL, robustness REAL);"
     "CREATE INDEX IF NOT EXISTS grasps_by_task ON grasps(object, label, rank);";
 
 // A file: URI opening `path` in SQLite's immutable mode; '%', '?' and '#' would end or escape the path.
@@ -42,12 +42,16 @@ std::string immutableUri(const std::string& path) {
 
 const char* kColumns =
     "id, plan_id, object, object_hash, label, rank, epsilon, volume, distance, grasp, source, params, created_utc";
+// Schema 2 added the robustness column (NULL: not measured); a schema-1 file read as it stands has none.
+const char* kRobustnessColumn = ", robustness";
+const char* kNoRobustnessColumn = ", NULL";
 
 }  // namespace
 
 struct GraspDatabase::Impl {
   sqlite3* db = nullptr;
   std::string path;
+  int schema = kDatabaseSchemaVersion;  // of the file as opened (a read-only schema-1 file stays 1)
   // Closing here, not in ~GraspDatabase, also closes a connection whose opening threw.
   ~Impl() { sqlite3_close_v2(db); }
 
@@ -84,16 +88,20 @@ struct GraspDatabase::Impl {
   }
   // Creates the schema in a new file; then takes the write lock once, so that a file this process
   // may not write is refused now, before anything is computed to be stored in it.
-  void createOrCheckWritable(bool create) const {
+  // An older schema is brought up to date in the same transaction (schema 1 -> 2: the robustness
+  // column, NULL for the grasps stored before it), so a crash leaves the old file or the new one.
+  void createOrCheckWritable(bool create) {
     exec("PRAGMA journal_mode=WAL", "cannot set the journal mode");
     exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
     exec("BEGIN IMMEDIATE", "cannot take the write lock (grasps cannot be stored in it)");
-    // Another process may have created the schema since the first read: then it is there, whole.
-    if (create && scalar("PRAGMA user_version", "cannot read the schema version") == "0") {
-      exec(kSchema, "cannot create the schema");
+    // Another process may have created or upgraded the schema since the first read: then it is there, whole.
+    const int now = std::atoi(scalar("PRAGMA user_version", "cannot read the schema version").c_str());
+    if (create && now == 0) exec(kSchema, "cannot create the schema");
+    if (now == 1) exec("ALTER TABLE grasps ADD COLUMN robustness REAL", "cannot upgrade the schema from version 1");
+    if (now < kDatabaseSchemaVersion)
       exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
-    }
     exec("COMMIT", create ? "cannot create the schema" : "cannot write (grasps cannot be stored in it)");
+    schema = kDatabaseSchemaVersion;
   }
   // The first column of the first row of `sql` as text ("" for no row or NULL); `what` names a failure.
   std::string scalar(const char* sql, const std::string& what) const {
@@ -107,7 +115,8 @@ struct GraspDatabase::Impl {
   }
   std::vector<DbGrasp> rows(const std::string& where, const std::vector<std::string>& binds) const {
     Stmt st;
-    const std::string sql = std::string("SELECT ") + kColumns + " FROM grasps " + where;
+    const std::string sql =
+        std::string("SELECT ") + kColumns + (schema >= 2 ? kRobustnessColumn : kNoRobustnessColumn) + " FROM grasps " + where;
     prepare(st, sql.c_str());
     for (size_t i = 0; i < binds.size(); ++i)
       sqlite3_bind_text(st.s, static_cast<int>(i + 1), binds[i].c_str(), -1, SQLITE_TRANSIENT);
@@ -129,6 +138,7 @@ struct GraspDatabase::Impl {
       g.source = text(10);
       g.params = text(11);
       g.createdUtc = text(12);
+      g.robustness = sqlite3_column_type(st.s, 13) == SQLITE_NULL ? -1.0 : sqlite3_column_double(st.s, 13);
       out.push_back(std::move(g));
     }
     return out;
@@ -176,6 +186,7 @@ GraspDatabase::GraspDatabase(const std::string& path, DbAccess access) : impl_(s
   // Damaged pages are found now, with their file named, not halfway through a query.
   const std::string pages = impl_->scalar("PRAGMA quick_check", "grasp database is damaged (its pages cannot be checked)");
   if (pages != "ok") throw FileError(path, "grasp database is damaged (SQLite quick_check: " + pages + ")");
+  impl_->schema = version;
   if (readOnly) {
     if (version == 0) throw FileError(path, "not a SemGrasp grasp database (an empty file: no plan was ever stored in it)");
   } else {
@@ -203,7 +214,7 @@ int64_t GraspDatabase::insertPlan(std::vector<DbGrasp> grasps) {
     Impl::Stmt ins;
     impl_->prepare(ins,
                    "INSERT INTO grasps(plan_id, object, object_hash, label, rank, epsilon, volume, distance, grasp, source,"
-                   " params, created_utc) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
+                   " params, created_utc, robustness) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
     for (size_t i = 0; i < grasps.size(); ++i) {
       const DbGrasp& g = grasps[i];
       sqlite3_reset(ins.s);
@@ -219,6 +230,10 @@ int64_t GraspDatabase::insertPlan(std::vector<DbGrasp> grasps) {
       sqlite3_bind_text(ins.s, 10, g.source.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_bind_text(ins.s, 11, g.params.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_bind_text(ins.s, 12, now.c_str(), -1, SQLITE_TRANSIENT);
+      if (g.robustness >= 0.0 && g.robustness <= 1.0)
+        sqlite3_bind_double(ins.s, 13, g.robustness);
+      else
+        sqlite3_bind_null(ins.s, 13);  // not measured
       if (sqlite3_step(ins.s) != SQLITE_DONE) impl_->fail("cannot store a grasp");
     }
     impl_->exec("COMMIT", "cannot commit the plan");
@@ -273,7 +288,8 @@ std::string exportMoveItGrasp(const DbGrasp& g) {
        {{"direction", {{"header", {{"frame_id", g.object}}}, {"vector", {{"x", a.x()}, {"y", a.y()}, {"z", a.z()}}}}},
         {"desired_distance", 0.10},
         {"min_distance", 0.05}}},
-      {"semgrasp", {{"label", g.label}, {"rank", g.rank}, {"volume", g.volume}, {"distance", g.distance}}}};
+      {"semgrasp", {{"label", g.label}, {"rank", g.rank}, {"volume", g.volume}, {"distance", g.distance},
+                    {"robustness", g.robustness >= 0.0 ? json(g.robustness) : json()}}}};
   return out.dump(2);
 }
 

@@ -12,7 +12,7 @@
 
 namespace semgrasp {
 
-constexpr int kDatabaseSchemaVersion = 1;
+constexpr int kDatabaseSchemaVersion = 2;  // 2: the robustness column; a schema-1 file is upgraded when opened to write
 
 struct DbGrasp {
   int64_t id = 0;
@@ -23,6 +23,7 @@ struct DbGrasp {
   double epsilon = 0.0;
   double volume = 0.0;
   double distance = 0.0;   // eq. 1 to the exemplar
+  double robustness = -1.0;  // fraction of re-executions under pose error that held and fit (grasp_robustness.h); -1: not measured
   std::string grasp;       // JSON: pose, joints, contacts, tactile (as semgrasp plan writes it)
   std::string source;      // JSON: map path, source object and hash, exemplar entry/index
   std::string params;      // JSON: planner parameters and seed

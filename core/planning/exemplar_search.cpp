@@ -5,6 +5,8 @@
 #include "core/contact/auto_grasp.h"
 #include "core/contact/grasp_placement.h"
 #include "core/planning/annealer.h"
+#include "core/planning/grasp_margin.h"
+#include "core/planning/grasp_ranking.h"
 #include "core/planning/sample_rounds.h"
 
 namespace semgrasp::planner {
@@ -42,8 +44,13 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   for (auto* list : {&*sampled, &chains})
     for (auto& o : *list) {
       out.stats.add(o.stats);
-      for (auto& g : o.grasps) out.grasps.push_back(std::move(g));
+      for (auto& g : o.grasps) {
+        if (g.chain >= 0) judge(fit, g);  // samples were judged during their rounds
+        out.grasps.push_back(std::move(g));
+      }
     }
+  // Part 3: small moves around the strongest grasps predicted to fit.
+  refineStrongest(S, fit, exemplarIndex, out.grasps, out.stats, work);
   out.use = use;
   return out;
 }

@@ -9,7 +9,8 @@ namespace semgrasp {
 
 namespace {
 
-std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::string& task, const Eigen::Vector3d& margin) {
+std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::string& task, const Eigen::Vector3d& margin,
+                                          double clearance) {
   std::vector<PartRegion> out = placed.parts;
   const auto needed = partsOfTask(task);
   for (size_t i = 0; i < out.size(); ++i) {
@@ -18,13 +19,15 @@ std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::
     const Eigen::Vector3d size = r.box.sizes();
     Eigen::Vector3d grow = Eigen::Vector3d::Zero();
     if (task == "pour-water") {  // the opening to keep clear of: wider
-      grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>());
-    } else if (i >= placed.measured.size() || !placed.measured[i]) {
-      // A part to be on: shorter at both ends of its long axis, unless the target's surface
-      // gave those ends.
+      grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>()) + Eigen::Vector2d::Constant(clearance);
+    } else {
+      // A part to be on: shorter at both ends of its long axis (by the mapping's uncertainty,
+      // unless the target's surface gave those ends, and by the clearance), never below a third.
       Eigen::Index axis = 0;
       size.maxCoeff(&axis);
-      grow[axis] = -margin[axis] * size[axis];
+      const bool measured = i < placed.measured.size() && placed.measured[i];
+      const double shrink = (measured ? 0.0 : margin[axis] * size[axis]) + clearance;
+      grow[axis] = -std::min(shrink, size[axis] / 3.0);
     }
     r.box = Eigen::AlignedBox3d(r.box.min() - grow, r.box.max() + grow);
   }
@@ -42,11 +45,11 @@ Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed,
 }
 
 FitPrediction::FitPrediction(const HandModel& hand, const std::string& task, const std::string& objectClass,
-                             const PlacedParts& placed, const Eigen::Vector3d& margin)
+                             const PlacedParts& placed, const Eigen::Vector3d& margin, double clearance)
     : hand_(hand), task_(task), partsFromWorld_(placed.frame.inverse()) {
   predicted_.info.name = "the target (parts from the prior)";
   predicted_.info.objectClass = objectClass;
-  predicted_.info.parts = conservativeParts(placed, task, margin);
+  predicted_.info.parts = conservativeParts(placed, task, margin, clearance);
   const auto tasks = tasksOfClass(objectClass);
   usable_ = !placed.parts.empty() && std::find(tasks.begin(), tasks.end(), task) != tasks.end() && taskCheckable(task, predicted_);
   if (const PartRegion* p = predicted_.part(taskTargetPart(task))) {

@@ -4,7 +4,9 @@
 // from the centre of the task's part along that part's long axis. The placed parts are estimates,
 // so the prediction is conservative by as much as the mapping is uncertain (mappingMargin): a part
 // the grasp must be on is shortened by that fraction at both ends of its long axis, and the
-// opening it must keep clear of is widened by it. On the source itself the margin is 0.
+// opening it must keep clear of is widened by it. On the source itself the margin is 0. A
+// clearance (metres) is added to both, so that a grasp predicted to fit still fits when the
+// wrist is a few millimetres off (grasp_robustness.h).
 #include <string>
 #include <vector>
 
@@ -29,7 +31,7 @@ Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed,
 class FitPrediction {
  public:
   FitPrediction(const HandModel& hand, const std::string& task, const std::string& objectClass, const PlacedParts& placed,
-                const Eigen::Vector3d& margin);
+                const Eigen::Vector3d& margin, double clearance = 0.0);
 
   // `state` and `contacts` in the world (posed target) frame.
   FitVerdict judge(const HandState& state, const std::vector<Contact>& contacts) const;

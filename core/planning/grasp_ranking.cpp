@@ -14,9 +14,10 @@ void judge(const FitPrediction& fit, PlannedGrasp& g) {
   g.shortfall = v.shortfall;
 }
 
-bool leadsRound(const PlannedGrasp& a, const PlannedGrasp& b) {
+bool leadsRound(const PlannedGrasp& a, const PlannedGrasp& b, bool byMargin) {
   if (a.predictedFit != b.predictedFit) return a.predictedFit;
   if (a.shortfall != b.shortfall) return a.shortfall < b.shortfall;
+  if (byMargin && a.outcome.quality.epsilon != b.outcome.quality.epsilon) return a.outcome.quality.epsilon > b.outcome.quality.epsilon;
   if (a.distance != b.distance) return a.distance < b.distance;
   return a.iteration < b.iteration;
 }

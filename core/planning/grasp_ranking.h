@@ -10,9 +10,9 @@ namespace semgrasp::planner {
 // The part prior's verdict on a kept grasp, in the grasp's own fields.
 void judge(const FitPrediction& fit, PlannedGrasp& g);
 
-// The order of a round's centres: predicted to fit first, then nearest to fitting, then eq. 1,
-// then the sample's index.
-bool leadsRound(const PlannedGrasp& a, const PlannedGrasp& b);
+// The order of a round's centres: predicted to fit first, then nearest to fitting, then (with
+// `byMargin`) the higher epsilon, else eq. 1, then the sample's index.
+bool leadsRound(const PlannedGrasp& a, const PlannedGrasp& b, bool byMargin);
 
 // The ranking: predicted to fit first (when asked), of the others the nearest to fitting, then the
 // score, then a fixed order.

@@ -90,22 +90,31 @@ std::vector<SweepPose> sweepPoses(const ObjectModel& object, const SweepParams& 
   return poses;
 }
 
-GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params) {
-  const HandModel& hand = world.hand();
-  const Eigen::AlignedBox3d box = world.object().mesh().bounds();
+Eigen::VectorXd sweepPoseDofs(const HandModel& hand, const SweepPose& pose) {
   Eigen::VectorXd dofs(static_cast<Eigen::Index>(hand.dofs().size()));
   for (size_t d = 0; d < hand.dofs().size(); ++d) {
     const HandDof& dof = hand.dofs()[d];
     dofs[static_cast<Eigen::Index>(d)] = std::clamp(dof.closes ? pose.flexRad : pose.spreadRad, dof.lower, dof.upper);
   }
+  return dofs;
+}
+
+GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params, HandState* start) {
+  const Eigen::AlignedBox3d box = world.object().mesh().bounds();
+  const Eigen::VectorXd dofs = sweepPoseDofs(world.hand(), pose);
   const ViewSphereApproach a{pose.direction, pose.aim, pose.rollDeg * M_PI / 180.0, approachStartDistance(box, pose.aim)};
-  return closeAndEvaluate(world, approachFromViewSphere(world, a, dofs, params.autoGrasp.contactDistance), params);
+  const HandState s = approachFromViewSphere(world, a, dofs, params.autoGrasp.contactDistance);
+  if (start) *start = s;
+  return closeAndEvaluate(world, s, params);
 }
 
 SweepResult sweepGrasps(std::shared_ptr<const HandModel> hand, const ObjectModel& object, const std::vector<std::string>& tasks,
                         const SweepParams& p, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (p.keep < 0) throw InvalidArgument("sweep: keep must not be negative");
+  if (p.refineRounds < 0 || p.refineSize < 0 || p.refineCentres < 1 || p.robustTop < 0)
+    throw InvalidArgument("sweep: refinement rounds, size and robustness count must not be negative, and the centres at least 1");
+  validateRobustness(p.robustness);
   SweepResult r;
   const auto known = tasksOfClass(object.info.objectClass);
   for (const std::string& t : tasks) {
@@ -115,7 +124,10 @@ SweepResult sweepGrasps(std::shared_ptr<const HandModel> hand, const ObjectModel
       throw InvalidArgument("unknown task '" + t + "' for " + object.info.name + " of class '" + object.info.objectClass +
                             "' (it has: " + (list.empty() ? "none" : list) + ")");
     }
-    r.tasks.push_back({t, taskCheckable(t, object), 0, {}});
+    TaskSweep ts;
+    ts.task = t;
+    ts.checkable = taskCheckable(t, object);
+    r.tasks.push_back(std::move(ts));
   }
   const std::vector<SweepPose> poses = sweepPoses(object, p);
   r.total = static_cast<long>(poses.size());
@@ -135,10 +147,13 @@ SweepResult sweepGrasps(std::shared_ptr<const HandModel> hand, const ObjectModel
   std::vector<std::vector<Stable>> found(static_cast<size_t>(threads));
   std::vector<long> closed(static_cast<size_t>(threads), 0);
   auto work = [&](size_t i, int worker) {
-    GraspOutcome g = closeSweepPose(world, poses[i], gp);
+    HandState start;
+    GraspOutcome g = closeSweepPose(world, poses[i], gp, &start);
     ++closed[static_cast<size_t>(worker)];
     if (!(g.quality.epsilon > 0.0)) return;
     Stable s;
+    s.g.start = start;
+    s.g.openDofs = sweepPoseDofs(*hand, poses[i]);
     for (const TaskSweep& t : r.tasks) {
       if (!t.checkable) {
         s.fits.push_back(0);
@@ -180,6 +195,8 @@ SweepResult sweepGrasps(std::shared_ptr<const HandModel> hand, const ObjectModel
       g.outcome.quality = contactQuality(world, g.outcome.grasp.contacts, p.grasp);  // now with the volume
       r.tasks[t].best.push_back(std::move(g));
     }
+    r.tasks[t].gridBestEpsilon = r.tasks[t].bestEpsilon();
+    if (!r.cancelled && r.tasks[t].checkable) refineTaskSweep(world, object, r.tasks[t], p);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/grasp/grasp_outcome.h"
+#include "core/grasp/grasp_robustness.h"
 #include "core/common/progress.h"
 #include "core/mesh/object_model.h"
 #include "core/geometry/view_sphere.h"
@@ -37,6 +38,14 @@ struct SweepGrid {
 
 struct SweepParams {
   SweepGrid grid;
+  // After the grid, per task: rounds of small moves (SmallMove) around the strongest distinct
+  // fitting grasps, each re-executed from a stand-off (reexecutionStart) and judged by the
+  // object's own parts; the ceiling is then the best of grid and refinement.
+  int refineRounds = 6;
+  int refineSize = 64;
+  int refineCentres = 8;  // the best of this many grasp families (grasp_family.h) per round
+  RobustnessParams robustness;  // measured on the `robustTop` best fitting grasps per task
+  int robustTop = 3;
   GraspEvalParams grasp;
   bool table = true;  // the object stands on z = 0
   uint64_t seed = 1;
@@ -54,18 +63,27 @@ struct SweepPose {
 };
 
 struct SweptGrasp {
-  SweepPose pose;
-  size_t index = 0;  // in the grid
+  SweepPose pose;            // the grid point (for a refined grasp: that of the grid grasp it descends from)
+  size_t index = 0;          // in the grid
   GraspOutcome outcome;
   bool constraintOk = false;
-  std::string constraint;  // the check's detail
+  std::string constraint;    // the check's detail
+  std::string foundBy = "grid";  // "grid", "refinement" or "given" (a grasp found elsewhere, re-judged)
+  HandState start;           // the pre-grasp it closed from (wrist and joints)
+  Eigen::VectorXd openDofs;  // ... as DOF values
+  double robustness = -1.0;  // RobustnessParams re-executions held and fitting; -1: not measured
 };
 
 struct TaskSweep {
   std::string task;
   bool checkable = true;  // false when the object lacks the task's parts (a bare mesh)
-  long fitting = 0;       // stable and fitting
+  long fitting = 0;       // grid points stable and fitting
+  long refined = 0;       // refinement closes
+  long refinedFitting = 0;  // ... stable and fitting, plus the given grasps that fit
+  double gridBestEpsilon = 0.0;  // the best fitting epsilon of the grid alone
   std::vector<SweptGrasp> best;  // fitting, best epsilon first (at most `keep`)
+  double bestEpsilon() const { return best.empty() ? 0.0 : best.front().outcome.quality.epsilon; }
+  double bestRobustness() const;  // the highest measured among `best` (0 when none)
 };
 
 struct SweepResult {
@@ -85,9 +103,21 @@ std::vector<Eigen::Vector3d> sweepAims(const ObjectModel& object, const SweepGri
 // Every grid point, in index order.
 std::vector<SweepPose> sweepPoses(const ObjectModel& object, const SweepParams& params);
 
+// The pre-grasp DOF values of `pose` (spread and pre-flexion, clamped to the DOFs' ranges).
+Eigen::VectorXd sweepPoseDofs(const HandModel& hand, const SweepPose& pose);
+
 // Places the hand for `pose` (open at its spread and pre-flexion, palm outside the bounding
-// sphere on the approach line), moves it in to contact and closes it.
-GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params);
+// sphere on the approach line), moves it in to contact and closes it; `start` receives the
+// pre-grasp it closed from.
+GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params,
+                            HandState* start = nullptr);
+
+// Refines one task's sweep (SweepParams::refineRounds) around its strongest fitting grasps and
+// `given` (grasps found elsewhere, e.g. by the planner, in the object's frame; each is re-judged
+// by the object's own parts and kept when it fits), then measures the robustness of the best.
+// `world` is the object's. Seeded by params.seed and the task's name.
+void refineTaskSweep(const GraspWorld& world, const ObjectModel& object, TaskSweep& task, const SweepParams& params,
+                     const std::vector<SweptGrasp>& given = {});
 
 // Sweeps the grid on `object` in its own frame and judges every stable grasp against each of
 // `tasks` (InvalidArgument for a task the class does not have). A `progress` that returns false

@@ -20,8 +20,9 @@ nlohmann::json exemplarsJson(const PlanResult& r) {
 }  // namespace
 
 DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::string& task, const GraspOutcome& g,
-                 const GraspEvalParams& params, double distance, bool constraintOk) {
+                 const GraspEvalParams& params, double distance, bool constraintOk, double robustness) {
   DbGrasp row;
+  row.robustness = robustness;
   row.object = target.info.name;
   row.objectHash = target.mesh.contentHash();
   row.label = task;
@@ -30,8 +31,33 @@ DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::
   row.distance = distance;
   nlohmann::json doc = json_io::graspDocument(world, target, g, params);
   doc["constraint_ok"] = constraintOk;
+  doc["robustness"] = robustness >= 0.0 ? nlohmann::json(robustness) : nlohmann::json();
   row.grasp = doc.dump();
   return row;
+}
+
+std::string robustnessModelJson(const RobustnessParams& r) {
+  return nlohmann::json{{"tries", r.tries},
+                        {"sigma_m", r.error.sigmaM},
+                        {"sigma_deg", r.error.sigmaRad * 180.0 / M_PI},
+                        {"back_off_m", r.backOffM},
+                        {"seed", r.seed},
+                        {"model", "palm shifted by N(0, sigma_m^2) per world axis and turned about a uniform axis by N(0, sigma_deg^2); "
+                                  "backed off, moved in to contact, closed; held = stable and fitting"}}
+      .dump();
+}
+
+GraspOutcome inTargetFrame(const GraspOutcome& posed, double yawDeg) {
+  const Eigen::Isometry3d unyaw(Eigen::AngleAxisd(-yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  GraspOutcome own = posed;
+  own.grasp.state.wrist = unyaw * own.grasp.state.wrist;
+  for (auto* list : {&own.grasp.contacts, &own.grasp.tableContacts})
+    for (auto& c : *list) {
+      c.position = unyaw * c.position;
+      c.normal = unyaw.linear() * c.normal;
+      c.handPoint = unyaw * c.handPoint;
+    }
+  return own;
 }
 
 void adoptMapClass(ObjectModel& target, const AffordanceMap& map) {
@@ -87,20 +113,26 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
   // Constraint checks and stored grasps are in the target's own frame: undo the yaw.
   const Eigen::Isometry3d unyaw(Eigen::AngleAxisd(-yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
   const GraspWorld world(hand, posed, WorldOptions{p.table, 0.0});
+  RobustnessParams rp = seededRobustness(p.robustness, p.seed);
+  rp.threads = p.threads;
   nlohmann::json grasps = nlohmann::json::array();
   for (size_t i = 0; i < r.grasps.size(); ++i) {
     const PlannedGrasp& g = r.grasps[i];
-    GraspOutcome own = g.outcome;
-    own.grasp.state.wrist = unyaw * own.grasp.state.wrist;
-    for (auto& c : own.grasp.contacts) {
-      c.position = unyaw * c.position;
-      c.normal = unyaw.linear() * c.normal;
-    }
+    const GraspOutcome own = inTargetFrame(g.outcome, yawDeg);
     ConstraintCheck c;
-    if (rep.checkable)
+    double checkedRobustness = -1.0;
+    if (rep.checkable) {
       c = checkTaskConstraint(task, target, *hand, own.grasp.state, own.grasp.contacts);
-    else
+      // The independent figure: the same re-executions, judged by the target's own parts.
+      const FitTest fits = [&](const HandState& s, const std::vector<Contact>& cs) {
+        return checkTaskConstraintIn(task, target, *hand, unyaw, s, cs).ok;
+      };
+      if (rp.tries > 0 && g.openDofs.size() == static_cast<Eigen::Index>(hand->dofs().size()))
+        checkedRobustness = measureRobustness(world, g.outcome.grasp.state, g.openDofs, p.grasp, rp, fits).fraction();
+    } else {
       c.detail = target.info.name + " has no part regions for " + task;
+    }
+    rep.checkedRobustness.push_back(checkedRobustness);
     nlohmann::json j = json_io::graspDocument(world, target, g.outcome, p.grasp);
     j["distance"] = g.distance;
     j["exemplar"] = {{"entry", r.exemplars[g.exemplar].entry}, {"index", r.exemplars[g.exemplar].index}};
@@ -111,10 +143,14 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
     j["predicted"] = g.predicted;
     j["part_offset"] = g.partOffset;
     j["score"] = g.score;
-    j["found_by"] = g.chain < 0 ? "sample" : "annealing";
+    j["found_by"] = g.chain == -2 ? "refinement" : g.chain < 0 ? "sample" : "annealing";
+    j["margin"] = g.margin;
+    j["robustness"] = g.robustness >= 0.0 ? nlohmann::json(g.robustness) : nlohmann::json();
+    j["robustness_checked"] = checkedRobustness >= 0.0 ? nlohmann::json(checkedRobustness) : nlohmann::json();
     j["pose"] = j["wrist"];
     grasps.push_back(j);
-    rep.rows.push_back(graspRow(world, target, task, own, p.grasp, g.distance, c.ok));
+    rep.rows.push_back(graspRow(world, target, task, own, p.grasp, g.distance, c.ok,
+                                rep.checkable ? checkedRobustness : g.robustness));
     rep.checks.push_back(c);
     if (i < imagePaths.size() && !imagePaths[i].empty()) saveGraspImage(world, g.outcome, imagePaths[i]);
   }
@@ -131,7 +167,9 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
               {"stats",
                {{"states", r.stats.states}, {"collisions", r.stats.collisions}, {"backed_off", r.stats.backedOff},
                 {"samples", r.stats.samples}, {"closed", r.stats.closed}, {"with_contacts", r.stats.withContacts},
-                {"stable", r.stats.stable}, {"predicted_fit", r.stats.predictedFit}}},
+                {"stable", r.stats.stable}, {"predicted_fit", r.stats.predictedFit}, {"refined", r.stats.refined},
+                {"reexecuted", r.stats.reexecuted}}},
+              {"robustness_model", nlohmann::json::parse(robustnessModelJson(rp))},
               {"part_prior", {{"mode", prior.mode.empty() ? "none" : prior.mode}, {"note", prior.note}}},
               {"checkable", rep.checkable},
               {"grasps", grasps},
@@ -152,7 +190,11 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
                               {"samples", p.samples}, {"part_weight", p.partWeight}, {"fit_first", p.fitFirst},
                               {"part_prior", prior.mode.empty() ? "none" : prior.mode},
                               {"method", method}, {"yaw_deg", yawDeg}, {"table", p.table},
-                              {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction}};
+                              {"initial", dirJson(p.initial)}, {"friction", p.grasp.friction},
+                              {"refine_rounds", p.refineRounds}, {"refine_size", p.refineSize},
+                              {"robust_candidates", p.robustCandidates}, {"similarity_weight", p.similarityWeight},
+                              {"centre_on_margin", p.centreOnMargin},
+                              {"robustness", nlohmann::json::parse(robustnessModelJson(rp))}};
   for (size_t i = 0; i < rep.rows.size(); ++i) {
     const ExemplarUse& e = r.exemplars[r.grasps[i].exemplar];
     const nlohmann::json source{{"map", mapPath}, {"source_object", map.meta.objectName}, {"source_hash", map.meta.objectHash},

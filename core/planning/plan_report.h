@@ -23,6 +23,7 @@ struct PlanReport {
   std::string json;                     // the document `semgrasp plan --json` (or `search --json`) writes
   std::vector<DbGrasp> rows;            // in the target's own frame, for a database
   std::vector<ConstraintCheck> checks;  // per grasp, in the target's own frame, with their detail
+  std::vector<double> checkedRobustness;  // per grasp: robustness judged by the target's own parts (-1: not checkable)
   bool checkable = true;                // the target has the task's parts (a bare scan does not)
   bool search = false;                  // grasps of a ceiling sweep, not of the planner
   long closed = 0, stable = 0, fitting = 0;  // a sweep's counts (search only)
@@ -31,7 +32,13 @@ struct PlanReport {
 // The database row of a grasp on `target` (its own frame): object, hash, label, quality, and the
 // grasp record (core/grasp/grasp_record.h) with constraint_ok. Source and params are the caller's.
 DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::string& task, const GraspOutcome& g,
-                 const GraspEvalParams& params, double distance, bool constraintOk);
+                 const GraspEvalParams& params, double distance, bool constraintOk, double robustness = -1.0);
+
+// The error model and seed of a run's robustness figures, as JSON text (plan, search, eval-plan).
+std::string robustnessModelJson(const RobustnessParams& seeded);
+
+// A grasp on a target posed at `yawDeg` (yawedMesh) in the target's own frame: wrist and contacts turned back.
+GraspOutcome inTargetFrame(const GraspOutcome& posed, double yawDeg);
 
 // A target without a class (a bare scan) takes the map's; a target of another class is refused.
 void adoptMapClass(ObjectModel& target, const AffordanceMap& map);

@@ -72,7 +72,7 @@ std::optional<std::vector<ChainOutput>> sampleInRounds(const Search& S, const Sa
         // Sample 0 is the exemplar's approach itself; later rounds never re-close their centres (i > 0).
         posesOf[i] = localSample(c, S.hand, spread, sampleSeed, i);
         ChainOutput& o = outs[static_cast<size_t>(worker)];
-        keepIfStable(S, closeSweepPose(S.world, posesOf[i], gp), 0.0, -1, static_cast<int>(i), o);
+        keepIfStable(S, closeSweepPose(S.world, posesOf[i], gp), sweepPoseDofs(S.hand, posesOf[i]), 0.0, -1, static_cast<int>(i), o);
         ++o.stats.samples;
         work.add();
       }, keepGoing);
@@ -94,7 +94,7 @@ std::optional<std::vector<ChainOutput>> sampleInRounds(const Search& S, const Sa
     // The next round's centres: the best so far (leadsRound).
     std::vector<const PlannedGrasp*> order;
     for (const auto& g : kept) order.push_back(&g);
-    std::sort(order.begin(), order.end(), [](const PlannedGrasp* a, const PlannedGrasp* b) { return leadsRound(*a, *b); });
+    std::sort(order.begin(), order.end(), [&](const PlannedGrasp* a, const PlannedGrasp* b) { return leadsRound(*a, *b, p.centreOnMargin); });
     if (order.empty()) continue;  // nothing stable yet: the next round is centred as this one
     centres.clear();
     for (size_t e = 0; e < order.size() && static_cast<int>(e) < std::max(1, p.elites); ++e) {

@@ -82,7 +82,7 @@ double Search::energy(const Vec8& x) const {
 }
 
 // A closed grasp is kept when it is stable, with its eq. 1 distance to the exemplar.
-void keepIfStable(const Search& S, GraspOutcome g, double e, int chain, int k, ChainOutput& out) {
+void keepIfStable(const Search& S, GraspOutcome g, const Eigen::VectorXd& open, double e, int chain, int k, ChainOutput& out) {
   ++out.stats.closed;
   if (!g.grasp.contacts.empty()) ++out.stats.withContacts;
   if (!(g.quality.epsilon > 0.0)) return;
@@ -96,12 +96,13 @@ void keepIfStable(const Search& S, GraspOutcome g, double e, int chain, int k, C
   pg.energy = e;
   pg.chain = chain;
   pg.iteration = k;
+  pg.openDofs = open;
   pg.outcome = std::move(g);
   out.grasps.push_back(std::move(pg));
 }
 
 void closeState(const Search& S, const HandState& s, double e, int chain, int k, const GraspEvalParams& gp, ChainOutput& out) {
-  keepIfStable(S, closeAndEvaluate(S.world, s, gp), e, chain, k, out);
+  keepIfStable(S, closeAndEvaluate(S.world, s, gp), S.hand.dofsOf(s), e, chain, k, out);
 }
 
 }  // namespace semgrasp::planner

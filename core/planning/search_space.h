@@ -52,8 +52,9 @@ struct ChainOutput {
 };
 
 // Counts the closed grasp `g` in out.stats and keeps it when stable (epsilon > 0), with its eq. 1
-// distance to the exemplar; `e`, `chain` and `k` are recorded with it.
-void keepIfStable(const Search& S, GraspOutcome g, double e, int chain, int k, ChainOutput& out);
+// distance to the exemplar; `open` (the pre-grasp DOFs it closed from), `e`, `chain` and `k` are
+// recorded with it.
+void keepIfStable(const Search& S, GraspOutcome g, const Eigen::VectorXd& open, double e, int chain, int k, ChainOutput& out);
 // Closes `s` (auto-grasp) and keeps it when stable.
 void closeState(const Search& S, const HandState& s, double e, int chain, int k, const GraspEvalParams& gp, ChainOutput& out);
 

@@ -13,6 +13,7 @@
 #include "core/common/thread_pool.h"
 #include "core/planning/exemplar_search.h"
 #include "core/planning/fit_prediction.h"
+#include "core/planning/grasp_margin.h"
 #include "core/planning/grasp_ranking.h"
 
 namespace semgrasp {
@@ -37,6 +38,11 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   const auto t0 = std::chrono::steady_clock::now();
   if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1 || p.samples < 0 || p.roundSize < 1)
     throw InvalidArgument("planner: chains, iterations, top, max exemplars and the round size must be positive, samples not negative");
+  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustCandidates < 0)
+    throw InvalidArgument("planner: refinement rounds and size and the robustness candidates must not be negative");
+  if (!(p.similarityWeight >= 0.0) || !std::isfinite(p.similarityWeight))
+    throw InvalidArgument("planner: the similarity weight must be a non-negative number");
+  validateRobustness(p.robustness);
   if (!(p.partWeight >= 0.0) || !std::isfinite(p.partWeight)) throw InvalidArgument("planner: the part weight must be a non-negative number");
   const HandModel& hand = *handPtr;
   PlanResult r;
@@ -56,7 +62,8 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
   if (!prior.empty()) r.parts = placeParts(prior, posedTarget, r.headingDeg);
   r.partsOnTarget = prior.onTarget && !prior.empty();
-  const FitPrediction fit(hand, task, map.meta.objectClass, r.parts, mappingMargin(prior, r.parts, p.predictMargin));
+  const FitPrediction fit(hand, task, map.meta.objectClass, r.parts, mappingMargin(prior, r.parts, p.predictMargin),
+                          p.fitClearanceM);
   WorldOptions wo;
   wo.table = p.table;
   const GraspWorld world(handPtr, posedTarget, wo);
@@ -64,7 +71,8 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   // Every sample closed and every annealing iteration counts into one progress.
   const int n = static_cast<int>(exemplars.size());
   const Budget budget{p.samples / n, std::max(1, p.iterations / n)};
-  WorkCounter work(static_cast<size_t>((static_cast<long>(p.chains) * budget.iterations + budget.samples) * n), progress);
+  const long refine = static_cast<long>(std::max(0, p.refineRounds)) * std::max(0, p.refineSize);
+  WorkCounter work(static_cast<size_t>((static_cast<long>(p.chains) * budget.iterations + budget.samples + refine) * n), progress);
   std::vector<ExemplarSearch> searches;
   for (size_t e = 0; e < exemplars.size() && !work.cancelled(); ++e)
     searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], e, {ex[e].first, ex[e].second, {}, {}},
@@ -77,21 +85,15 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     r.exemplars.push_back(searches[e].use);
     for (auto& g : searches[e].grasps) {
       g.exemplar = e;
-      if (g.chain >= 0) judge(fit, g);  // samples were judged during their rounds
       g.score = g.distance + p.partWeight * g.partOffset;
       r.stats.predictedFit += g.predictedFit;
       all.push_back(std::move(g));
     }
   }
   std::sort(all.begin(), all.end(), [&](const PlannedGrasp& a, const PlannedGrasp& b) { return ranksBefore(a, b, p.fitFirst); });
-  for (auto& g : all) {
-    if (static_cast<int>(r.grasps.size()) >= p.top) break;
-    bool dup = false;
-    for (const auto& k : r.grasps) dup = dup || nearlySame(hand, k, g);
-    if (dup) continue;
-    g.outcome.quality = contactQuality(world, g.outcome.grasp.contacts, p.grasp);  // now with the volume
-    r.grasps.push_back(std::move(g));
-  }
+  // The strongest of those predicted to fit, by margin and robustness, first (grasp_margin.h).
+  r.grasps = rankByMargin(world, fit, p, std::move(all), r.stats);
+  for (auto& g : r.grasps) g.outcome.quality = contactQuality(world, g.outcome.grasp.contacts, p.grasp);  // now with the volume
   // The exemplar reported on its own is the one behind the best grasp (the first when none).
   const size_t lead = r.grasps.empty() ? 0 : r.grasps.front().exemplar;
   r.exemplar = exemplars[lead];

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "core/grasp/grasp_outcome.h"
+#include "core/grasp/grasp_robustness.h"
 #include "core/common/progress.h"
 #include "core/map/view_estimate.h"
 #include "core/planning/local_samples.h"
@@ -55,6 +56,7 @@ struct PlannerParams {
   double partWeight = 3.0;            // ranking: eq. 1 metres per metre of partOffset
   bool fitFirst = true;               // grasps the part prior predicts to fit rank first
   double predictMargin = 0.15;        // carried-over parts are judged conservatively, by up to this fraction of a part's size
+  double fitClearanceM = 0.0;         // ... and by this much more (metres): 4 mm was tried and lost more fits than it kept (docs/method.md)
   double t0 = 8.0;                    // energy units (mm-like)
   double cooling = 6.0;
   double maxShiftM = 0.03;            // wrist offset range, each axis
@@ -71,6 +73,14 @@ struct PlannerParams {
   int maxExemplars = 4;               // exemplars of the label searched around, in map order; they share `iterations`
   GraspEvalParams grasp;
   bool table = true;  // the target stands on the plane z = 0; the hand may not go through it
+  // Margin (grasp_margin.h): refinement around the strongest grasps predicted to fit, then
+  // robustness measured on the strongest candidates, which rank by margin and robustness.
+  bool centreOnMargin = true;         // the sampled rounds centre on the highest epsilon of those predicted to fit (else eq. 1)
+  int refineRounds = 3;               // rounds of small moves around the strongest fitting grasps
+  int refineSize = 48;                // samples per refinement round
+  RobustnessParams robustness;        // the re-executions (robustness.seed is offset by the planner's seed)
+  int robustCandidates = 8;           // the best of this many families whose robustness is measured (0: none)
+  double similarityWeight = 0.5;      // ranking: margin-and-robustness units per metre of score (eq. 1 + part term)
 };
 
 struct PlannedGrasp {
@@ -86,6 +96,9 @@ struct PlannedGrasp {
   int chain = 0;             // annealing chain, or -1 for a sampled pre-grasp
   int iteration = 0;         // iteration, or the sample's index
   size_t exemplar = 0;    // index into PlanResult::exemplars
+  Eigen::VectorXd openDofs;  // the pre-grasp posture it closed from (HandModel::dofsOf order)
+  double robustness = -1.0;  // fraction of re-executions under pose error that held and fit; -1: not measured
+  double margin = 0.0;       // epsilon over the best epsilon among the candidates predicted to fit
 };
 
 struct ExemplarUse {
@@ -98,6 +111,8 @@ struct PlanStats {
   long states = 0, collisions = 0, backedOff = 0, closed = 0, withContacts = 0, stable = 0;
   long samples = 0;          // sampled pre-grasps closed
   long predictedFit = 0;     // stable grasps the part prior predicts to fit
+  long refined = 0;          // refinement samples closed
+  long reexecuted = 0;       // robustness re-executions
 
   void add(const PlanStats& o) {
     states += o.states;
@@ -108,6 +123,8 @@ struct PlanStats {
     stable += o.stable;
     samples += o.samples;
     predictedFit += o.predictedFit;
+    refined += o.refined;
+    reexecuted += o.reexecuted;
   }
 };
 

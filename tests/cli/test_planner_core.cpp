@@ -74,20 +74,30 @@ TEST_F(PlannerCore, ResultsComeInTheDocumentedOrderAndTopIsHonoured) {
   ASSERT_GE(r.grasps.size(), 2u) << r.reason;
   EXPECT_LE(r.grasps.size(), 4u);
   EXPECT_FALSE(r.parts.parts.empty());  // the source's parts were carried over
+  // Predicted to fit before predicted not to. Of the strongest predicted to fit, whose robustness
+  // was measured, the highest margin x robustness - similarity x score first; they come before
+  // the unmeasured, which keep the older order (nearer to fitting, then score).
+  auto key = [&](const PlannedGrasp& g) { return g.margin * g.robustness - p.similarityWeight * g.score; };
   for (size_t i = 0; i + 1 < r.grasps.size(); ++i) {
     const PlannedGrasp& a = r.grasps[i];
     const PlannedGrasp& b = r.grasps[i + 1];
     EXPECT_GT(a.outcome.quality.epsilon, 0.0);
-    // Predicted to fit before predicted not to; of the others the nearer to fitting first; then
-    // by score (eq. 1 + part term).
     EXPECT_GE(a.predictedFit, b.predictedFit) << i;
-    if (a.predictedFit == b.predictedFit && !a.predictedFit && a.shortfall != b.shortfall) {
+    EXPECT_GE(a.robustness >= 0.0, b.robustness >= 0.0) << i;
+    if (a.robustness >= 0.0 && b.robustness >= 0.0) {
+      EXPECT_GE(key(a), key(b)) << i;
+    } else if (a.predictedFit == b.predictedFit && !a.predictedFit && a.shortfall != b.shortfall) {
       EXPECT_LT(a.shortfall, b.shortfall) << i;
-    } else if (a.predictedFit == b.predictedFit) {
+    } else if (a.predictedFit == b.predictedFit && b.robustness < 0.0 && a.robustness < 0.0) {
       EXPECT_LE(a.score, b.score) << i;
     }
     EXPECT_NEAR(a.score, a.distance + p.partWeight * a.partOffset, 1e-12);
+    EXPECT_GE(a.margin, 0.0);
+    if (a.predictedFit) {
+      EXPECT_LE(a.margin, 1.0) << i;  // the margin is over the best predicted to fit
+    }
   }
+  ASSERT_GE(r.grasps.front().robustness, 0.0) << "the first grasp's robustness is measured";
   p.top = 1;
   const PlanResult one = plan(p);
   ASSERT_EQ(one.grasps.size(), 1u);

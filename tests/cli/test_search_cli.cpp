@@ -39,6 +39,9 @@ TEST(SearchCli, CountsAndGraspsAsGraspReportsThem) {
   EXPECT_GT(j.at("closed").get<long>(), 0);
   EXPECT_LE(j.at("stable").get<long>(), j.at("closed").get<long>());
   EXPECT_LE(j.at("fitting").get<long>(), j.at("stable").get<long>());
+  EXPECT_GT(j.at("refined").get<long>(), 0);
+  EXPECT_GE(j.at("best_epsilon").get<double>(), j.at("grid_best_epsilon").get<double>()) << "refinement keeps the grid's best";
+  EXPECT_GE(j.at("best_robustness").get<double>(), 0.0);
   EXPECT_GT(j.at("seconds").get<double>(), 0.0);
   ASSERT_GE(j.at("grasps").size(), 1u) << "the wide mug can be held for pouring from its side (issue 10)";
   double previous = 1e9;
@@ -48,13 +51,12 @@ TEST(SearchCli, CountsAndGraspsAsGraspReportsThem) {
     EXPECT_LE(g.at("epsilon").get<double>(), previous);  // best first
     previous = g.at("epsilon").get<double>();
   }
-  // The best one, closed again by `semgrasp grasp` from the same pre-grasp: the same grasp.
-  const json& pre = j.at("grasps")[0].at("pregrasp");
+  // The best one, closed again by `semgrasp grasp` from the pre-grasp it closed from: the same grasp.
+  // (A refined grasp's pre-grasp is a wrist pose and joints, not a grid point.)
+  const json& start = j.at("grasps")[0].at("start");
   const std::string out = test::tempDir("search-cli-regrasp") + "/g.json";
-  ASSERT_EQ(runSemgrasp({"grasp", "--object", "mug_wide", "--approach", list(pre.at("approach")), "--roll",
-                         std::to_string(pre.at("roll_deg").get<double>()), "--spread", std::to_string(pre.at("spread").get<double>()),
-                         "--flex", std::to_string(pre.at("flex").get<double>()), "--aim", list(pre.at("aim")), "--task", "pour-water",
-                         "--json", out}),
+  ASSERT_EQ(runSemgrasp({"grasp", "--object", "mug_wide", "--pose", list(start.at("pose")), "--joints", list(start.at("joints")),
+                         "--task", "pour-water", "--json", out}),
             0);
   const json g = json::parse(readFileBytes(out));
   EXPECT_TRUE(g.at("constraint_ok").get<bool>());

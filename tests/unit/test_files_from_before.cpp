@@ -98,3 +98,35 @@ TEST(FilesFromBefore, ARecordOfAnotherVersionIsRefusedByName) {
   g["wrist"]["quaternion_wxyz"] = {2, 0, 0, 0};
   EXPECT_THROW(readGraspRecord(g.dump(), "bad.json"), FileError);
 }
+
+// Schema 1 had no robustness column: read as it stands, its grasps have none (-1) and the file is
+// not changed; opened to write, it is upgraded to schema 2 in one transaction, its old grasps keep
+// "not measured", and a new plan stores its robustness.
+TEST(FilesFromBefore, ASchemaOneDatabaseReadsAndIsUpgradedWhenWritten) {
+  const std::string dir = test::tempDir("v1-db-upgrade");
+  const std::string path = dir + "/plans.db";
+  std::filesystem::copy_file(v1("plans_v1.db"), path);
+  std::filesystem::permissions(path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  const std::string before = readFileBytes(path);
+  {
+    const GraspDatabase ro(path, DbAccess::ReadOnly);
+    for (const DbGrasp& g : ro.all()) EXPECT_EQ(g.robustness, -1.0) << g.id;
+  }
+  EXPECT_EQ(readFileBytes(path), before) << "reading must not upgrade the file";
+  GraspDatabase db(path);
+  const auto old = db.all();
+  ASSERT_FALSE(old.empty());
+  for (const DbGrasp& g : old) EXPECT_EQ(g.robustness, -1.0) << g.id;
+  DbGrasp fresh = old.front();
+  fresh.robustness = 0.8125;
+  const int64_t plan = db.insertPlan({fresh});
+  bool found = false;
+  for (const DbGrasp& g : db.all())
+    if (g.planId == plan) {
+      found = true;
+      EXPECT_DOUBLE_EQ(g.robustness, 0.8125);
+      EXPECT_DOUBLE_EQ(json::parse(exportMoveItGrasp(g)).at("semgrasp").at("robustness").get<double>(), 0.8125);
+    }
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(json::parse(exportMoveItGrasp(db.get(old.front().id))).at("semgrasp").at("robustness").is_null());
+}

@@ -1,0 +1,156 @@
+// Refinement and the margin-and-robustness ranking (grasp_margin.h).
+#include "core/planning/grasp_margin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/common/error.h"
+#include "core/planning/grasp_family.h"
+#include "core/planning/grasp_ranking.h"
+
+namespace semgrasp::planner {
+
+namespace {
+
+constexpr double kRefineBackOffM = 0.01;
+constexpr double kRefineShiftM = 0.003;  // the first round's steps (sigma)
+constexpr double kRefineTurnRad = 3.0 * M_PI / 180.0;
+constexpr double kRefinePostureRad = 0.1;
+
+// The best grasp of each of the strongest families predicted to fit (grasp_family.h), at most
+// `n`, strongest first; when there are fewer families, the next strongest distinct grasps fill up.
+std::vector<const PlannedGrasp*> strongest(const HandModel& hand, const std::vector<PlannedGrasp>& grasps, size_t n,
+                                           bool fitOnly = true) {
+  std::vector<const PlannedGrasp*> fit;
+  for (const auto& g : grasps)
+    if (g.predictedFit || !fitOnly) fit.push_back(&g);
+  std::stable_sort(fit.begin(), fit.end(), [](const PlannedGrasp* a, const PlannedGrasp* b) {
+    return a->outcome.quality.epsilon > b->outcome.quality.epsilon;
+  });
+  std::vector<const PlannedGrasp*> out;
+  for (bool families : {true, false})
+    for (const PlannedGrasp* g : fit) {
+      if (out.size() >= n) break;
+      const bool taken = std::any_of(out.begin(), out.end(), [&](const PlannedGrasp* k) {
+        return families ? sameFamily(hand, k->outcome.grasp.state, g->outcome.grasp.state) : nearlySame(hand, *k, *g);
+      });
+      if (!taken) out.push_back(g);
+    }
+  return out;
+}
+
+// Each round's moves are 0.7 times the last's: wide first, then fine.
+SmallMove refineStep(int round) {
+  const double f = std::pow(0.7, round);
+  return {kRefineShiftM * f, kRefineTurnRad * f, kRefinePostureRad * f};
+}
+
+}  // namespace
+
+void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarIndex, std::vector<PlannedGrasp>& grasps,
+                     PlanStats& stats, WorkCounter& work) {
+  const PlannerParams& p = S.p;
+  GraspEvalParams gp = p.grasp;
+  gp.quality.computeVolume = false;
+  const int threads = resolveThreadCount(p.threads);
+  const size_t size = static_cast<size_t>(std::max(0, p.refineSize));
+  for (int round = 0; round < p.refineRounds && size > 0 && !work.cancelled(); ++round) {
+    const auto centres = strongest(S.hand, grasps, static_cast<size_t>(std::max(1, p.elites)));
+    if (centres.empty()) {
+      work.add(size * static_cast<size_t>(p.refineRounds - round));  // nothing to refine: the bar completes
+      break;
+    }
+    std::vector<ChainOutput> outs(static_cast<size_t>(threads));
+    try {
+      parallelFor(size, threads, [&](size_t k, int worker) {
+        const PlannedGrasp& c = *centres[k % centres.size()];
+        const uint64_t seed = p.seed * 0x9FB21C651E98DF25ull + (exemplarIndex + 1) * 0x632BE59BD9B4E019ull + round * size + k;
+        Eigen::Isometry3d delta;
+        Eigen::VectorXd open = c.openDofs;
+        smallMove(S.hand, refineStep(round), seed, &delta, &open);
+        const HandState start = reexecutionStart(S.world, c.outcome.grasp.state, open, delta, kRefineBackOffM);
+        ChainOutput& o = outs[static_cast<size_t>(worker)];
+        keepIfStable(S, closeAndEvaluate(S.world, start, gp), open, 0.0, -2, static_cast<int>(round * size + k), o);
+        work.add();
+      }, [&](size_t, size_t) { return !work.cancelled(); });
+    } catch (const Cancelled&) {
+      return;  // the caller sees `work` cancelled and throws
+    }
+    std::vector<PlannedGrasp> fresh;
+    for (auto& o : outs) {
+      stats.add(o.stats);
+      stats.refined += o.stats.closed;
+      for (auto& g : o.grasps) fresh.push_back(std::move(g));
+    }
+    std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
+    for (auto& g : fresh) {
+      judge(fit, g);
+      grasps.push_back(std::move(g));
+    }
+  }
+}
+
+RobustnessParams plannerRobustness(const PlannerParams& p) {
+  RobustnessParams r = seededRobustness(p.robustness, p.seed);
+  r.threads = p.threads;
+  return r;
+}
+
+std::vector<PlannedGrasp> rankByMargin(const GraspWorld& world, const FitPrediction& fit, const PlannerParams& p,
+                                       std::vector<PlannedGrasp> ranked, PlanStats& stats) {
+  const HandModel& hand = world.hand();
+  std::vector<PlannedGrasp> distinct;
+  for (auto& g : ranked)
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const PlannedGrasp& k) { return nearlySame(hand, k, g); }))
+      distinct.push_back(std::move(g));
+  // The pool the margin is measured in: the grasps predicted to fit, else every grasp.
+  const bool anyFit = std::any_of(distinct.begin(), distinct.end(), [](const PlannedGrasp& g) { return g.predictedFit; });
+  auto inPool = [&](const PlannedGrasp& g) { return !p.fitFirst || !anyFit || g.predictedFit; };
+  double best = 0.0;
+  for (const auto& g : distinct)
+    if (inPool(g)) best = std::max(best, g.outcome.quality.epsilon);
+  for (auto& g : distinct) g.margin = best > 0.0 ? g.outcome.quality.epsilon / best : 0.0;
+  // The candidates: the best of each of the strongest families in the pool.
+  std::vector<PlannedGrasp> poolGrasps;
+  std::vector<size_t> poolIndex;
+  for (size_t i = 0; i < distinct.size(); ++i)
+    if (inPool(distinct[i])) {
+      poolGrasps.push_back(distinct[i]);
+      poolIndex.push_back(i);
+    }
+  const size_t measure = p.robustness.tries > 0 ? static_cast<size_t>(std::max(0, p.robustCandidates)) : 0;
+  std::vector<size_t> cands;
+  for (const PlannedGrasp* g : strongest(hand, poolGrasps, measure, false))
+    cands.push_back(poolIndex[static_cast<size_t>(g - poolGrasps.data())]);
+  const RobustnessParams rp = plannerRobustness(p);
+  const FitTest fits = [&](const HandState& s, const std::vector<Contact>& c) {
+    const FitVerdict v = fit.judge(s, c);
+    return !v.predictable || v.fits;
+  };
+  for (size_t i : cands) {
+    PlannedGrasp& g = distinct[i];
+    const Robustness rb = measureRobustness(world, g.outcome.grasp.state, g.openDofs, p.grasp, rp, fits);
+    g.robustness = rb.fraction();
+    if (std::getenv("SEMGRASP_DEBUG_MARGIN"))
+      std::fprintf(stderr, "cand eps %.4f chain %d held %d stable %d of %d mean eps %.4f score %.3f\n", g.outcome.quality.epsilon, g.chain,
+                   rb.held, rb.stable, rb.tries, rb.meanEpsilon, g.score);
+    stats.reexecuted += rp.tries;
+  }
+  auto key = [&](const PlannedGrasp& g) { return g.margin * g.robustness - p.similarityWeight * g.score; };
+  std::vector<PlannedGrasp> out;
+  std::vector<size_t> measured = cands;
+  std::stable_sort(measured.begin(), measured.end(), [&](size_t a, size_t b) {
+    const double ka = key(distinct[a]), kb = key(distinct[b]);
+    if (ka != kb) return ka > kb;
+    return a < b;
+  });
+  for (size_t i : measured) out.push_back(distinct[i]);
+  for (size_t i = 0; i < distinct.size(); ++i)
+    if (std::find(cands.begin(), cands.end(), i) == cands.end()) out.push_back(std::move(distinct[i]));
+  if (out.size() > static_cast<size_t>(p.top)) out.resize(static_cast<size_t>(p.top));
+  return out;
+}
+
+}  // namespace semgrasp::planner

@@ -1,0 +1,33 @@
+#pragma once
+// Internal to core/planning (not a public header): what puts the strong grasps first.
+//  - Refinement: after the samples and the chains, rounds of small seeded moves (wrist 2 mm and
+//    2 degrees, spread and pre-flexion 0.08 rad, all sigma) around the strongest distinct grasps
+//    predicted to fit, each re-executed as a robot would (reexecutionStart: backed off, moved in
+//    to contact, closed). The epsilon of a grasp is a rough function of the pose; climbing it
+//    locally keeps the fit and raises the margin.
+//  - Ranking: of the grasps predicted to fit, the robustness of the strongest (by epsilon) is
+//    measured, and those rank first by margin x robustness - similarityWeight x score, so eq. 1
+//    and the part term stay a term of the order, not the whole of it.
+#include <vector>
+
+#include "core/common/thread_pool.h"
+#include "core/planning/fit_prediction.h"
+#include "core/planning/search_space.h"
+
+namespace semgrasp::planner {
+
+// Appends the refined grasps (chain -2, iteration: round * refineSize + k) to `grasps`, judged;
+// every grasp in `grasps` must be judged. Closes are counted into `work` and `stats`.
+void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarIndex, std::vector<PlannedGrasp>& grasps,
+                     PlanStats& stats, WorkCounter& work);
+
+// The robustness seed the planner uses (the same errors for every candidate of a plan).
+RobustnessParams plannerRobustness(const PlannerParams& p);
+
+// `ranked`: every kept grasp in ranksBefore order. Drops near-duplicates, sets each grasp's margin,
+// measures the robustness of up to p.robustCandidates of the strongest predicted to fit, and puts
+// those first by their key. Returns the first p.top.
+std::vector<PlannedGrasp> rankByMargin(const GraspWorld& world, const FitPrediction& fit, const PlannerParams& p,
+                                       std::vector<PlannedGrasp> ranked, PlanStats& stats);
+
+}  // namespace semgrasp::planner

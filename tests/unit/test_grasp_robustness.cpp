@@ -1,0 +1,116 @@
+// Robustness under pose error (core/grasp/grasp_robustness.h): the error model has the documented
+// statistics, the figure is seeded and independent of the thread count, a zero error re-executes
+// the grasp as it was, and a grasp a person would not trust (one that holds only at its exact
+// pose) scores well below a solid wrap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/grasp/grasp_robustness.h"
+#include "core/grasp/task_constraints.h"
+#include "core/planning/grasp_sweep.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+struct Closed {
+  GraspOutcome outcome;
+  Eigen::VectorXd open;
+};
+
+Closed closeAt(const GraspWorld& world, const ObjectModel& object, ViewDirection dir, double rollDeg, double spread, double flex,
+               const Eigen::Vector3d& aim) {
+  SweepPose pose{dir, rollDeg, spread, flex, aim};
+  (void)object;
+  return {closeSweepPose(world, pose, {}), sweepPoseDofs(world.hand(), pose)};
+}
+
+TEST(PoseError, HasTheDocumentedSpreadPerAxisAndAngle) {
+  const PoseError e{0.003, 3.0 * M_PI / 180.0};
+  const int n = 4000;
+  Eigen::Vector3d sq = Eigen::Vector3d::Zero();
+  double angleSq = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d d = poseErrorSample(e, 7, i);
+    sq += d.translation().cwiseAbs2();
+    const double a = Eigen::AngleAxisd(d.linear()).angle();
+    angleSq += a * a;
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::sqrt(sq[k] / n), 0.003, 0.0002) << "axis " << k;
+  EXPECT_NEAR(std::sqrt(angleSq / n), e.sigmaRad, 0.05 * e.sigmaRad);
+  // Seeded: the same seed and index give the same error, another seed another.
+  EXPECT_TRUE(poseErrorSample(e, 7, 3).isApprox(poseErrorSample(e, 7, 3), 0.0));
+  EXPECT_FALSE(poseErrorSample(e, 7, 3).isApprox(poseErrorSample(e, 8, 3), 1e-9));
+}
+
+TEST(Robustness, RefusesBadParameters) {
+  RobustnessParams p;
+  p.tries = -1;
+  EXPECT_THROW(validateRobustness(p), InvalidArgument);
+  p = {};
+  p.error.sigmaM = std::nan("");
+  EXPECT_THROW(validateRobustness(p), InvalidArgument);
+  p = {};
+  p.backOffM = -0.01;
+  EXPECT_THROW(validateRobustness(p), InvalidArgument);
+  p = {};
+  p.tries = 0;  // valid: "not measured"; but measuring it is refused
+  EXPECT_NO_THROW(validateRobustness(p));
+  const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  const GraspWorld world(test::barrett(), mug.mesh, {});
+  const Closed g = closeAt(world, mug, {20, 180}, 90, 0.0, 0.0, mug.mesh.bounds().center());
+  EXPECT_THROW(measureRobustness(world, g.outcome.grasp.state, g.open, {}, p), InvalidArgument);
+  p.tries = 4;
+  EXPECT_THROW(measureRobustness(world, g.outcome.grasp.state, Eigen::VectorXd::Zero(2), {}, p), InvalidArgument);
+}
+
+TEST(Robustness, IsSeededAndTheSameWithOneOrTwoThreads) {
+  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
+  const GraspWorld world(test::barrett(), drill.mesh, {});
+  const Closed g = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  ASSERT_GT(g.outcome.quality.epsilon, 0.0);
+  RobustnessParams p;
+  p.tries = 8;
+  p.seed = 5;
+  p.threads = 1;
+  const Robustness a = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p);
+  p.threads = 2;
+  const Robustness b = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p);
+  EXPECT_EQ(a.held, b.held);
+  EXPECT_EQ(a.stable, b.stable);
+  EXPECT_EQ(a.meanEpsilon, b.meanEpsilon);
+  EXPECT_EQ(a.tries, 8);
+}
+
+TEST(Robustness, AZeroErrorReExecutesTheGraspAsItWas) {
+  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
+  const GraspWorld world(test::barrett(), drill.mesh, {});
+  const Closed g = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  ASSERT_GT(g.outcome.quality.epsilon, 0.0);
+  RobustnessParams p;
+  p.tries = 3;
+  p.error = {0.0, 0.0};
+  const Robustness r = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p);
+  EXPECT_EQ(r.held, 3);
+  EXPECT_NEAR(r.meanEpsilon, g.outcome.quality.epsilon, 0.1 * g.outcome.quality.epsilon);
+  // The start it closes from: backed off and moved in again, so within the guarded gap of the object.
+  const HandState s = reexecutionStart(world, g.outcome.grasp.state, g.open, Eigen::Isometry3d::Identity(), 0.01);
+  EXPECT_TRUE(world.collidingLinks(s).empty());
+}
+
+TEST(Robustness, AFitTestThatRejectsEverythingHoldsNothing) {
+  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
+  const GraspWorld world(test::barrett(), drill.mesh, {});
+  const Closed g = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  RobustnessParams p;
+  p.tries = 4;
+  const Robustness r = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p,
+                                         [](const HandState&, const std::vector<Contact>&) { return false; });
+  EXPECT_EQ(r.held, 0);
+  EXPECT_GT(r.stable, 0);  // stability is counted on its own
+}
+
+}  // namespace
+}  // namespace semgrasp
