@@ -1,12 +1,28 @@
 #pragma once
 // The paper's Table 1 tasks as checks on a closed grasp, made from the object's part regions and
 // independent of the planner: what "the grasp fits the task" means for eval-plan and the tests.
-//   pour-water     (mug)    no hand geometry over the opening (inside its box or above it)
-//   answer-call    (phone)  every object contact on the grip
-//   pull-push      (handle) power grasp: palm and all three fingers touch, at the grip's mid-third
-//   push-sideways  (handle) hook grasp: fingers touch, the palm does not, at the mid-third
-//   ("at the mid-third": every contact on the grip, the mean contact in the grip_mid box)
-//   hold-and-drill (drill)  every object contact on the grip
+// Each task's rule, then its geometric test:
+//   pour-water     (mug)    No part of the hand is over the opening.
+//       No link triangle overlaps the opening's prism (its box's footprint from the box's bottom
+//       upward without limit): a separating-axis triangle-box test, so a link surface crossing
+//       the prism with every vertex outside fails.
+//   answer-call    (phone)  The hand holds the handset by its grip.
+//   hold-and-drill (drill)  The hand holds the drill by its grip.
+//       Every object contact is on the grip (its box, 5 mm slack), and the contacts come from at
+//       least 2 sides of the hand (the palm side, each finger), so a one-finger poke fails.
+//   pull-push      (handle) A power grasp at the middle of the grip.
+//       The palm side and all three fingers touch, at the mid-third.
+//   push-sideways  (handle) A hook: at least two fingers hold the bar in their curl, the palm free.
+//       No palm-side contact, and at least 2 fingers each have a contact beyond the bar's centre
+//       line from the palm by at least 1/4 of the bar's half thickness, at the mid-third. In the
+//       plane perpendicular to the grip box's longest side, the bar at a contact is the object's
+//       surface in the grip box within 5 mm of the contact along the bar (the box's own section
+//       where the mesh has none); the half thickness is its half extent toward the palm centre.
+//       A fingertip pinch across the bar, on its two sides, is at about 0 and fails.
+//   At the mid-third: every contact on the grip, and the mean contact in the grip_mid box.
+//   The palm side is the palm and the knuckles (the spread links, moved by no closing DOF): a
+//   knuckle touching breaks a hook, serves as the palm of a power grasp, and is one side of a grip.
+// ConstraintCheck::detail names the rule that failed ("FAILS: ...").
 #include <string>
 #include <vector>
 
@@ -19,7 +35,8 @@ struct ConstraintCheck {
   bool ok = false;
   std::string detail;      // why it fails, or what was checked
   double shortfall = 1.0;  // 0 when ok; else how far from holding: one per unmet condition, fractions
-                           // for contacts off the part or links over the opening (searches climb it)
+                           // for contacts off the part, links over the opening (plus 10 per metre
+                           // deep), sides missing from a grip, fingers not yet curled (searches climb it)
 };
 
 // The tasks known for a class ("mug" -> {"pour-water"}), empty for an unknown class.

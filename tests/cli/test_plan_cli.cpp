@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -56,8 +57,16 @@ TEST_F(PlanCli, PlansStableGraspsWithTheDocumentedKeys) {
     EXPECT_GT(g.at("epsilon").get<double>(), 0.0);
     for (const char* k : {"volume", "distance", "joints", "pose", "contacts", "tactile", "constraint_ok"}) EXPECT_TRUE(g.contains(k)) << k;
   }
-  // On its own source at the exemplar's direction, the best grasp is the exemplar again.
-  EXPECT_LT(j.at("grasps")[0].at("distance").get<double>(), 0.01);
+  // On its own source at the exemplar's direction, the best grasp is the exemplar again, or one
+  // the refinement moved a few millimetres from it (ranked on margin and robustness too): eq. 1
+  // puts such a move at 0.01-0.03 m, another approach at 0.1 m and more.
+  EXPECT_LT(j.at("grasps")[0].at("distance").get<double>(), 0.03);
+  for (const auto& g : j.at("grasps")) {
+    EXPECT_TRUE(g.at("robustness").is_number()) << "the top grasps' robustness is measured";
+    EXPECT_TRUE(g.at("robustness_checked").is_number());
+    EXPECT_TRUE(g.contains("margin"));
+  }
+  EXPECT_EQ(j.at("robustness_model").at("tries").get<int>(), 16);
   EXPECT_TRUE(j.at("grasps")[0].at("constraint_ok").get<bool>());
   EXPECT_GT(j.at("seconds").get<double>(), 0.0);
 }
@@ -99,6 +108,7 @@ TEST_F(PlanCli, TwoPlanProcessesShareOneDatabase) {
 
 TEST_F(PlanCli, SameSeedSameGrasps) {
   const json a = plan("seed-a"), b = plan("seed-b");
+  ASSERT_GE(a.at("grasps").size(), 1u) << "no grasps: nothing compared";
   ASSERT_EQ(a.at("grasps").size(), b.at("grasps").size());
   for (size_t i = 0; i < a.at("grasps").size(); ++i) {
     EXPECT_EQ(a.at("grasps")[i].at("joints"), b.at("grasps")[i].at("joints"));
@@ -122,6 +132,57 @@ TEST_F(PlanCli, PlansOnABareScanWithTheMapsClass) {
   for (const auto& g : j.at("grasps")) {
     EXPECT_FALSE(g.at("constraint_ok").get<bool>());
     EXPECT_NE(g.at("constraint").get<std::string>().find("no part regions"), std::string::npos) << g.at("constraint");
+  }
+}
+
+// The default mode carries the source's parts over and never reads the target's labels: a
+// labelled object folder and its bare mesh file give the same grasps.
+TEST_F(PlanCli, DefaultModeIgnoresTheTargetsLabels) {
+  namespace fs = std::filesystem;
+  const fs::path from = fs::path(test::modelsDir()) / "objects" / "mug_wide";  // its mesh is already canonical
+  const fs::path labelled = fs::path(dir_) / "labelled" / "mug_wide", bare = fs::path(dir_) / "bare";
+  fs::create_directories(labelled);
+  fs::create_directories(bare);
+  for (const char* f : {"object.json", "mug_wide.obj"}) fs::copy_file(from / f, labelled / f, fs::copy_options::overwrite_existing);
+  fs::copy_file(from / "mug_wide.obj", bare / "mug_wide.obj", fs::copy_options::overwrite_existing);
+  auto planOn = [&](const fs::path& target, const std::string& name) {
+    const std::string out = dir_ + "/" + name + ".json";
+    EXPECT_EQ(runSemgrasp({"plan", "--map", map_, "--target", target.string(), "--task", "pour-water", "--iterations", "300",
+                           "--samples", "60", "--seed", "3", "--json", out}),
+              0);
+    return json::parse(readFileBytes(out));
+  };
+  const json a = planOn(labelled, "labelled"), b = planOn(bare / "mug_wide.obj", "bare");
+  EXPECT_TRUE(a.at("checkable").get<bool>()) << "the folder's parts serve the independent check";
+  EXPECT_FALSE(b.at("checkable").get<bool>());
+  EXPECT_EQ(a.at("part_prior").at("mode"), "source");
+  EXPECT_EQ(b.at("part_prior").at("mode"), "source");
+  ASSERT_GE(a.at("grasps").size(), 1u);
+  ASSERT_EQ(a.at("grasps").size(), b.at("grasps").size());
+  // Numbers, arrays of them and objects of them (joints by name, the wrist's position and
+  // quaternion), equal to 1e-9.
+  std::function<void(const json&, const json&, const std::string&)> near = [&](const json& x, const json& y, const std::string& what) {
+    if (x.is_number()) {
+      ASSERT_TRUE(y.is_number()) << what;
+      EXPECT_NEAR(x.get<double>(), y.get<double>(), 1e-9) << what;
+      return;
+    }
+    ASSERT_EQ(x.size(), y.size()) << what;
+    if (x.is_array())
+      for (size_t k = 0; k < x.size(); ++k) near(x[k], y[k], what + "[" + std::to_string(k) + "]");
+    else
+      for (const auto& [key, v] : x.items()) {
+        ASSERT_TRUE(y.contains(key)) << what << "." << key;
+        near(v, y.at(key), what + "." + key);
+      }
+  };
+  for (size_t i = 0; i < a.at("grasps").size(); ++i) {
+    const json &ga = a.at("grasps")[i], &gb = b.at("grasps")[i];
+    const std::string at = "grasp " + std::to_string(i + 1);
+    ASSERT_FALSE(ga.at("joints").empty()) << at;
+    near(ga.at("joints"), gb.at("joints"), at + " joints");
+    near(ga.at("wrist"), gb.at("wrist"), at + " wrist");
+    near(ga.at("epsilon"), gb.at("epsilon"), at + " epsilon");
   }
 }
 

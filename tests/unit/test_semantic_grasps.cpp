@@ -107,10 +107,14 @@ TEST(TaskConstraint, ContactsOnTheGripAndUnknownTasks) {
   const HandState s = barrett()->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(4));
   const PartRegion* grip = drill.part("grip");
   ASSERT_NE(grip, nullptr);
-  Contact on, off;
+  Contact on, off, onFinger;
+  on.link = barrett()->palmLink();
   on.position = grip->box.center();
+  onFinger = on;  // the grip is held from two sides: the palm and a finger
+  onFinger.link = barrett()->linkIndex("bh_finger_13_link");
   off.position = drill.part("chuck")->box.center();
-  EXPECT_TRUE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {on, on}).ok);
+  EXPECT_TRUE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {on, onFinger}).ok);
+  EXPECT_FALSE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {on, on}).ok) << "the palm alone holds no grip";
   EXPECT_FALSE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {on, off}).ok);
   EXPECT_FALSE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, {}).ok);
   try {
@@ -123,7 +127,7 @@ TEST(TaskConstraint, ContactsOnTheGripAndUnknownTasks) {
 }
 
 // Handle tasks on hand-made contact sets: where (on the grip, centred in its middle third) and how
-// (power: palm and three fingers; hook: fingers without the palm).
+// (power: palm and three fingers; hook: two fingers curled behind the bar, without the palm).
 TEST(TaskConstraint, HandleGraspsByPartAndHandSide) {
   const ObjectModel handle = loadObject("gazebo_door_handle", test::modelsDir());
   const HandModel& hand = *barrett();
@@ -136,8 +140,11 @@ TEST(TaskConstraint, HandleGraspsByPartAndHandSide) {
     return c;
   };
   const Eigen::Vector3d dx(0.03, 0, 0);  // fingers 1 and 2 straddle the middle third
-  const std::vector<Contact> power = {at("bh_base_link", mid), at("bh_finger_13_link", mid - dx),
-                                      at("bh_finger_23_link", mid + dx), at("bh_finger_33_link", mid)};
+  // The palm (at z = 0.06 with the wrist at the origin) is below the lever; the fingers are on its
+  // top face, the far side of the bar from the palm, so they hold it in their curl.
+  const Eigen::Vector3d top = mid + Eigen::Vector3d(0, 0, handle.part("grip")->box.max().z() - mid.z());
+  const std::vector<Contact> power = {at("bh_base_link", mid), at("bh_finger_13_link", top - dx),
+                                      at("bh_finger_23_link", top + dx), at("bh_finger_33_link", top)};
   const std::vector<Contact> hook(power.begin() + 1, power.end());
   EXPECT_TRUE(checkTaskConstraint("pull-push", handle, hand, s, power).ok) << checkTaskConstraint("pull-push", handle, hand, s, power).detail;
   EXPECT_FALSE(checkTaskConstraint("push-sideways", handle, hand, s, power).ok) << "a hook does not touch the palm";
