@@ -1,6 +1,7 @@
 // semgrasp grasp: place the Barrett hand, close it on an object, and report joints, contacts,
 // the 96 tactile readings, epsilon and volume.
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli/commands.h"
 #include "app/cli/grasp_io.h"
@@ -39,7 +40,23 @@ int run(const Args& args) {
       fits = [&](const HandState& s, const std::vector<Contact>& c) {
         return checkTaskConstraint(args.str("task"), object, *hand, s, c).ok;
       };
-    const Robustness r = measureRobustness(world, g.grasp.state, hand->dofsOf(pre.state), params, rp, fits);
+    RobustnessTry picture;
+    if (args.has("robustness-images")) {
+      const std::string dir = args.str("robustness-images");
+      std::filesystem::create_directories(dir);
+      picture = [&](int i, const GraspResult& tried, double eps, bool held) {
+        GraspOutcome o;
+        o.grasp = tried;
+        o.quality.epsilon = eps;
+        char name[64];
+        std::snprintf(name, sizeof name, "/try_%02d_%s.png", i, held ? "held" : "failed");
+        saveGraspImage(world, o, dir + name);
+        std::string why = eps > 0.0 ? "stable" : "not stable";
+        if (args.has("task")) why += "; " + checkTaskConstraint(args.str("task"), object, *hand, tried.state, tried.contacts).detail;
+        std::printf("  try %2d: %s, epsilon %.4f (%s) -> %s%s\n", i, held ? "held" : "failed", eps, why.c_str(), dir.c_str(), name);
+      };
+    }
+    const Robustness r = measureRobustness(world, g.grasp.state, hand->dofsOf(pre.state), params, rp, fits, picture);
     std::printf("robustness %.2f: %d of %d re-executions held (%s), %d stable, mean epsilon %.4f; %s\n", r.fraction(), r.held,
                 r.tries, args.has("task") ? "stable and fitting the task" : "stable", r.stable, r.meanEpsilon,
                 describeRobustness(rp).c_str());
@@ -64,7 +81,7 @@ SEMGRASP_COMMAND(CommandInfo{
     "grasp", "close the Barrett hand on an object: joints, contacts, 96 tactile readings, epsilon, volume",
     {{Options{{"object", "OBJECT", "", "the object to grasp", true}} + pregraspOptions() +
       Options{{"task", "LABEL", "", "also check the task's constraint"}} + robustnessOptions(0) +
-      Options{
+      Options{Option("robustness-images", "DIR", "", "a picture of every re-execution, named try_NN_held|failed.png").under("robustness"),
               {"json", "FILE", "", "write the grasp document"},
               {"image", "PNG", "", "picture of the grasp"},
               Option("size", "WxH", "900x700", "its size in pixels").under("image"),

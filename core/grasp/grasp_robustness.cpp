@@ -85,7 +85,8 @@ HandState reexecutionStart(const GraspWorld& world, const HandState& closed, con
 }
 
 Robustness measureRobustness(const GraspWorld& world, const HandState& closed, const Eigen::VectorXd& openDofs,
-                             const GraspEvalParams& eval, const RobustnessParams& p, const FitTest& fits) {
+                             const GraspEvalParams& eval, const RobustnessParams& p, const FitTest& fits,
+                             const RobustnessTry& each) {
   validateRobustness(p);
   if (p.tries < 1) throw InvalidArgument("robustness: give at least one try");
   const HandModel& hand = world.hand();
@@ -96,12 +97,14 @@ Robustness measureRobustness(const GraspWorld& world, const HandState& closed, c
   struct Try {
     bool stable = false, held = false;
     double epsilon = 0.0;
+    GraspResult grasp;  // kept only for `each`
   };
   std::vector<Try> out(static_cast<size_t>(p.tries));
   parallelFor(out.size(), resolveThreadCount(p.threads), [&](size_t i, int) {
     const HandState s = reexecutionStart(world, closed, openDofs, poseErrorSample(p.error, p.seed, static_cast<int>(i)), p.backOffM);
-    const GraspResult g = autoGrasp(world, s, gp.autoGrasp);
+    GraspResult g = autoGrasp(world, s, gp.autoGrasp);
     Try& t = out[i];
+    if (each) t.grasp = g;
     if (!g.startCollisions.empty()) return;
     t.epsilon = contactQuality(world, g.contacts, gp).epsilon;
     t.stable = t.epsilon > 0.0;
@@ -115,6 +118,8 @@ Robustness measureRobustness(const GraspWorld& world, const HandState& closed, c
     r.meanEpsilon += t.epsilon;
   }
   r.meanEpsilon /= p.tries;
+  if (each)
+    for (size_t i = 0; i < out.size(); ++i) each(static_cast<int>(i), out[i].grasp, out[i].epsilon, out[i].held);
   return r;
 }
 

@@ -54,8 +54,12 @@ void validateRobustness(const RobustnessParams& params);
 // `closed`: the grasp's closed state (its wrist is where the hand stood); `openDofs`: its
 // pre-grasp DOF values (HandModel::dofsOf order). An empty `fits` counts every stable grasp.
 // Throws InvalidArgument for tries < 1.
+// `each`, when set, receives every try's closed grasp (its quality without the volume) and whether
+// it held, in try order after all have run (to picture them).
+using RobustnessTry = std::function<void(int index, const GraspResult& grasp, double epsilon, bool held)>;
 Robustness measureRobustness(const GraspWorld& world, const HandState& closed, const Eigen::VectorXd& openDofs,
-                             const GraspEvalParams& eval, const RobustnessParams& params, const FitTest& fits = {});
+                             const GraspEvalParams& eval, const RobustnessParams& params, const FitTest& fits = {},
+                             const RobustnessTry& each = {});
 
 // Steps 1-4 for one error `delta` (linear: the turn, translation: the shift, both world, about
 // the palm's centre): the pre-grasp at `openDofs`, backed off and moved in to contact, ready to

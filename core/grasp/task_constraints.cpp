@@ -89,6 +89,46 @@ double trianglePrismDepth(const Triangle& tri, const Eigen::AlignedBox3d& footpr
   return part.empty() ? 0.0 : std::max(0.0, least);
 }
 
+double triangleRoundColumnDepth(const Triangle& tri, const Eigen::AlignedBox3d& footprint, bool* overlaps) {
+  *overlaps = false;
+  const double bottom = footprint.min().z();
+  const Eigen::Vector2d c = footprint.center().head<2>(), h = footprint.sizes().head<2>() / 2.0;
+  if (!(h.x() > 0.0 && h.y() > 0.0)) return 0.0;
+  // The triangle's part above the bottom, seen from above, with the ellipse made the unit circle.
+  std::vector<Eigen::Vector2d> part;
+  auto unit = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d((p.x() - c.x()) / h.x(), (p.y() - c.y()) / h.y()); };
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d& a = tri[static_cast<size_t>(i)];
+    const Eigen::Vector3d& b = tri[static_cast<size_t>((i + 1) % 3)];
+    if (a.z() >= bottom) part.push_back(unit(a));
+    if ((a.z() >= bottom) != (b.z() >= bottom)) part.push_back(unit(a + (b - a) * ((bottom - a.z()) / (b.z() - a.z()))));
+  }
+  if (part.empty()) return 0.0;
+  // The least distance from the centre to the part: 0 when the centre is inside it, else to its
+  // nearest edge (a part seen edge-on is a segment: its edges are still its outline).
+  double least = kInf;
+  for (size_t i = 0; i < part.size(); ++i) {
+    const Eigen::Vector2d& a = part[i];
+    const Eigen::Vector2d e = part[(i + 1) % part.size()] - a;
+    const double len2 = e.squaredNorm();
+    const double t = len2 > 1e-24 ? std::clamp(-a.dot(e) / len2, 0.0, 1.0) : 0.0;
+    least = std::min(least, (a + t * e).norm());
+  }
+  if (part.size() >= 3) {
+    bool pos = false, neg = false;
+    for (size_t i = 0; i < part.size(); ++i) {
+      const Eigen::Vector2d& a = part[i];
+      const Eigen::Vector2d& b = part[(i + 1) % part.size()];
+      const double side = a.x() * b.y() - a.y() * b.x();  // the centre's side of edge a -> b
+      pos = pos || side > 1e-15;
+      neg = neg || side < -1e-15;
+    }
+    if (pos != neg) least = 0.0;  // on one side of every edge: inside
+  }
+  *overlaps = least <= 1.0;
+  return *overlaps ? (1.0 - least) * std::min(h.x(), h.y()) : 0.0;
+}
+
 }  // namespace internal
 
 namespace {
@@ -188,7 +228,8 @@ ConstraintCheck gripHeld(const PartRegion& grip, const HandModel& hand, const st
   return r;
 }
 
-// pour-water: no link surface in the opening's prism (its footprint from its bottom upward).
+// pour-water: no link surface in the opening's column: the ellipse inscribed in its box (a mug's
+// mouth is round: the box's corners are outside it), from its bottom upward.
 ConstraintCheck openingFree(const PartRegion& opening, const HandModel& hand, const HandState& state) {
   Eigen::AlignedBox3d prism = opening.box;
   prism.max().z() = std::numeric_limits<double>::infinity();
@@ -208,7 +249,7 @@ ConstraintCheck openingFree(const PartRegion& opening, const HandModel& hand, co
       Eigen::AlignedBox3d tb(tri[0]);
       if (!tb.extend(tri[1]).extend(tri[2]).intersects(prism)) continue;  // the cheap test first
       bool overlaps = false;
-      const double d = internal::trianglePrismDepth(tri, opening.box, &overlaps);
+      const double d = internal::triangleRoundColumnDepth(tri, opening.box, &overlaps);
       over = over || overlaps;
       depth = std::max(depth, d);
     }

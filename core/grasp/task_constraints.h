@@ -3,9 +3,11 @@
 // independent of the planner: what "the grasp fits the task" means for eval-plan and the tests.
 // Each task's rule, then its geometric test:
 //   pour-water     (mug)    No part of the hand is over the opening.
-//       No link triangle overlaps the opening's prism (its box's footprint from the box's bottom
-//       upward without limit): a separating-axis triangle-box test, so a link surface crossing
-//       the prism with every vertex outside fails.
+//       No link triangle reaches into the opening's column: the ellipse inscribed in the opening
+//       box's footprint (a mouth is round; the box's corners lie outside it), from the box's
+//       bottom upward without limit. Each triangle's part above the bottom, seen from above, is
+//       tested against the ellipse, so a link surface crossing the column with every vertex
+//       outside fails. (internal/task_geometry.h also keeps the box-prism separating-axis test.)
 //   answer-call    (phone)  The hand holds the handset by its grip.
 //   hold-and-drill (drill)  The hand holds the drill by its grip.
 //       Every object contact is on the grip (its box, 5 mm slack), and the contacts come from at

@@ -138,10 +138,13 @@ std::vector<PlannedGrasp> rankByMargin(const GraspWorld& world, const FitPredict
                    rb.held, rb.stable, rb.tries, rb.meanEpsilon, g.score);
     stats.reexecuted += rp.tries;
   }
+  // Those that meet both bars (a robot can count on them) first, then the rest; each by the key.
+  auto solid = [&](const PlannedGrasp& g) { return g.margin >= p.marginBar && g.robustness >= p.robustnessBar; };
   auto key = [&](const PlannedGrasp& g) { return g.margin * g.robustness - p.similarityWeight * g.score; };
   std::vector<PlannedGrasp> out;
   std::vector<size_t> measured = cands;
   std::stable_sort(measured.begin(), measured.end(), [&](size_t a, size_t b) {
+    if (solid(distinct[a]) != solid(distinct[b])) return solid(distinct[a]);
     const double ka = key(distinct[a]), kb = key(distinct[b]);
     if (ka != kb) return ka > kb;
     return a < b;

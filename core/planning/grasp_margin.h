@@ -5,9 +5,10 @@
 //    predicted to fit, each re-executed as a robot would (reexecutionStart: backed off, moved in
 //    to contact, closed). The epsilon of a grasp is a rough function of the pose; climbing it
 //    locally keeps the fit and raises the margin.
-//  - Ranking: of the grasps predicted to fit, the robustness of the strongest (by epsilon) is
-//    measured, and those rank first by margin x robustness - similarityWeight x score, so eq. 1
-//    and the part term stay a term of the order, not the whole of it.
+//  - Ranking: of the grasps predicted to fit, the robustness of the best of the strongest
+//    families is measured, and those rank first: the ones that meet both bars (marginBar of the
+//    best epsilon, robustnessBar) before the others, each by margin x robustness -
+//    similarityWeight x score, so eq. 1 and the part term stay a term of the order, not the whole.
 #include <vector>
 
 #include "core/common/thread_pool.h"

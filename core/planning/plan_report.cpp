@@ -145,6 +145,10 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
     j["score"] = g.score;
     j["found_by"] = g.chain == -2 ? "refinement" : g.chain < 0 ? "sample" : "annealing";
     j["margin"] = g.margin;
+    nlohmann::json open = nlohmann::json::object();  // the posture it closed from, per DOF (radians)
+    for (size_t d = 0; d < hand->dofs().size() && static_cast<Eigen::Index>(d) < g.openDofs.size(); ++d)
+      open[hand->dofs()[d].name] = g.openDofs[static_cast<Eigen::Index>(d)];
+    j["pregrasp_dofs"] = open;
     j["robustness"] = g.robustness >= 0.0 ? nlohmann::json(g.robustness) : nlohmann::json();
     j["robustness_checked"] = checkedRobustness >= 0.0 ? nlohmann::json(checkedRobustness) : nlohmann::json();
     j["pose"] = j["wrist"];

@@ -292,3 +292,33 @@ TEST(TaskChecks, ALinkSurfaceOverTheOpeningFailsPourWater) {
   wide.max().head<2>() += Eigen::Vector2d(0.02, 0.02);
   EXPECT_GT(checkTaskConstraint("pour-water", mugWithOpening(wide), hand, s, {}).shortfall, c.shortfall);
 }
+
+// A round mouth: the column over the ellipse inscribed in the opening box. A triangle in the
+// box's corner, outside the inscribed circle, is clear; one crossing the circle with all its
+// vertices outside it is not; the depth grows as it reaches further in.
+TEST(TaskChecks, ThePourWaterColumnIsRoundAndCatchesASurfaceBetweenItsVertices) {
+  using internal::Triangle;
+  const Eigen::AlignedBox3d opening(Eigen::Vector3d(-0.04, -0.04, 0.06), Eigen::Vector3d(0.04, 0.04, 0.10));
+  bool over = true;
+  const Triangle corner{Eigen::Vector3d(0.036, 0.036, 0.07), Eigen::Vector3d(0.039, 0.034, 0.07), Eigen::Vector3d(0.034, 0.039, 0.08)};
+  EXPECT_EQ(internal::triangleRoundColumnDepth(corner, opening, &over), 0.0);
+  EXPECT_FALSE(over) << "the box's corner is outside a round mouth";
+  bool boxOver = false;
+  EXPECT_GT(internal::trianglePrismDepth(corner, opening, &boxOver), 0.0);
+  EXPECT_TRUE(boxOver) << "... which the box prism alone would have counted";
+  // Vertices beyond the rim on both sides, the edge between them across the mouth.
+  const Triangle across{Eigen::Vector3d(-0.05, 0.0, 0.07), Eigen::Vector3d(0.05, 0.0, 0.07), Eigen::Vector3d(0.05, 0.001, 0.07)};
+  EXPECT_GT(internal::triangleRoundColumnDepth(across, opening, &over), 0.03);
+  EXPECT_TRUE(over);
+  // Below the column's bottom nothing counts; a chord near the rim is shallow, one nearer the centre deeper.
+  const Triangle below{Eigen::Vector3d(-0.05, 0.0, 0.05), Eigen::Vector3d(0.05, 0.0, 0.05), Eigen::Vector3d(0.0, 0.01, 0.05)};
+  EXPECT_EQ(internal::triangleRoundColumnDepth(below, opening, &over), 0.0);
+  EXPECT_FALSE(over);
+  auto chord = [&](double y) {
+    const Triangle t{Eigen::Vector3d(-0.05, y, 0.07), Eigen::Vector3d(0.05, y, 0.07), Eigen::Vector3d(0.0, y + 0.02, 0.07)};
+    bool o = false;
+    return internal::triangleRoundColumnDepth(t, opening, &o);
+  };
+  EXPECT_GT(chord(0.02), chord(0.035));
+  EXPECT_GT(chord(0.035), 0.0);
+}

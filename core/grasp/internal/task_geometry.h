@@ -20,4 +20,10 @@ bool triangleOverlapsBox(const Triangle& tri, const Eigen::AlignedBox3d& box);
 // the penetration, seen from above, of its part above the bottom into the footprint, metres.
 double trianglePrismDepth(const Triangle& tri, const Eigen::AlignedBox3d& footprint, bool* overlaps);
 
+// The same for a round opening: the column over the ellipse inscribed in `footprint`'s box (its
+// axes the box's half sizes), from its bottom upward. The triangle's part above the bottom is
+// tested, seen from above, against the ellipse; the depth is how far inside the ellipse the part
+// reaches, (1 - its least normalised distance from the centre) x the smaller half size, metres.
+double triangleRoundColumnDepth(const Triangle& tri, const Eigen::AlignedBox3d& footprint, bool* overlaps);
+
 }  // namespace semgrasp::internal
