@@ -18,14 +18,15 @@ std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::
     if (std::find(needed.begin(), needed.end(), r.name) == needed.end()) continue;
     const Eigen::Vector3d size = r.box.sizes();
     Eigen::Vector3d grow = Eigen::Vector3d::Zero();
-    if (task == "pour-water") {  // the opening to keep clear of: wider
-      grow.head<2>() = margin.head<2>().cwiseProduct(size.head<2>()) + Eigen::Vector2d::Constant(clearance);
+    const bool measured = i < placed.measured.size() && placed.measured[i];
+    if (task == "pour-water") {  // the opening to keep clear of: wider, unless the target's hollow gave it
+      grow.head<2>() = (measured ? Eigen::Vector2d::Zero() : Eigen::Vector2d(margin.head<2>().cwiseProduct(size.head<2>()))) +
+                       Eigen::Vector2d::Constant(clearance);
     } else {
       // A part to be on: shorter at both ends of its long axis (by the mapping's uncertainty,
       // unless the target's surface gave those ends, and by the clearance), never below a third.
       Eigen::Index axis = 0;
       size.maxCoeff(&axis);
-      const bool measured = i < placed.measured.size() && placed.measured[i];
       const double shrink = (measured ? 0.0 : margin[axis] * size[axis]) + clearance;
       grow[axis] = -std::min(shrink, size[axis] / 3.0);
     }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/geometry/solid_centroid.h"
+#include "core/planning/hollow_opening.h"
 #include "core/mesh/mirror_symmetry.h"
 #include "core/mesh/surface_extent.h"
 
@@ -54,6 +55,7 @@ PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh
     f.toMin = std::abs(e->min - box.min()[a]) <= tol;
     f.toMax = std::abs(e->max - box.max()[a]) <= tol;
   }
+  f.hollow = f.parent < 0 && planner::isHollowOpening(mesh, box);
   if (const auto s = supportUnder(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
     f.fromSupport = !f.toMin && std::abs(box.min()[a] - s->max) <= tol   ? -1
                     : !f.toMax && std::abs(box.max()[a] - s->min) <= tol ? 1
@@ -180,6 +182,11 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
         m.box.max()[a] += shift;
       }
       out.measured[i] = carryEnds(f, f.axis < 2 && out.centred[static_cast<size_t>(f.axis)], posedTarget, back, m.box);
+      if (f.hollow)
+        if (const auto measured = planner::measureHollowOpening(posedTarget, out.frame, m.box)) {
+          m.box = *measured;
+          out.measured[i] = true;
+        }
     }
     out.parts[i] = m;
     placed[i] = true;

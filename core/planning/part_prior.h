@@ -17,7 +17,10 @@
 //    target, at both ends); a lying part that starts where the support beneath it ends (a
 //    lever's grip at its neck) starts where the target's support ends;
 //  - nesting: a part inside another (grip_mid inside grip) keeps its proportions within that
-//    part, not within the whole object.
+//    part, not within the whole object;
+//  - openings: a part that reaches the source's top with the source hollow under it (a mug's
+//    mouth) takes the footprint of the target's hollow region under its mapped centre, found by
+//    downward rays; it then counts as measured.
 #include <Eigen/Geometry>
 #include <array>
 #include <optional>
@@ -35,6 +38,7 @@ struct PartFit {
   bool toMin = false;  // it ends where the source's surface ends, at the low end of `axis`
   bool toMax = false;  // ... at the high end
   int fromSupport = 0;  // -1: its low end is the high edge of the support beneath it; +1: its high end the low edge
+  bool hollow = false;  // an opening: it reaches the top and the source is hollow under it (hollow_opening.h)
 };
 
 struct PartPrior {

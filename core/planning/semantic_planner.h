@@ -56,7 +56,7 @@ struct PlannerParams {
   double partWeight = 3.0;            // ranking: eq. 1 metres per metre of partOffset
   bool fitFirst = true;               // grasps the part prior predicts to fit rank first
   double predictMargin = 0.15;        // carried-over parts are judged conservatively, by up to this fraction of a part's size
-  double fitClearanceM = 0.0;         // ... and by this much more (metres): 4 mm was tried and lost more fits than it kept (docs/method.md)
+  double fitClearanceM = 0.0;         // ... and by this much more (metres), so a fit survives a few millimetres of pose error
   double t0 = 8.0;                    // energy units (mm-like)
   double cooling = 6.0;
   double maxShiftM = 0.03;            // wrist offset range, each axis
