@@ -51,6 +51,8 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
     }
   // Part 3: small moves around the strongest grasps predicted to fit.
   refineStrongest(S, fit, exemplarIndex, out.grasps, out.stats, work);
+  // Part 4: the robustness of the strongest, and small moves around the most robust.
+  climbRobustness(S, fit, exemplarIndex, out.grasps, out.stats, work);
   out.use = use;
   return out;
 }

@@ -18,6 +18,7 @@ constexpr double kRefineBackOffM = 0.01;
 constexpr double kRefineShiftM = 0.003;  // the first round's steps (sigma)
 constexpr double kRefineTurnRad = 3.0 * M_PI / 180.0;
 constexpr double kRefinePostureRad = 0.1;
+const SmallMove kClimbStep{0.0015, 1.5 * M_PI / 180.0, 0.05};  // the robustness climb's moves (sigma)
 
 // The best grasp of each of the strongest families predicted to fit (grasp_family.h), at most
 // `n`, strongest first; when there are fewer families, the next strongest distinct grasps fill up.
@@ -92,6 +93,100 @@ void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarI
   }
 }
 
+namespace {
+
+// Those that meet both bars (a robot can count on them) rank first, then the rest; each by the key.
+bool solidGrasp(const PlannerParams& p, const PlannedGrasp& g) { return g.margin >= p.marginBar && g.robustness >= p.robustnessBar; }
+double rankKey(const PlannerParams& p, const PlannedGrasp& g) { return g.margin * g.robustness - p.similarityWeight * g.score; }
+bool ranksFirst(const PlannerParams& p, const PlannedGrasp& a, const PlannedGrasp& b) {
+  if (solidGrasp(p, a) != solidGrasp(p, b)) return solidGrasp(p, a);
+  return rankKey(p, a) > rankKey(p, b);
+}
+
+FitTest predictedFits(const FitPrediction& fit) {
+  return [&fit](const HandState& s, const std::vector<Contact>& c) {
+    const FitVerdict v = fit.judge(s, c);
+    return !v.predictable || v.fits;
+  };
+}
+
+void measure(const GraspWorld& world, const PlannerParams& p, const FitPrediction& fit, PlannedGrasp& g, PlanStats& stats) {
+  const RobustnessParams rp = plannerRobustness(p);
+  const Robustness rb = measureRobustness(world, g.outcome.grasp.state, g.openDofs, p.grasp, rp, predictedFits(fit));
+  g.robustness = rb.fraction();
+  stats.reexecuted += rp.tries;
+  if (std::getenv("SEMGRASP_DEBUG_MARGIN"))
+    std::fprintf(stderr, "cand eps %.4f chain %d held %d stable %d of %d mean eps %.4f score %.3f\n", g.outcome.quality.epsilon, g.chain,
+                 rb.held, rb.stable, rb.tries, rb.meanEpsilon, g.score);
+}
+
+}  // namespace
+
+void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarIndex, std::vector<PlannedGrasp>& grasps,
+                     PlanStats& stats, WorkCounter& work) {
+  const PlannerParams& p = S.p;
+  if (p.robustness.tries < 1 || p.robustCandidates < 1 || work.cancelled()) return;
+  double best = 0.0;
+  for (const auto& g : grasps)
+    if (g.predictedFit) best = std::max(best, g.outcome.quality.epsilon);
+  if (!(best > 0.0)) return;
+  auto prepare = [&](PlannedGrasp& g) {
+    g.margin = g.outcome.quality.epsilon / best;
+    g.score = g.distance + p.partWeight * g.partOffset;
+  };
+  // The best of the strongest families, measured.
+  std::vector<size_t> measured;
+  for (const PlannedGrasp* c : strongest(S.hand, grasps, static_cast<size_t>(p.robustCandidates))) {
+    const size_t i = static_cast<size_t>(c - grasps.data());
+    prepare(grasps[i]);
+    measure(S.world, p, fit, grasps[i], stats);
+    measured.push_back(i);
+  }
+  GraspEvalParams gp = p.grasp;
+  gp.quality.computeVolume = false;
+  const int threads = resolveThreadCount(p.threads);
+  for (int round = 0; round < p.robustRounds && !work.cancelled(); ++round) {
+    // Small moves around the leaders, closed; the strongest of their children that fit are measured.
+    std::sort(measured.begin(), measured.end(), [&](size_t a, size_t b) { return ranksFirst(p, grasps[a], grasps[b]); });
+    const size_t leaders = std::min<size_t>(measured.size(), static_cast<size_t>(p.robustLeaders));
+    std::vector<PlannedGrasp> parents;
+    for (size_t k = 0; k < leaders; ++k) parents.push_back(grasps[measured[k]]);
+    const size_t moves = static_cast<size_t>(std::max(0, p.robustMoves));
+    std::vector<ChainOutput> outs(static_cast<size_t>(threads));
+    parallelFor(parents.size() * moves, threads, [&](size_t k, int worker) {
+      const PlannedGrasp& c = parents[k / moves];
+      const uint64_t seed = p.seed * 0x94D049BB133111EBull + (exemplarIndex + 1) * 0xBF58476D1CE4E5B9ull + round * 1000 + k;
+      Eigen::Isometry3d delta;
+      Eigen::VectorXd open = c.openDofs;
+      smallMove(S.hand, kClimbStep, seed, &delta, &open);
+      const HandState start = reexecutionStart(S.world, c.outcome.grasp.state, open, delta, kRefineBackOffM);
+      keepIfStable(S, closeAndEvaluate(S.world, start, gp), open, 0.0, -2, static_cast<int>(1000000 + round * 1000 + k), outs[static_cast<size_t>(worker)]);
+    });
+    std::vector<PlannedGrasp> fresh;
+    for (auto& o : outs) {
+      stats.add(o.stats);
+      stats.refined += o.stats.closed;
+      for (auto& g : o.grasps) fresh.push_back(std::move(g));
+    }
+    std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
+    std::vector<PlannedGrasp> children;
+    for (auto& g : fresh) {
+      judge(fit, g);
+      prepare(g);
+      if (g.predictedFit && g.margin >= p.marginBar) children.push_back(std::move(g));
+    }
+    std::stable_sort(children.begin(), children.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) {
+      return a.outcome.quality.epsilon > b.outcome.quality.epsilon;
+    });
+    if (children.size() > leaders * 2) children.resize(leaders * 2);
+    for (auto& g : children) {
+      measure(S.world, p, fit, g, stats);
+      grasps.push_back(std::move(g));
+      measured.push_back(grasps.size() - 1);
+    }
+  }
+}
+
 RobustnessParams plannerRobustness(const PlannerParams& p) {
   RobustnessParams r = seededRobustness(p.robustness, p.seed);
   r.threads = p.threads;
@@ -120,33 +215,19 @@ std::vector<PlannedGrasp> rankByMargin(const GraspWorld& world, const FitPredict
       poolGrasps.push_back(distinct[i]);
       poolIndex.push_back(i);
     }
-  const size_t measure = p.robustness.tries > 0 ? static_cast<size_t>(std::max(0, p.robustCandidates)) : 0;
+  const size_t budget = p.robustness.tries > 0 ? static_cast<size_t>(std::max(0, p.robustCandidates)) : 0;
   std::vector<size_t> cands;
-  for (const PlannedGrasp* g : strongest(hand, poolGrasps, measure, false))
+  for (const PlannedGrasp* g : strongest(hand, poolGrasps, budget, false))
     cands.push_back(poolIndex[static_cast<size_t>(g - poolGrasps.data())]);
-  const RobustnessParams rp = plannerRobustness(p);
-  const FitTest fits = [&](const HandState& s, const std::vector<Contact>& c) {
-    const FitVerdict v = fit.judge(s, c);
-    return !v.predictable || v.fits;
-  };
-  for (size_t i : cands) {
-    PlannedGrasp& g = distinct[i];
-    const Robustness rb = measureRobustness(world, g.outcome.grasp.state, g.openDofs, p.grasp, rp, fits);
-    g.robustness = rb.fraction();
-    if (std::getenv("SEMGRASP_DEBUG_MARGIN"))
-      std::fprintf(stderr, "cand eps %.4f chain %d held %d stable %d of %d mean eps %.4f score %.3f\n", g.outcome.quality.epsilon, g.chain,
-                   rb.held, rb.stable, rb.tries, rb.meanEpsilon, g.score);
-    stats.reexecuted += rp.tries;
-  }
-  // Those that meet both bars (a robot can count on them) first, then the rest; each by the key.
-  auto solid = [&](const PlannedGrasp& g) { return g.margin >= p.marginBar && g.robustness >= p.robustnessBar; };
-  auto key = [&](const PlannedGrasp& g) { return g.margin * g.robustness - p.similarityWeight * g.score; };
+  for (size_t i : cands)
+    if (distinct[i].robustness < 0.0) measure(world, p, fit, distinct[i], stats);  // the climb measured some already
+  // Every measured grasp ranks before the unmeasured ones.
+  for (size_t i = 0; i < distinct.size(); ++i)
+    if (distinct[i].robustness >= 0.0 && std::find(cands.begin(), cands.end(), i) == cands.end()) cands.push_back(i);
   std::vector<PlannedGrasp> out;
   std::vector<size_t> measured = cands;
   std::stable_sort(measured.begin(), measured.end(), [&](size_t a, size_t b) {
-    if (solid(distinct[a]) != solid(distinct[b])) return solid(distinct[a]);
-    const double ka = key(distinct[a]), kb = key(distinct[b]);
-    if (ka != kb) return ka > kb;
+    if (ranksFirst(p, distinct[a], distinct[b]) != ranksFirst(p, distinct[b], distinct[a])) return ranksFirst(p, distinct[a], distinct[b]);
     return a < b;
   });
   for (size_t i : measured) out.push_back(distinct[i]);

@@ -22,6 +22,14 @@ namespace semgrasp::planner {
 void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarIndex, std::vector<PlannedGrasp>& grasps,
                      PlanStats& stats, WorkCounter& work);
 
+// The robustness climb, after the refinement: the robustness of the best grasp of each of the
+// strongest families predicted to fit is measured; then, p.robustRounds times, the
+// p.robustLeaders best of the measured (ranksFirst) are moved a little (kClimbStep) p.robustMoves
+// times each and closed, and the strongest of their children that fit with margin are measured
+// too. The children join `grasps` (chain -2), judged, with their robustness set.
+void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarIndex, std::vector<PlannedGrasp>& grasps,
+                     PlanStats& stats, WorkCounter& work);
+
 // The robustness seed the planner uses (the same errors for every candidate of a plan).
 RobustnessParams plannerRobustness(const PlannerParams& p);
 

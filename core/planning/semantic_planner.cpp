@@ -38,8 +38,9 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   const auto t0 = std::chrono::steady_clock::now();
   if (p.chains < 1 || p.iterations < 1 || p.top < 1 || p.maxExemplars < 1 || p.samples < 0 || p.roundSize < 1)
     throw InvalidArgument("planner: chains, iterations, top, max exemplars and the round size must be positive, samples not negative");
-  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustCandidates < 0)
-    throw InvalidArgument("planner: refinement rounds and size and the robustness candidates must not be negative");
+  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustCandidates < 0 || p.robustRounds < 0 || p.robustLeaders < 0 ||
+      p.robustMoves < 0)
+    throw InvalidArgument("planner: refinement rounds and size and the robustness candidates, rounds, leaders and moves must not be negative");
   if (!(p.similarityWeight >= 0.0) || !std::isfinite(p.similarityWeight))
     throw InvalidArgument("planner: the similarity weight must be a non-negative number");
   validateRobustness(p.robustness);

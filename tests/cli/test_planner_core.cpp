@@ -74,9 +74,10 @@ TEST_F(PlannerCore, ResultsComeInTheDocumentedOrderAndTopIsHonoured) {
   ASSERT_GE(r.grasps.size(), 2u) << r.reason;
   EXPECT_LE(r.grasps.size(), 4u);
   EXPECT_FALSE(r.parts.parts.empty());  // the source's parts were carried over
-  // Predicted to fit before predicted not to. Of the strongest predicted to fit, whose robustness
-  // was measured, the highest margin x robustness - similarity x score first; they come before
-  // the unmeasured, which keep the older order (nearer to fitting, then score).
+  // Predicted to fit before predicted not to. The measured (robustness >= 0) come before the
+  // unmeasured: those that meet both bars (margin and robustness) first, then by margin x
+  // robustness - similarity x score. The unmeasured keep the older order (nearer to fitting, then score).
+  auto solid = [&](const PlannedGrasp& g) { return g.margin >= p.marginBar && g.robustness >= p.robustnessBar; };
   auto key = [&](const PlannedGrasp& g) { return g.margin * g.robustness - p.similarityWeight * g.score; };
   for (size_t i = 0; i + 1 < r.grasps.size(); ++i) {
     const PlannedGrasp& a = r.grasps[i];
@@ -85,7 +86,10 @@ TEST_F(PlannerCore, ResultsComeInTheDocumentedOrderAndTopIsHonoured) {
     EXPECT_GE(a.predictedFit, b.predictedFit) << i;
     EXPECT_GE(a.robustness >= 0.0, b.robustness >= 0.0) << i;
     if (a.robustness >= 0.0 && b.robustness >= 0.0) {
-      EXPECT_GE(key(a), key(b)) << i;
+      EXPECT_GE(solid(a), solid(b)) << i;
+      if (solid(a) == solid(b)) {
+        EXPECT_GE(key(a), key(b)) << i;
+      }
     } else if (a.predictedFit == b.predictedFit && !a.predictedFit && a.shortfall != b.shortfall) {
       EXPECT_LT(a.shortfall, b.shortfall) << i;
     } else if (a.predictedFit == b.predictedFit && b.robustness < 0.0 && a.robustness < 0.0) {

@@ -114,3 +114,29 @@ TEST(Robustness, AFitTestThatRejectsEverythingHoldsNothing) {
 
 }  // namespace
 }  // namespace semgrasp
+
+namespace semgrasp {
+namespace {
+
+// A grasp a person would not trust: the handset held by its two ends with the fingertips
+// (method.md's stable handset grasp, epsilon 0.038) is force closure at its exact pose, but a few
+// millimetres off it mostly is not. The mug's side wrap (epsilon 0.020, smaller) survives the same
+// errors. Robustness tells them apart where epsilon ranks them the other way.
+TEST(Robustness, TellsAFragileGraspFromASolidOneWhereEpsilonDoesNot) {
+  RobustnessParams p;  // the defaults: 16 tries, 3 mm and 3 degrees, seed 1
+  const ObjectModel phone = loadObject("phone_handset", test::modelsDir());
+  const GraspWorld phoneWorld(test::barrett(), phone.mesh, WorldOptions{true, 0.0});  // on the table, as `grasp` is
+  const Closed ends = closeAt(phoneWorld, phone, {30, 90}, 90, 0.0, 0.0, phone.mesh.bounds().center());
+  const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  const GraspWorld mugWorld(test::barrett(), mug.mesh, WorldOptions{true, 0.0});
+  const Closed wrap = closeAt(mugWorld, mug, {20, 180}, 90, 0.0, 0.0, mug.mesh.bounds().center());
+  ASSERT_GT(ends.outcome.quality.epsilon, wrap.outcome.quality.epsilon);
+  ASSERT_GT(wrap.outcome.quality.epsilon, 0.0);
+  const Robustness fragile = measureRobustness(phoneWorld, ends.outcome.grasp.state, ends.open, {}, p);
+  const Robustness solid = measureRobustness(mugWorld, wrap.outcome.grasp.state, wrap.open, {}, p);
+  EXPECT_LE(fragile.fraction(), 0.5) << fragile.held << " of " << fragile.tries;
+  EXPECT_GE(solid.fraction(), 0.75) << solid.held << " of " << solid.tries;
+}
+
+}  // namespace
+}  // namespace semgrasp
