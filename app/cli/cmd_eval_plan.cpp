@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
@@ -41,6 +42,16 @@ int run(const Args& args) {
   const auto maps = mapsIn(args.str("maps", "build/maps"));
   PlanTableParams tp;
   tp.yaws = parseYawList(args.str("yaws", "0,90,200"));
+  if (args.has("targets")) {
+    std::stringstream ss(args.str("targets"));
+    for (std::string t; std::getline(ss, t, ',');)
+      if (!t.empty()) tp.targets.push_back(t);
+    if (tp.targets.empty()) throw UsageError("--targets: give at least one target name");
+    const auto known = listObjects(modelsDirFrom(args));
+    for (const std::string& t : tp.targets)
+      if (std::find(known.begin(), known.end(), t) == known.end())
+        throw InvalidArgument("--targets: no bundled or own object named '" + t + "' (semgrasp objects lists them)");
+  }
   tp.method = args.str("method", tp.method);
   approachMethod(tp.method, 5.0);  // an unknown name fails before any work
   tp.planner.seed = static_cast<uint64_t>(args.integer("seed", 1));
@@ -92,6 +103,7 @@ Options evalPlanOptions() {
   const PlannerParams p;
   return Options{{"maps", "DIR", "build/maps", "a folder of source maps with exemplars"},
                  {"yaws", "DEG,...", "0,90,200", "the target yaws planned at"},
+                 {"targets", "NAME,...", "every bundled target", "only these targets"},
                  {"iterations", "N", std::to_string(p.iterations), "annealing iterations per chain"},
                  {"seed", "N", "1", "the planner's seed"},
                  {"samples", "N", std::to_string(p.samples), "sampled pre-grasps at most"},

@@ -1,5 +1,6 @@
 #include "app/cli/plan_table.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -84,6 +85,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
     for (const std::string& target : listObjects(modelsDir)) {
       const ObjectModel obj = loadObject(target, modelsDir);
       if (obj.info.objectClass != map.meta.objectClass || obj.info.role != "target") continue;
+      if (!tp.targets.empty() && std::find(tp.targets.begin(), tp.targets.end(), target) == tp.targets.end()) continue;
       // The ceiling: one sweep of the target in its own frame, judged for every task of its class.
       // The yaw turns target and table together about z, so one sweep serves every yaw.
       SweepResult ceiling;

@@ -24,6 +24,7 @@ struct PlanTableParams {
   std::string partsMode = "source";  // the planner's part prior: source, target or none
   bool ceiling = true;               // sweep each target once (all its tasks) and print the ceiling beside its rows
   SweepParams sweep;                 // the ceiling's grid
+  std::vector<std::string> targets;  // only these targets (empty: every bundled target of each map's class)
 };
 
 struct PlanTable {

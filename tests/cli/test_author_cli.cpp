@@ -48,8 +48,8 @@ TEST_F(AuthorCli, RefusalsLeaveTheMapUntouched) {
   // Unstable: from straight above onto the rim.
   EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "pour-water", "--approach", "88,0"}, cli::kExitInput,
                             "not authored: the grasp is not stable"));
-  // Stable, but a knuckle ends over the opening: not a pour-water grasp.
-  EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "pour-water", "--approach", "10,180", "--roll", "90"},
+  // Stable, but the palm's base reaches 32 mm into the opening's column: not a pour-water grasp.
+  EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "pour-water", "--approach", "45,180", "--roll", "90"},
                             cli::kExitInput, "does not fit the task pour-water"));
   EXPECT_TRUE(test::refused({"author", "--map", map_, "--label", "Pour Water", "--approach", "5,270", "--roll", "90"}, cli::kExitInput,
                             "grasp label 'Pour Water': use lower-case letters"));
@@ -57,7 +57,7 @@ TEST_F(AuthorCli, RefusalsLeaveTheMapUntouched) {
                             "missing.sgmap: cannot open for reading"));
   EXPECT_EQ(readFileBytes(map_), before);
   // A label that is not a task of the class is free-form and only needs stability.
-  EXPECT_EQ(runSemgrasp({"author", "--map", map_, "--label", "rim-hook", "--approach", "10,180", "--roll", "90"}), 0);
+  EXPECT_EQ(runSemgrasp({"author", "--map", map_, "--label", "rim-hook", "--approach", "45,180", "--roll", "90"}), 0);
   EXPECT_EQ(show().at("grasps").size(), 1u);
 }
 

@@ -4,6 +4,8 @@
 // bundled one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <tuple>
 
@@ -125,19 +127,38 @@ TEST(PartPrior, ALeverStaysALever) {
   EXPECT_GT(mid.center().x(), 0.01);  // toward the free end, not centred
 }
 
-TEST(PartPrior, MugsAndDrillsKeepTheirProportions) {
+TEST(PartPrior, DrillsKeepTheirProportionsAndAMugsOpeningIsMeasured) {
   // Neither class is mirror-symmetric along x, and no task part of theirs runs to the surface's
-  // end along its long axis: their parts are carried over by proportions alone.
-  for (const auto& [source, target, part] : {std::tuple{"ycb_025_mug", "mug_wide", "opening"},
-                                             std::tuple{"ycb_035_power_drill", "drill_compact", "grip"}}) {
-    const ObjectModel s = loadObject(source, test::modelsDir()), t = loadObject(target, test::modelsDir());
+  // end along its long axis: the drill's grip is carried over by proportions alone.
+  {
+    const ObjectModel s = loadObject("ycb_035_power_drill", test::modelsDir()), t = loadObject("drill_compact", test::modelsDir());
     const PartPrior prior = sourcePartPrior(s);
     const PlacedParts placed = placeParts(prior, t.mesh, 0.0);
-    EXPECT_FALSE(placed.centred[0]) << target;
-    const Eigen::AlignedBox3d got = partBox(placed.parts, part);
-    const Eigen::Vector3d expect = mapByProportions(partBox(s.info.parts, part).min(), prior.bounds, t.mesh.bounds());
-    EXPECT_LT((got.min() - expect).norm(), 1e-9) << target;
+    EXPECT_FALSE(placed.centred[0]);
+    const Eigen::Vector3d expect = mapByProportions(partBox(s.info.parts, "grip").min(), prior.bounds, t.mesh.bounds());
+    EXPECT_LT((partBox(placed.parts, "grip").min() - expect).norm(), 1e-9);
   }
+  // A mug's opening reaches the source's top with the source hollow under it: on each target it
+  // takes the footprint of the target's hollow (downward rays), within 5 mm of the labelled box
+  // and never inside it by more than a grid cell, while proportions alone missed by up to 11 mm.
+  const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
+  const PartPrior prior = sourcePartPrior(mug);
+  for (const char* name : {"mug_wide", "mujoco_mug", "mug_thin_concave"}) {
+    const ObjectModel t = loadObject(name, test::modelsDir());
+    const PlacedParts placed = placeParts(prior, t.mesh, 0.0);
+    const Eigen::AlignedBox3d got = partBox(placed.parts, "opening"), truth = partBox(t.info.parts, "opening");
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_NEAR(got.min()[a], truth.min()[a], 0.005) << name << " axis " << a;
+      EXPECT_NEAR(got.max()[a], truth.max()[a], 0.005) << name << " axis " << a;
+    }
+    const auto i = static_cast<size_t>(std::find_if(placed.parts.begin(), placed.parts.end(),
+                                                    [](const PartRegion& r) { return r.name == "opening"; }) -
+                                       placed.parts.begin());
+    EXPECT_TRUE(placed.measured[i]) << name;
+  }
+  // A part on a solid top (no hollow under it) is not an opening: the drill's grip is not measured so.
+  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
+  for (const PartFit& f : sourcePartPrior(drill).fits) EXPECT_FALSE(f.hollow);
 }
 
 }  // namespace semgrasp

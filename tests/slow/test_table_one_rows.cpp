@@ -1,0 +1,57 @@
+// What the README claims of Table 1, guarded on a subset of its rows: the mug map built and its
+// recipe exemplars authored as scripts/make-maps.sh does, then `eval-plan` on two of its targets
+// with the defaults (the source's parts carried over, the ceiling beside each row). Every row is
+// served (both top grasps stable and fitting, in time), both top grasps reach half the ceiling's
+// best epsilon, the first is robust to pose error (0.75), and the ceiling holds: no planner grasp
+// that fits is better than it. Under the sanitizers (reduced sizes) one target, and no time bar.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "app/cli/exemplar_recipes.h"
+#include "core/common/atomic_file.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+using nlohmann::json;
+
+TEST(TableOneRows, TheMugRowsAreServedWithMarginAndRobustnessAndTheCeilingHolds) {
+  const std::string dir = test::tempDir("table-one-rows");
+  ASSERT_EQ(cli::runSemgrasp({"build-map", "ycb_025_mug", "-o", dir + "/ycb_025_mug.sgmap"}), 0);
+  for (const auto& r : cli::loadExemplarRecipes(cli::exemplarRecipePath(test::modelsDir(), "ycb_025_mug"))) {
+    std::vector<std::string> a{"author", "--map", dir + "/ycb_025_mug.sgmap", "--label", r.label};
+    a.insert(a.end(), r.options.begin(), r.options.end());
+    ASSERT_EQ(cli::runSemgrasp(a), 0) << r.label;
+  }
+  const bool reduced = test::reducedSizes();
+  const std::string out = dir + "/rows.json";
+  ASSERT_EQ(cli::runSemgrasp({"eval-plan", "--maps", dir, "--yaws", reduced ? "0" : "0,200", "--targets",
+                              reduced ? "mujoco_mug" : "mujoco_mug,mug_thin_concave", "--json", out}),
+            0);
+  const json j = json::parse(readFileBytes(out));
+  ASSERT_EQ(j.at("total").get<int>(), reduced ? 1 : 4);
+  if (!reduced) {
+    EXPECT_EQ(j.at("served"), j.at("total")) << "rows served in time";
+  }
+  for (const json& row : j.at("rows")) {
+    const std::string name = row.at("target").get<std::string>() + " yaw " + std::to_string(row.at("yaw_deg").get<double>());
+    const json& c = row.at("ceiling");
+    ASSERT_GT(c.at("fitting").get<long>() + c.at("refined_fitting").get<long>(), 0) << name;
+    const double best = c.at("best_epsilon").get<double>();
+    ASSERT_GE(row.at("grasps").size(), 2u) << name;
+    for (size_t i = 0; i < 2; ++i) {
+      const json& g = row.at("grasps")[i];
+      EXPECT_TRUE(g.at("constraint_ok").get<bool>()) << name << " #" << i + 1 << ": " << g.at("constraint");
+      EXPECT_GE(g.at("margin").get<double>(), 0.5) << name << " #" << i + 1;
+      if (g.at("constraint_ok").get<bool>()) {
+        EXPECT_LE(g.at("epsilon").get<double>(), best + 1e-12) << name << " #" << i + 1 << ": the ceiling must hold";
+      }
+    }
+    EXPECT_GE(row.at("grasps")[0].at("robustness").get<double>(), 0.75) << name << " #1";
+  }
+}
+
+}  // namespace
+}  // namespace semgrasp
