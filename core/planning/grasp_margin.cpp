@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/common/error.h"
 #include "core/planning/grasp_family.h"
@@ -42,6 +40,28 @@ std::vector<const PlannedGrasp*> strongest(const HandModel& hand, const std::vec
   return out;
 }
 
+// One small move of `c` (seeded), re-executed from a stand-off and closed; kept in `out` when stable.
+void moveAndClose(const Search& S, const PlannedGrasp& c, const SmallMove& step, uint64_t seed, int index, const GraspEvalParams& gp,
+                  ChainOutput& out) {
+  Eigen::Isometry3d delta;
+  Eigen::VectorXd open = c.openDofs;
+  smallMove(S.hand, step, seed, &delta, &open);
+  const HandState start = reexecutionStart(S.world, c.outcome.grasp.state, open, delta, kRefineBackOffM);
+  keepIfStable(S, closeAndEvaluate(S.world, start, gp), open, 0.0, -2, index, out);
+}
+
+// The workers' kept grasps in index order, their counts added to `stats` (closes as refinement).
+std::vector<PlannedGrasp> inIndexOrder(std::vector<ChainOutput>& outs, PlanStats& stats) {
+  std::vector<PlannedGrasp> fresh;
+  for (auto& o : outs) {
+    stats.add(o.stats);
+    stats.refined += o.stats.closed;
+    for (auto& g : o.grasps) fresh.push_back(std::move(g));
+  }
+  std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
+  return fresh;
+}
+
 // Each round's moves are 0.7 times the last's: wide first, then fine.
 SmallMove refineStep(int round) {
   const double f = std::pow(0.7, round);
@@ -68,25 +88,13 @@ void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarI
       parallelFor(size, threads, [&](size_t k, int worker) {
         const PlannedGrasp& c = *centres[k % centres.size()];
         const uint64_t seed = p.seed * 0x9FB21C651E98DF25ull + (exemplarIndex + 1) * 0x632BE59BD9B4E019ull + round * size + k;
-        Eigen::Isometry3d delta;
-        Eigen::VectorXd open = c.openDofs;
-        smallMove(S.hand, refineStep(round), seed, &delta, &open);
-        const HandState start = reexecutionStart(S.world, c.outcome.grasp.state, open, delta, kRefineBackOffM);
-        ChainOutput& o = outs[static_cast<size_t>(worker)];
-        keepIfStable(S, closeAndEvaluate(S.world, start, gp), open, 0.0, -2, static_cast<int>(round * size + k), o);
+        moveAndClose(S, c, refineStep(round), seed, static_cast<int>(round * size + k), gp, outs[static_cast<size_t>(worker)]);
         work.add();
       }, [&](size_t, size_t) { return !work.cancelled(); });
     } catch (const Cancelled&) {
       return;  // the caller sees `work` cancelled and throws
     }
-    std::vector<PlannedGrasp> fresh;
-    for (auto& o : outs) {
-      stats.add(o.stats);
-      stats.refined += o.stats.closed;
-      for (auto& g : o.grasps) fresh.push_back(std::move(g));
-    }
-    std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
-    for (auto& g : fresh) {
+    for (auto& g : inIndexOrder(outs, stats)) {
       judge(fit, g);
       grasps.push_back(std::move(g));
     }
@@ -115,9 +123,6 @@ void measure(const GraspWorld& world, const PlannerParams& p, const FitPredictio
   const Robustness rb = measureRobustness(world, g.outcome.grasp.state, g.openDofs, p.grasp, rp, predictedFits(fit));
   g.robustness = rb.fraction();
   stats.reexecuted += rp.tries;
-  if (std::getenv("SEMGRASP_DEBUG_MARGIN"))
-    std::fprintf(stderr, "cand eps %.4f chain %d held %d stable %d of %d mean eps %.4f score %.3f\n", g.outcome.quality.epsilon, g.chain,
-                 rb.held, rb.stable, rb.tries, rb.meanEpsilon, g.score);
 }
 
 }  // namespace
@@ -156,21 +161,10 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
     parallelFor(parents.size() * moves, threads, [&](size_t k, int worker) {
       const PlannedGrasp& c = parents[k / moves];
       const uint64_t seed = p.seed * 0x94D049BB133111EBull + (exemplarIndex + 1) * 0xBF58476D1CE4E5B9ull + round * 1000 + k;
-      Eigen::Isometry3d delta;
-      Eigen::VectorXd open = c.openDofs;
-      smallMove(S.hand, kClimbStep, seed, &delta, &open);
-      const HandState start = reexecutionStart(S.world, c.outcome.grasp.state, open, delta, kRefineBackOffM);
-      keepIfStable(S, closeAndEvaluate(S.world, start, gp), open, 0.0, -2, static_cast<int>(1000000 + round * 1000 + k), outs[static_cast<size_t>(worker)]);
+      moveAndClose(S, c, kClimbStep, seed, static_cast<int>(1000000 + round * 1000 + k), gp, outs[static_cast<size_t>(worker)]);
     });
-    std::vector<PlannedGrasp> fresh;
-    for (auto& o : outs) {
-      stats.add(o.stats);
-      stats.refined += o.stats.closed;
-      for (auto& g : o.grasps) fresh.push_back(std::move(g));
-    }
-    std::sort(fresh.begin(), fresh.end(), [](const PlannedGrasp& a, const PlannedGrasp& b) { return a.iteration < b.iteration; });
     std::vector<PlannedGrasp> children;
-    for (auto& g : fresh) {
+    for (auto& g : inIndexOrder(outs, stats)) {
       judge(fit, g);
       prepare(g);
       if (g.predictedFit && g.margin >= p.marginBar) children.push_back(std::move(g));

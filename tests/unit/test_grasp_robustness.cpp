@@ -27,6 +27,13 @@ Closed closeAt(const GraspWorld& world, const ObjectModel& object, ViewDirection
   return {closeSweepPose(world, pose, {}), sweepPoseDofs(world.hand(), pose)};
 }
 
+// The drill's wrap round its grip (method.md's stable drill grasp), closed in a world without table.
+struct DrillWrap {
+  ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
+  GraspWorld world{test::barrett(), drill.mesh, {}};
+  Closed grasp = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+};
+
 TEST(PoseError, HasTheDocumentedSpreadPerAxisAndAngle) {
   const PoseError e{0.003, 3.0 * M_PI / 180.0};
   const int n = 4000;
@@ -67,9 +74,9 @@ TEST(Robustness, RefusesBadParameters) {
 }
 
 TEST(Robustness, IsSeededAndTheSameWithOneOrTwoThreads) {
-  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
-  const GraspWorld world(test::barrett(), drill.mesh, {});
-  const Closed g = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  const DrillWrap d;
+  const GraspWorld& world = d.world;
+  const Closed& g = d.grasp;
   ASSERT_GT(g.outcome.quality.epsilon, 0.0);
   RobustnessParams p;
   p.tries = 8;
@@ -85,9 +92,9 @@ TEST(Robustness, IsSeededAndTheSameWithOneOrTwoThreads) {
 }
 
 TEST(Robustness, AZeroErrorReExecutesTheGraspAsItWas) {
-  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
-  const GraspWorld world(test::barrett(), drill.mesh, {});
-  const Closed g = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  const DrillWrap d;
+  const GraspWorld& world = d.world;
+  const Closed& g = d.grasp;
   ASSERT_GT(g.outcome.quality.epsilon, 0.0);
   RobustnessParams p;
   p.tries = 3;
@@ -101,9 +108,9 @@ TEST(Robustness, AZeroErrorReExecutesTheGraspAsItWas) {
 }
 
 TEST(Robustness, AFitTestThatRejectsEverythingHoldsNothing) {
-  const ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
-  const GraspWorld world(test::barrett(), drill.mesh, {});
-  const Closed g = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  const DrillWrap d;
+  const GraspWorld& world = d.world;
+  const Closed& g = d.grasp;
   RobustnessParams p;
   p.tries = 4;
   const Robustness r = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p,
