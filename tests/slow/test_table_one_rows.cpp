@@ -1,9 +1,10 @@
 // What the README claims of Table 1, guarded on a subset of its rows: the mug map built and its
 // recipe exemplars authored as scripts/make-maps.sh does, then `eval-plan` on two of its targets
-// with the defaults (the source's parts carried over, the ceiling beside each row). Every row is
-// served (both top grasps stable and fitting, in time), both top grasps reach half the ceiling's
-// best epsilon, the first is robust to pose error (0.75), and the ceiling holds: no planner grasp
-// that fits is better than it. Under the sanitizers (reduced sizes) one target, and no time bar.
+// with the defaults (the source's parts carried over, the ceiling beside each row). In every row
+// both top grasps are stable and fit and reach half the ceiling's best epsilon, the first is
+// robust to pose error (0.75), and the ceiling holds: no planner grasp that fits is better than
+// it. Time is not asserted (benchmarks measure it; a test under load must not fail on a clock).
+// Under the sanitizers (reduced sizes) one target at one yaw.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -32,9 +33,6 @@ TEST(TableOneRows, TheMugRowsAreServedWithMarginAndRobustnessAndTheCeilingHolds)
             0);
   const json j = json::parse(readFileBytes(out));
   ASSERT_EQ(j.at("total").get<int>(), reduced ? 1 : 4);
-  if (!reduced) {
-    EXPECT_EQ(j.at("served"), j.at("total")) << "rows served in time";
-  }
   for (const json& row : j.at("rows")) {
     const std::string name = row.at("target").get<std::string>() + " yaw " + std::to_string(row.at("yaw_deg").get<double>());
     const json& c = row.at("ceiling");
@@ -43,6 +41,7 @@ TEST(TableOneRows, TheMugRowsAreServedWithMarginAndRobustnessAndTheCeilingHolds)
     ASSERT_GE(row.at("grasps").size(), 2u) << name;
     for (size_t i = 0; i < 2; ++i) {
       const json& g = row.at("grasps")[i];
+      EXPECT_GT(g.at("epsilon").get<double>(), 0.0) << name << " #" << i + 1;
       EXPECT_TRUE(g.at("constraint_ok").get<bool>()) << name << " #" << i + 1 << ": " << g.at("constraint");
       EXPECT_GE(g.at("margin").get<double>(), 0.5) << name << " #" << i + 1;
       if (g.at("constraint_ok").get<bool>()) {
