@@ -132,7 +132,8 @@ bool MainWindow::showResult(int rank) {
   if (!report_ || !planTarget_ || rank < 0 || rank >= static_cast<int>(report_->result.grasps.size())) return false;
   shownResult_ = rank;
   if (!session_->object() || session_->object()->info.name != planTarget_->info.name) {
-    if (!openObject(QString::fromStdString(planTarget_->info.name), true)) return false;
+    // The planned target itself, not reopened by name: a folder or a bare mesh has no name to find it by.
+    adoptObject(*planTarget_);
   }
   const GraspOutcome& g = report_->result.grasps[static_cast<size_t>(rank)].outcome;
   session_->setPregrasp(g.grasp.state);
