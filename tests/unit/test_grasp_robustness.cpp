@@ -32,6 +32,9 @@ struct DrillWrap {
   ObjectModel drill = loadObject("ycb_035_power_drill", test::modelsDir());
   GraspWorld world{test::barrett(), drill.mesh, {}};
   Closed grasp = closeAt(world, drill, {30, 270}, 90, 0.0, 0.0, drill.mesh.bounds().center());
+  Robustness measure(const RobustnessParams& p, const FitTest& fits = {}) const {
+    return measureRobustness(world, grasp.outcome.grasp.state, grasp.open, {}, p, fits);
+  }
 };
 
 TEST(PoseError, HasTheDocumentedSpreadPerAxisAndAngle) {
@@ -75,16 +78,15 @@ TEST(Robustness, RefusesBadParameters) {
 
 TEST(Robustness, IsSeededAndTheSameWithOneOrTwoThreads) {
   const DrillWrap d;
-  const GraspWorld& world = d.world;
   const Closed& g = d.grasp;
   ASSERT_GT(g.outcome.quality.epsilon, 0.0);
   RobustnessParams p;
   p.tries = 8;
   p.seed = 5;
   p.threads = 1;
-  const Robustness a = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p);
+  const Robustness a = d.measure(p);
   p.threads = 2;
-  const Robustness b = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p);
+  const Robustness b = d.measure(p);
   EXPECT_EQ(a.held, b.held);
   EXPECT_EQ(a.stable, b.stable);
   EXPECT_EQ(a.meanEpsilon, b.meanEpsilon);
@@ -93,28 +95,24 @@ TEST(Robustness, IsSeededAndTheSameWithOneOrTwoThreads) {
 
 TEST(Robustness, AZeroErrorReExecutesTheGraspAsItWas) {
   const DrillWrap d;
-  const GraspWorld& world = d.world;
   const Closed& g = d.grasp;
   ASSERT_GT(g.outcome.quality.epsilon, 0.0);
   RobustnessParams p;
   p.tries = 3;
   p.error = {0.0, 0.0};
-  const Robustness r = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p);
+  const Robustness r = d.measure(p);
   EXPECT_EQ(r.held, 3);
   EXPECT_NEAR(r.meanEpsilon, g.outcome.quality.epsilon, 0.1 * g.outcome.quality.epsilon);
   // The start it closes from: backed off and moved in again, so within the guarded gap of the object.
-  const HandState s = reexecutionStart(world, g.outcome.grasp.state, g.open, Eigen::Isometry3d::Identity(), 0.01);
-  EXPECT_TRUE(world.collidingLinks(s).empty());
+  const HandState s = reexecutionStart(d.world, g.outcome.grasp.state, g.open, Eigen::Isometry3d::Identity(), 0.01);
+  EXPECT_TRUE(d.world.collidingLinks(s).empty());
 }
 
 TEST(Robustness, AFitTestThatRejectsEverythingHoldsNothing) {
   const DrillWrap d;
-  const GraspWorld& world = d.world;
-  const Closed& g = d.grasp;
   RobustnessParams p;
   p.tries = 4;
-  const Robustness r = measureRobustness(world, g.outcome.grasp.state, g.open, {}, p,
-                                         [](const HandState&, const std::vector<Contact>&) { return false; });
+  const Robustness r = d.measure(p, [](const HandState&, const std::vector<Contact>&) { return false; });
   EXPECT_EQ(r.held, 0);
   EXPECT_GT(r.stable, 0);  // stability is counted on its own
 }
