@@ -18,4 +18,8 @@ struct Extent {
 std::optional<Extent> surfaceExtent(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, const Eigen::AlignedBox3d& slab,
                                     int axis);
 
+// The bounding box of the surface clipped to `box` on all three axes; none when no surface is in it.
+std::optional<Eigen::AlignedBox3d> surfaceBox(const TriangleMesh& mesh, const Eigen::Isometry3d& frame,
+                                              const Eigen::AlignedBox3d& box);
+
 }  // namespace semgrasp

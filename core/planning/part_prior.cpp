@@ -17,6 +17,7 @@ constexpr double kInsideSlack = 5e-4;  // metres: a part drawn flush with its pa
 constexpr double kBandGap = 1e-3;      // metres: the band under a part starts this far below it
 constexpr double kBandDepth = 0.3;     // ... and is this share of the part's height deep
 constexpr double kSupportShare = 0.5;  // a support is narrower than this share of the part's length
+constexpr double kSectionShare = 0.4;  // a lying part's section is measured in this middle share of its length
 
 // A part's side counts as the surface's end within this: labels are drawn by hand and rounded.
 double endTolerance(double size) { return std::max(2e-3, 0.03 * size); }
@@ -40,6 +41,30 @@ std::optional<Extent> supportUnder(const TriangleMesh& mesh, const Eigen::Isomet
   return e;
 }
 
+// The slab in which a lying part's section is measured: the middle of its length, its own height
+// band, and across it (horizontally) the whole object, so a thicker target part is found whole.
+Eigen::AlignedBox3d sectionSlab(const Eigen::AlignedBox3d& part, int axis, const Eigen::AlignedBox3d& bounds) {
+  Eigen::AlignedBox3d slab = part;
+  const double half = 0.5 * kSectionShare * part.sizes()[axis], mid = part.center()[axis];
+  slab.min()[axis] = mid - half;
+  slab.max()[axis] = mid + half;
+  const int across = 1 - axis;
+  slab.min()[across] = bounds.min()[across];
+  slab.max()[across] = bounds.max()[across];
+  return slab;
+}
+
+// The section rule's test on the source: the part's box is as wide as its solid in the middle of
+// its length (a grip drawn tight across the arm it labels).
+bool sectionIsSolid(const TriangleMesh& mesh, const Eigen::AlignedBox3d& part, int axis) {
+  if (axis == 2) return false;
+  const auto s = surfaceBox(mesh, Eigen::Isometry3d::Identity(), sectionSlab(part, axis, mesh.bounds()));
+  if (!s) return false;
+  const int a = 1 - axis;
+  const double tol = endTolerance(part.sizes()[a]);
+  return std::abs(s->min()[a] - part.min()[a]) <= tol && std::abs(s->max()[a] - part.max()[a]) <= tol;
+}
+
 PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh& mesh) {
   PartFit f;
   const Eigen::AlignedBox3d& box = parts[i].box;
@@ -56,6 +81,7 @@ PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh
     f.toMax = std::abs(e->max - box.max()[a]) <= tol;
   }
   f.hollow = f.parent < 0 && planner::isHollowOpening(mesh, box);
+  f.section = f.parent < 0 && !f.hollow && sectionIsSolid(mesh, box, f.axis);
   if (const auto s = supportUnder(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
     f.fromSupport = !f.toMin && std::abs(box.min()[a] - s->max) <= tol   ? -1
                     : !f.toMax && std::abs(box.max()[a] - s->min) <= tol ? 1
@@ -106,6 +132,19 @@ bool carryEnds(const PartFit& f, bool bothEnds, const TriangleMesh& target, cons
   box.min()[a] = lo;
   box.max()[a] = hi;
   return loMeasured && hiMeasured;
+}
+
+// The section rule on one placed box: across it takes the target's solid in the middle of its
+// length, found within the height band proportions gave it; with `height`, that band too.
+void measureSection(int axis, bool height, const TriangleMesh& target, const Eigen::Isometry3d& frame,
+                    const Eigen::AlignedBox3d& bounds, Eigen::AlignedBox3d& box) {
+  const auto s = surfaceBox(target, frame, sectionSlab(box, axis, bounds));
+  if (!s) return;
+  for (int a : {1 - axis, 2}) {
+    if (a == 2 && !height) continue;
+    box.min()[a] = s->min()[a];
+    box.max()[a] = s->max()[a];
+  }
 }
 
 }  // namespace
@@ -181,7 +220,13 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
         m.box.min()[a] += shift;
         m.box.max()[a] += shift;
       }
-      out.measured[i] = carryEnds(f, f.axis < 2 && out.centred[static_cast<size_t>(f.axis)], posedTarget, back, m.box);
+      const bool bothEnds = f.axis < 2 && out.centred[static_cast<size_t>(f.axis)];
+      out.measured[i] = carryEnds(f, bothEnds, posedTarget, back, m.box);
+      // The source's band under its section held its support's top (a lever's neck); a target
+      // with a post at each end has no such support under the part, so its band is the section.
+      // A lever keeps its proportions: measured, its wider grip aimed the hook's palm at the arm
+      // (0 of 3200 samples predicted to fit at yaw 90, against 22).
+      if (f.section && bothEnds) measureSection(f.axis, f.fromSupport != 0, posedTarget, back, target, m.box);
       if (f.hollow)
         if (const auto measured = planner::measureHollowOpening(posedTarget, out.frame, m.box)) {
           m.box = *measured;

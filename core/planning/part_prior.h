@@ -18,6 +18,12 @@
 //    lever's grip at its neck) starts where the target's support ends;
 //  - nesting: a part inside another (grip_mid inside grip) keeps its proportions within that
 //    part, not within the whole object;
+//  - section: a lying part drawn as wide as the source's solid in the middle of its length (a
+//    grip drawn tight across a lever's arm), carried onto a symmetric target (its ends measured
+//    at both ends), takes the width of the target's solid there, found in the height band
+//    proportions give it. Where the source's band reached down to its support (the lever's
+//    neck), a target with a post at each end has none under the part, so the band is the
+//    target's section too: a bar's round section, not the posts below it;
 //  - openings: a part that reaches the source's top with the source hollow under it (a mug's
 //    mouth) takes the footprint of the target's hollow region under its mapped centre, found by
 //    downward rays; it then counts as measured.
@@ -39,6 +45,7 @@ struct PartFit {
   bool toMax = false;  // ... at the high end
   int fromSupport = 0;  // -1: its low end is the high edge of the support beneath it; +1: its high end the low edge
   bool hollow = false;  // an opening: it reaches the top and the source is hollow under it (hollow_opening.h)
+  bool section = false;  // a lying part drawn as wide as its solid: its width is measured on a symmetric target
 };
 
 struct PartPrior {

@@ -67,6 +67,12 @@ TEST(SurfaceExtent, ClipsTrianglesToTheSlab) {
   EXPECT_NEAR(e->max, 1.0, 1e-12);
   const Eigen::Isometry3d up(Eigen::Translation3d(0, 0, 2));
   EXPECT_FALSE(surfaceExtent(cube, up, Eigen::AlignedBox3d(Eigen::Vector3d(0, 0.2, 0.2), Eigen::Vector3d(1, 0.4, 0.4)), 0));
+  // Clipped on every axis: the cube's surface in a box that reaches past its top face.
+  const auto b = surfaceBox(cube, kId, Eigen::AlignedBox3d(Eigen::Vector3d(0.2, 0.2, 0.5), Eigen::Vector3d(0.4, 0.4, 3.0)));
+  ASSERT_TRUE(b);
+  EXPECT_NEAR(b->min().z(), 0.5, 1e-12);
+  EXPECT_NEAR(b->max().z(), 1.0, 1e-12);
+  EXPECT_NEAR(b->max().x(), 0.4, 1e-12);
 }
 
 TEST(SolidCentroid, IsTheMeanOfTheGridPointsInside) {
@@ -91,11 +97,17 @@ TEST(PartPrior, ALeversGripLandsOnAnUnseenBarWhereTheBarIs) {
   const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
   const PlacedParts placed = placeParts(prior, shapes::transformed(bar.mesh, pose), heading);
   EXPECT_TRUE(placed.centred[0]);
-  // Symmetry centres the grip; its ends are the bar's; grip_mid is its middle third, as on the lever.
+  // Symmetry centres the grip; its ends are the bar's; grip_mid is its middle third, as on the
+  // lever. Its section is the bar's round one: as wide, and not reaching down to the posts as
+  // the lever's band reached down its neck (proportions alone put its bottom 13 mm lower).
   for (const char* name : {"grip", "grip_mid"}) {
     const Eigen::AlignedBox3d got = partBox(placed.parts, name), truth = partBox(bar.parts, name);
     EXPECT_NEAR(got.min().x(), truth.min().x(), 1e-3) << name;
     EXPECT_NEAR(got.max().x(), truth.max().x(), 1e-3) << name;
+    for (int a : {1, 2}) {
+      EXPECT_NEAR(got.min()[a], truth.min()[a], 1e-3) << name << " axis " << a;
+      EXPECT_NEAR(got.max()[a], truth.max()[a], 1e-3) << name << " axis " << a;
+    }
   }
   ASSERT_EQ(placed.aims.size(), placed.parts.size());
   ASSERT_EQ(placed.measured.size(), placed.parts.size());
@@ -125,6 +137,8 @@ TEST(PartPrior, ALeverStaysALever) {
     EXPECT_NEAR(partBox(placed.parts, name).max().x(), partBox(lever.parts, name).max().x(), 1e-3) << name;
   }
   EXPECT_GT(mid.center().x(), 0.01);  // toward the free end, not centred
+  // Its band still reaches down the neck, as the source's does (the section rule is for a bar).
+  EXPECT_LT(grip.min().z(), lp.armHeight - lp.armHalfThickness - 0.005);
 }
 
 TEST(PartPrior, DrillsKeepTheirProportionsAndAMugsOpeningIsMeasured) {
