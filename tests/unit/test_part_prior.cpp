@@ -67,12 +67,14 @@ TEST(SurfaceExtent, ClipsTrianglesToTheSlab) {
   EXPECT_NEAR(e->max, 1.0, 1e-12);
   const Eigen::Isometry3d up(Eigen::Translation3d(0, 0, 2));
   EXPECT_FALSE(surfaceExtent(cube, up, Eigen::AlignedBox3d(Eigen::Vector3d(0, 0.2, 0.2), Eigen::Vector3d(1, 0.4, 0.4)), 0));
-  // Clipped on every axis: the cube's surface in a box that reaches past its top face.
-  const auto b = surfaceBox(cube, kId, Eigen::AlignedBox3d(Eigen::Vector3d(0.2, 0.2, 0.5), Eigen::Vector3d(0.4, 0.4, 3.0)));
+  // Clipped on every axis: the cube's side and top faces in a box round its upper edge.
+  const auto b = surfaceBox(cube, kId, Eigen::AlignedBox3d(Eigen::Vector3d(0.8, 0.2, 0.5), Eigen::Vector3d(1.2, 0.4, 3.0)));
   ASSERT_TRUE(b);
   EXPECT_NEAR(b->min().z(), 0.5, 1e-12);
   EXPECT_NEAR(b->max().z(), 1.0, 1e-12);
-  EXPECT_NEAR(b->max().x(), 0.4, 1e-12);
+  EXPECT_NEAR(b->min().x(), 0.8, 1e-12);
+  EXPECT_NEAR(b->max().x(), 1.0, 1e-12);
+  EXPECT_NEAR(b->max().y(), 0.4, 1e-12);
 }
 
 TEST(SolidCentroid, IsTheMeanOfTheGridPointsInside) {
