@@ -1,22 +1,47 @@
 #include "widgets/planning_panel.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
 #include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
 
+namespace {
+
+enum Column { kRank, kEpsilon, kRobustness, kVolume, kDistance, kTask };
+constexpr int kRankRole = Qt::UserRole + 1;  // on the rank cell: the row's rank - 1, whatever the sort
+
+}  // namespace
+
 PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   target_ = new QComboBox(this);
   target_->setObjectName("planTarget");
+  target_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);  // a long path must not widen the dock
+  target_->setMinimumContentsLength(12);
+  open_ = new QToolButton(this);
+  open_->setObjectName("openTarget");
+  open_->setText("Open target…");
+  open_->setToolTip("Plan on your own object: a mesh file, an object.json, or (from the menu) an object folder");
+  open_->setPopupMode(QToolButton::MenuButtonPopup);
+  auto* menu = new QMenu(open_);
+  QAction* openFile = menu->addAction("A mesh or object.json…");
+  openFolder_ = menu->addAction("An object folder…");
+  openFolder_->setObjectName("openTargetFolder");
+  open_->setMenu(menu);
   task_ = new QComboBox(this);
   task_->setObjectName("planTask");
   plan_ = new QPushButton("Plan", this);
@@ -28,14 +53,25 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   cancel_->setObjectName("cancelPlan");
   accept_ = new QPushButton("Accept into database", this);
   accept_->setObjectName("acceptPlan");
+  searchInstead_ = new QPushButton("No grasp: search the target instead", this);
+  searchInstead_->setObjectName("searchInstead");
+  searchInstead_->setToolTip(search_->toolTip());
+  searchInstead_->hide();
   progress_ = new QProgressBar(this);
+  progress_->setObjectName("planProgress");
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);
   table_ = makeRowTable(this, "planResults", {"rank", "ε", "robustness", "volume", "eq. 1 distance", "task"});
+  table_->horizontalHeader()->setSortIndicator(kRank, Qt::AscendingOrder);
+  table_->setSortingEnabled(true);
+  table_->setColumnHidden(kRobustness, true);  // until a result has it
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
+  auto* targetRow = new QHBoxLayout;
+  targetRow->addWidget(target_, 1);
+  targetRow->addWidget(open_);
   auto* form = new QFormLayout;
-  form->addRow("target", target_);
+  form->addRow("target", targetRow);
   form->addRow("task", task_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(plan_);
@@ -47,9 +83,14 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   layout->addLayout(buttons);
   layout->addWidget(table_, 1);
   layout->addWidget(summary_);
+  layout->addWidget(searchInstead_);
   layout->addWidget(accept_);
+  connect(open_, &QToolButton::clicked, this, [this] { emit openTargetRequested(false); });
+  connect(openFile, &QAction::triggered, this, [this] { emit openTargetRequested(false); });
+  connect(openFolder_, &QAction::triggered, this, [this] { emit openTargetRequested(true); });
   connect(plan_, &QPushButton::clicked, this, [this] { emit planRequested(target(), task()); });
   connect(search_, &QPushButton::clicked, this, [this] { emit searchRequested(target(), task()); });
+  connect(searchInstead_, &QPushButton::clicked, this, [this] { emit searchRequested(target(), task()); });
   connect(cancel_, &QPushButton::clicked, this, [this] { emit cancelRequested(); });
   connect(accept_, &QPushButton::clicked, this, [this] {
     if (selectedResult() >= 0) emit acceptRequested(selectedResult());
@@ -65,52 +106,92 @@ void PlanningPanel::setChoices(const QStringList& targets, const QStringList& ta
   const QString keepTarget = target(), keepTask = task();  // a person's choice survives a refresh
   target_->clear();
   target_->addItems(targets);
-  if (targets.contains(keepTarget)) target_->setCurrentText(keepTarget);
+  for (const auto& [display, key] : opened_) target_->addItem(display, key);
+  const int keep = target_->findData(keepTarget) >= 0 ? target_->findData(keepTarget) : target_->findText(keepTarget);
+  if (keep >= 0) target_->setCurrentIndex(keep);
   task_->clear();
   task_->addItems(tasks);
   if (tasks.contains(keepTask)) task_->setCurrentText(keepTask);
   updateButtons();
 }
 
-QString PlanningPanel::target() const { return target_->currentText(); }
+void PlanningPanel::addTarget(const QString& display, const QString& key) {
+  int index = target_->findData(key);
+  if (index < 0 && key == display) index = target_->findText(key);  // one of the class's, by name
+  if (index < 0) {
+    opened_.emplace_back(display, key);
+    target_->addItem(display, key);
+    target_->setItemData(target_->count() - 1, key, Qt::ToolTipRole);
+    index = target_->count() - 1;
+  }
+  target_->setCurrentIndex(index);
+  updateButtons();
+}
+
+QString PlanningPanel::target() const {
+  const QString key = target_->currentData().toString();
+  return key.isEmpty() ? target_->currentText() : key;
+}
+
 QString PlanningPanel::task() const { return task_->currentText(); }
 
 void PlanningPanel::setRunning(bool running) {
   running_ = running;
-  if (running) progress_->setValue(0);
+  progress_->setValue(0);  // a new run starts empty; an ended one (finished, cancelled, failed) leaves no full bar
+  if (running) searchInstead_->hide();
   updateButtons();
 }
 
-void PlanningPanel::setProgress(double fraction) { progress_->setValue(static_cast<int>(1000.0 * std::clamp(fraction, 0.0, 1.0))); }
+void PlanningPanel::setProgress(double fraction) {
+  if (running_) progress_->setValue(static_cast<int>(1000.0 * std::clamp(fraction, 0.0, 1.0)));
+}
 
 void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& summary) {
   const QSignalBlocker block(table_);
+  table_->setSortingEnabled(false);  // filled in rank order, then sorted as the person chose
   table_->setRowCount(static_cast<int>(rows.size()));
+  const double none = std::numeric_limits<double>::infinity();  // marks sort after every figure
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     const PlanRow& p = rows[static_cast<size_t>(r)];
-    table_->setItem(r, 0, new QTableWidgetItem(QString::number(r + 1)));
-    table_->setItem(r, 1, new QTableWidgetItem(QString::number(p.epsilon, 'f', 4)));
-    // Robustness: the share of re-executions under pose error that held and fit ("–": not measured).
-    auto* robust = new QTableWidgetItem(p.robustness >= 0.0 ? QString::number(p.robustness, 'f', 2) : QString("–"));
+    QTableWidgetItem* rank = sortableItem(QString::number(r + 1), r);
+    rank->setData(kRankRole, r);
+    table_->setItem(r, kRank, rank);
+    table_->setItem(r, kEpsilon, sortableItem(QString::number(p.epsilon, 'f', 4), p.epsilon));
+    // Robustness: the share of re-executions under pose error that held and fit.
+    QTableWidgetItem* robust = sortableItem(p.robustness >= 0.0 ? QString::number(p.robustness, 'f', 2) : QString("–"), p.robustness);
     robust->setToolTip("re-executions with the wrist moved by a seeded pose error that stayed stable and fitting");
-    table_->setItem(r, 2, robust);
-    table_->setItem(r, 3, new QTableWidgetItem(QString::number(p.volume, 'g', 4)));
-    table_->setItem(r, 4, new QTableWidgetItem(std::isfinite(p.distance) ? QString::number(p.distance, 'f', 4) : QString("∞")));
-    auto* task = new QTableWidgetItem(p.constraintOk ? "holds" : "FAILS");
+    table_->setItem(r, kRobustness, robust);
+    table_->setItem(r, kVolume, sortableItem(QString::number(p.volume, 'g', 4), p.volume));
+    const bool finite = p.hasDistance && std::isfinite(p.distance);
+    QTableWidgetItem* distance = sortableItem(!p.hasDistance ? QString("—") : finite ? QString::number(p.distance, 'f', 4) : QString("∞"),
+                                              finite ? p.distance : none);
+    if (!p.hasDistance) distance->setToolTip("a search's grasp has no exemplar to be compared with");
+    table_->setItem(r, kDistance, distance);
+    QTableWidgetItem* task = sortableItem(p.constraintOk ? "holds" : "FAILS", p.constraintOk ? 1.0 : 0.0);
     task->setToolTip(p.constraint);
-    table_->setItem(r, 5, task);
+    table_->setItem(r, kTask, task);
   }
+  table_->setSortingEnabled(true);
+  table_->setColumnHidden(kRobustness, std::none_of(rows.begin(), rows.end(), [](const PlanRow& p) { return p.robustness >= 0.0; }));
   table_->clearSelection();
   summary_->setText(summary);
+  searchInstead_->hide();
   updateButtons();
 }
 
-int PlanningPanel::selectedResult() const {
-  return selectedRowOf(table_);
+void PlanningPanel::offerSearch(bool offer) {
+  searchInstead_->setVisible(offer);
+  searchInstead_->setEnabled(offer && search_->isEnabled());
 }
 
-void PlanningPanel::selectResult(int row) {
-  if (row >= 0 && row < table_->rowCount()) table_->selectRow(row);
+int PlanningPanel::selectedResult() const {
+  const int row = selectedRowOf(table_);
+  return row < 0 || !table_->item(row, kRank) ? -1 : table_->item(row, kRank)->data(kRankRole).toInt();
+}
+
+void PlanningPanel::selectResult(int rank) {
+  for (int row = 0; row < table_->rowCount(); ++row)
+    if (table_->item(row, kRank) && table_->item(row, kRank)->data(kRankRole).toInt() == rank) table_->selectRow(row);
 }
 
 void PlanningPanel::updateButtons() {
@@ -118,6 +199,7 @@ void PlanningPanel::updateButtons() {
   search_->setEnabled(plan_->isEnabled());
   cancel_->setEnabled(running_);
   accept_->setEnabled(!running_ && selectedResult() >= 0);
+  open_->setEnabled(!running_);
 }
 
 }  // namespace semgrasp::widgets

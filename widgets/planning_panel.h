@@ -1,23 +1,28 @@
 #pragma once
-// Planning on a target: pick the target and the task, run (Plan) or sweep the ceiling (Search),
-// watch the progress, cancel; the ranked
-// results (rank, epsilon, robustness, volume, eq. 1 distance, whether the task constraint holds)
-// appear in a table.
-// The panel only shows and asks; its owner runs the planner off the GUI thread.
+// Planning on a target: pick the target (one of the class's, or "Open target…": a mesh, an
+// object.json or an object folder) and the task, run (Plan) or sweep the ceiling (Search), watch
+// the progress, cancel. The ranked results (rank, epsilon, robustness when measured, volume,
+// eq. 1 distance, whether the task constraint holds) appear in a table whose columns sort; a plan
+// that found nothing offers Search. The panel only shows and asks; its owner runs the planner
+// off the GUI thread.
 #include <QStringList>
 #include <QWidget>
+#include <utility>
 #include <vector>
 
+class QAction;
 class QComboBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QTableWidget;
+class QToolButton;
 
 namespace semgrasp::widgets {
 
 struct PlanRow {
   double epsilon = 0.0, volume = 0.0, distance = 0.0;
+  bool hasDistance = true;   // false for a search's grasp: it has no exemplar ("—")
   double robustness = -1.0;  // -1: not measured
   bool constraintOk = false;
   QString constraint;
@@ -29,15 +34,21 @@ class PlanningPanel : public QWidget {
  public:
   explicit PlanningPanel(QWidget* parent = nullptr);
 
+  // The class's targets by name; targets opened by path (addTarget) stay offered after them.
   void setChoices(const QStringList& targets, const QStringList& tasks);
-  QString target() const;
+  // Offers `display` for `key` (the name or path its owner opens it by) and selects it.
+  void addTarget(const QString& display, const QString& key);
+  QString target() const;  // the selected target's key
   QString task() const;
-  void setRunning(bool running);  // Plan disabled and Cancel enabled while running
+  void setRunning(bool running);  // Plan disabled and Cancel enabled while running; the bar empties either way
   bool running() const { return running_; }
   void setProgress(double fraction);  // 0..1
+  // Rows in rank order (row i is rank i + 1); the table keeps the person's sort column. The
+  // robustness column shows only when some row has it. Hides the offer of Search.
   void setResults(const std::vector<PlanRow>& rows, const QString& summary);
-  int selectedResult() const;  // -1 when none
-  void selectResult(int row);
+  void offerSearch(bool offer);  // "Search instead", after a plan that found nothing
+  int selectedResult() const;  // the selected row's rank - 1, whatever the sort; -1 when none
+  void selectResult(int rank);
 
   QComboBox* targetBox() const { return target_; }
   QComboBox* taskBox() const { return task_; }
@@ -45,6 +56,9 @@ class PlanningPanel : public QWidget {
   QPushButton* searchButton() const { return search_; }
   QPushButton* cancelButton() const { return cancel_; }
   QPushButton* acceptButton() const { return accept_; }
+  QToolButton* openTargetButton() const { return open_; }  // a click opens a file; its menu has a folder too
+  QAction* openTargetFolderAction() const { return openFolder_; }
+  QPushButton* searchInsteadButton() const { return searchInstead_; }
   QProgressBar* progressBar() const { return progress_; }
   QTableWidget* results() const { return table_; }
   QLabel* summary() const { return summary_; }
@@ -55,17 +69,22 @@ class PlanningPanel : public QWidget {
   void cancelRequested();
   void resultSelected(int row);
   void acceptRequested(int row);
+  void openTargetRequested(bool folder);
 
  private:
   void updateButtons();
 
   bool running_ = false;
+  std::vector<std::pair<QString, QString>> opened_;  // targets opened by path: display, key
   QComboBox* target_ = nullptr;
   QComboBox* task_ = nullptr;
   QPushButton* plan_ = nullptr;
   QPushButton* search_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QPushButton* accept_ = nullptr;
+  QPushButton* searchInstead_ = nullptr;
+  QToolButton* open_ = nullptr;
+  QAction* openFolder_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* summary_ = nullptr;

@@ -19,6 +19,20 @@ QTableWidget* makeRowTable(QWidget* parent, const QString& objectName, const QSt
   return table;
 }
 
+namespace {
+
+class SortableItem : public QTableWidgetItem {
+ public:
+  SortableItem(const QString& text, double key) : QTableWidgetItem(text) { setData(Qt::UserRole, key); }
+  bool operator<(const QTableWidgetItem& other) const override {
+    return data(Qt::UserRole).toDouble() < other.data(Qt::UserRole).toDouble();
+  }
+};
+
+}  // namespace
+
+QTableWidgetItem* sortableItem(const QString& text, double key) { return new SortableItem(text, key); }
+
 int selectedRowOf(const QTableWidget* table) {
   const auto rows = table->selectionModel()->selectedRows();
   return rows.isEmpty() ? -1 : rows.front().row();

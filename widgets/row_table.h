@@ -3,11 +3,15 @@
 #include <QStringList>
 
 class QTableWidget;
+class QTableWidgetItem;
 class QWidget;
 
 namespace semgrasp::widgets {
 
 QTableWidget* makeRowTable(QWidget* parent, const QString& objectName, const QStringList& headers);
+
+// A cell that sorts by `key`, not by its text (numbers, and marks such as "—" placed by their key).
+QTableWidgetItem* sortableItem(const QString& text, double key);
 
 // The selected row, or -1.
 int selectedRowOf(const QTableWidget* table);

@@ -69,7 +69,8 @@ struct SceneView::Impl {
   // Declared after the handles it uses, so destroyed before them (a QObject child would outlive them).
   std::unique_ptr<SceneInteraction> interaction;
   bool handlesWanted = false;
-  bool cameraMoved = false;  // by the person since the last resetCamera
+  enum class Camera { kDefault, kFitted, kPerson };  // who placed the camera last: a resize keeps the person's
+  Camera camera = Camera::kDefault;
   bool partsVisible = true;
   Eigen::AlignedBox3d bounds{Eigen::Vector3d(-0.1, -0.1, 0.0), Eigen::Vector3d(0.1, 0.1, 0.1)};
 };
@@ -94,7 +95,7 @@ SceneView::SceneView(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_uni
   impl_->interaction = std::make_unique<SceneInteraction>(*this, *impl_->handles);
   connect(impl_->interaction.get(), &SceneInteraction::wristDragged, this, &SceneView::wristDragged);
   connect(impl_->interaction.get(), &SceneInteraction::wristDragFinished, this, &SceneView::wristDragFinished);
-  connect(impl_->interaction.get(), &SceneInteraction::cameraTouched, this, [this] { impl_->cameraMoved = true; });
+  connect(impl_->interaction.get(), &SceneInteraction::cameraTouched, this, [this] { impl_->camera = Impl::Camera::kPerson; });
   resetCamera();
 }
 
@@ -224,13 +225,74 @@ void SceneView::resetCamera() {
   cam->SetViewUp(0.0, 0.0, 1.0);
   cam->SetViewAngle(30.0);
   renderer()->ResetCameraClippingRange();
-  impl_->cameraMoved = false;
+  impl_->camera = Impl::Camera::kDefault;
   requestRender();
+}
+
+Eigen::AlignedBox3d SceneView::handBounds() const {
+  Eigen::AlignedBox3d box;
+  for (const auto& a : impl_->links) {
+    if (!a->GetVisibility()) continue;
+    double b[6];
+    a->GetBounds(b);  // with the link's pose applied
+    box.extend(Eigen::Vector3d(b[0], b[2], b[4]));
+    box.extend(Eigen::Vector3d(b[1], b[3], b[5]));
+  }
+  return box;
+}
+
+void SceneView::fitView() {
+  Eigen::AlignedBox3d box = handBounds();
+  if (impl_->object) box.extend(impl_->bounds);
+  if (impl_->contacts) {
+    double b[6];
+    impl_->contacts->GetBounds(b);
+    box.extend(Eigen::Vector3d(b[0], b[2], b[4]));
+    box.extend(Eigen::Vector3d(b[1], b[3], b[5]));
+  }
+  if (box.isEmpty()) return;
+  vtkCamera* cam = renderer()->GetActiveCamera();
+  Eigen::Vector3d from, at;
+  cam->GetPosition(from.data());
+  cam->GetFocalPoint(at.data());
+  const Eigen::Vector3d back = (from - at).normalized();  // the person's direction is kept
+  // The bounding sphere inside the frustum: its distance is r / sin(half the narrower angle).
+  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+  const double vHalf = 0.5 * cam->GetViewAngle() * M_PI / 180.0;
+  const double half = std::min(vHalf, std::atan(std::tan(vHalf) * aspect));
+  const double kMargin = 1.08;  // a little air around the hand's fingertips
+  const double r = std::max(0.01, 0.5 * box.diagonal().norm());
+  const Eigen::Vector3d c = box.center(), eye = c + back * (kMargin * r / std::sin(half));
+  cam->SetFocalPoint(c.x(), c.y(), c.z());
+  cam->SetPosition(eye.x(), eye.y(), eye.z());
+  renderer()->ResetCameraClippingRange();
+  impl_->camera = Impl::Camera::kFitted;
+  requestRender();
+}
+
+QRectF SceneView::handScreenBounds() const {
+  const Eigen::AlignedBox3d box = handBounds();
+  if (box.isEmpty() || width() <= 0 || height() <= 0) return {};
+  vtkCamera* cam = renderer()->GetActiveCamera();
+  vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(static_cast<double>(width()) / height(), -1.0, 1.0);
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+    double in[4] = {p.x(), p.y(), p.z(), 1.0}, out[4];
+    m->MultiplyPoint(in, out);
+    const double x = (out[0] / out[3] + 1.0) * 0.5 * width(), y = (1.0 - out[1] / out[3]) * 0.5 * height();
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  }
+  return QRectF(QPointF(x0, y0), QPointF(x1, y1));
 }
 
 void SceneView::resizeGL(int w, int h) {
   VtkGlWidget::resizeGL(w, h);
-  if (!impl_->cameraMoved) resetCamera();
+  if (impl_->camera == Impl::Camera::kDefault) resetCamera();
+  else if (impl_->camera == Impl::Camera::kFitted) fitView();
 }
 
 void SceneView::setWristHandlesVisible(bool visible) {

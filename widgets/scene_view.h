@@ -3,6 +3,7 @@
 // table or door plane z = 0, the Barrett hand posed by a HandState, and the contacts with their
 // friction cones. Everything is in the object frame, metres, z up, as in core/.
 // Optional drag handles at the wrist (widgets/wrist_handles.h) let a person move and turn it.
+#include <QRectF>
 #include <memory>
 #include <vector>
 
@@ -34,6 +35,13 @@ class SceneView : public VtkGlWidget {
   void setParts(const std::vector<PartRegion>& parts);  // the part outlines only, camera kept
   void setPartsVisible(bool visible);
   void resetCamera();  // a three-quarter view of the object from the front, +z up
+  // Frames what matters, seen from where the camera looks now: the object, the hand (when shown)
+  // and the contacts, their bounding sphere just inside the narrower of the two view angles. A
+  // resize re-frames them until the person moves the camera.
+  void fitView();
+  // The hand's links' bounding box projected into the view (widget pixels, y down; empty when no
+  // hand is shown): what a person sees of the hand, for checks that it is in the picture.
+  QRectF handScreenBounds() const;
 
   // Wrist drag handles, hidden by default and shown only with a hand set. Arrows move the wrist
   // along its own x (red), y (green) and z (blue, for the Barrett the approach axis towards the
@@ -60,6 +68,7 @@ class SceneView : public VtkGlWidget {
 
  private:
   void updateWristHandlesVisibility();
+  Eigen::AlignedBox3d handBounds() const;  // of the visible links, world frame
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int objectTriangles_ = 0;

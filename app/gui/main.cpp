@@ -1,7 +1,8 @@
 // semgrasp-app: the desktop application. A thin shell: parses the command line, builds the main
 // window, opens the files given, and with --screenshot PNG saves the window once everything is
 // loaded and drawn, then quits (so scripts and tests can look at it). --target picks a planning
-// target (shown beside the source) and --plan TASK plans on it.
+// target (any object: a name, a folder, an object.json or a mesh; shown beside the source) and
+// --plan TASK plans on it.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSettings>
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   cli.addOption(screenshot);
   QCommandLineOption closeHand("close", "close the hand (auto-grasp) once the object is loaded");
   cli.addOption(closeHand);
-  QCommandLineOption target("target", "a bundled target to plan on, shown beside the source", "NAME");
+  QCommandLineOption target("target", "a target to plan on, shown beside the source: a bundled or saved object's name, an object folder, an object.json or a mesh file", "TARGET");
   cli.addOption(target);
   QCommandLineOption plan("plan", "plan TASK on the target once loaded and show the best result", "TASK");
   cli.addOption(plan);

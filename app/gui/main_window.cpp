@@ -23,6 +23,7 @@
 #include "app/session/worker_job.h"
 #include "widgets/database_panel.h"
 #include "widgets/hand_panel.h"
+#include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
 #include "widgets/tactile_panel.h"
 
@@ -57,9 +58,9 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   compare_->parentWidget()->hide();  // until there is a counterpart to show
   setCentralWidget(views_);
   buildDocks();
-  jobPoll_ = new QTimer(this);
-  jobPoll_->setInterval(50);
-  connect(jobPoll_, &QTimer::timeout, this, &MainWindow::pollJobs);
+  plans_ = new PlanSession(hand_, this);
+  connect(plans_, &PlanSession::progressed, planning_, &widgets::PlanningPanel::setProgress);
+  connect(plans_, &PlanSession::finished, this, &MainWindow::planFinished);
   mapProgress_ = new QProgressBar(this);
   mapProgress_->setObjectName("mapProgress");
   mapProgress_->setRange(0, 1000);
@@ -89,13 +90,12 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   // Room for the session's view and its plan counterpart side by side, within the screen.
   const QRect screenRect = screen()->availableGeometry();
   resize(std::min(1600, screenRect.width()), std::min(1000, screenRect.height()));
-  resizeDocks({findChild<QDockWidget*>("viewSphere"), findChild<QDockWidget*>("hand")}, {340, 430}, Qt::Horizontal);  // the 3-D view keeps the most room
+  applyDefaultLayout();
   restoreSettings();
 }
 
 MainWindow::~MainWindow() {
-  cancelPlanning();
-  waitForPlanning(60000);
+  plans_->disconnect(this);  // its job is cancelled and joined as the session (a child) goes
   doc_->disconnect(this);  // the document (a child) outlives our members and signals as it goes
 }
 

@@ -7,7 +7,6 @@
 // the exemplar on the source when the session shows a result on the target, and the planning
 // target (with the selected result) when the session is on the source. Sources sit on the left.
 #include <QMainWindow>
-#include <QTimer>
 #include <functional>
 #include <memory>
 
@@ -18,6 +17,7 @@
 #include "core/map/affordance_map.h"
 #include "app/session/grasp_session.h"
 #include "app/session/map_document.h"
+#include "app/session/plan_session.h"
 #include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
 #include "core/mesh/object_setup.h"
@@ -89,9 +89,6 @@ class MainWindow : public QMainWindow {
   // userModelsDir()/objects and are found by name after the bundled ones.
   static QString userModelsDir();
   static ObjectModel loadAnyObject(const std::string& nameOrPath);  // throws as loadObject
-  // A plan's or a search's target, with the map's class when it has none; null (the panel says
-  // why) when it cannot be loaded.
-  std::shared_ptr<const ObjectModel> loadJobTarget(const QString& target);
   // A bare mesh's class, scale and upright rotation: the session object is set up again.
   bool applyObjectSetup(const ObjectSetup& setup);
   bool saveObjectTo(const QString& modelsDir);  // as modelsDir/objects/<name>/object.json
@@ -123,6 +120,12 @@ class MainWindow : public QMainWindow {
   widgets::ViewDetail* viewDetail() const { return detail_; }
   widgets::PlanningPanel* planningPanel() const { return planning_; }
 
+  // The layout (main_window_docks.cpp): the docks as they first open (View > Restore the default
+  // layout), and all of them out of the way and back (View > Panels, Ctrl+Shift+F).
+  void applyDefaultLayout();
+  void setPanelsShown(bool shown);
+  void fitView();  // View > Fit view (F): the session's view frames the object, the hand and the contacts
+
   // The view sphere: show an entry's depth view and feature; put the hand on its direction.
   void selectEntry(long entry);
   void snapHandToEntry(long entry);
@@ -132,16 +135,21 @@ class MainWindow : public QMainWindow {
   void startMapBuild(const MapBuildParams& params);
   void cancelMapBuild();
   bool buildingMap() const;
-  bool waitForMapBuild(int timeoutMs);  // for scripts and tests: processes events meanwhile
+  bool waitForMapBuild(int timeoutMs);  // for scripts and tests: runs the event loop meanwhile
   QProgressBar* mapProgress() const { return mapProgress_; }
   QPushButton* mapCancelButton() const { return mapCancel_; }
 
   // The authored grasp in row `row` of the grasp list, on the source, and its entry selected.
   bool showAuthoredGrasp(int row);
 
-  // Planning (main_window_planning.cpp): runs on a worker thread; the panel shows progress and
-  // the ranked results. showResult puts the target and the grasp in the 3-D view; acceptResult
-  // stores it in the grasp database (databasePath()).
+  // Planning (main_window_planning.cpp) is a view over the windowless PlanSession: the panel
+  // shows its progress and ranked results; showResult puts the target and the grasp in the 3-D
+  // view; acceptResult stores it in the grasp database (databasePath()). A target is any key
+  // openTarget takes (a bundled name, a saved object, an object folder, an object.json, a bare
+  // mesh): loaded once, offered in the panel, shown beside the source; false (lastError) when it
+  // cannot be loaded.
+  PlanSession* planSession() const { return plans_; }
+  bool setPlanTarget(const QString& nameOrPath);
   void startPlanning(const QString& target, const QString& task);
   // The ceiling on the target (its own frame, eval-plan's grid unless setSearchParams said
   // otherwise): its fitting grasps are reviewed and accepted like planned ones.
@@ -149,11 +157,9 @@ class MainWindow : public QMainWindow {
   void setSearchParams(const SweepParams& p) { searchParams_ = p; }
   void cancelPlanning();
   bool planning() const;
-  bool waitForPlanning(int timeoutMs);  // for scripts and tests: processes events meanwhile
-  const PlanReport* planReport() const { return report_.get(); }
+  bool waitForPlanning(int timeoutMs);  // for scripts and tests: runs the event loop meanwhile
+  const PlanReport* planReport() const;
   bool showResult(int rank);
-  // Chosen in the planning panel and shown beside the source; false (lastError) when it cannot be loaded.
-  bool setPlanTarget(const QString& name);
   widgets::SceneView* compareView() const { return compare_; }
   QString compareCaption() const;
   bool acceptResult(int rank);
@@ -162,6 +168,9 @@ class MainWindow : public QMainWindow {
   // Shows a stored grasp on its object (as the database holds it: the target's own frame).
   bool previewGrasp(const DbGrasp& grasp);
   QString databasePath() const { return databasePath_; }
+
+ signals:
+  void mapBuildEnded();  // a map build finished, failed or was cancelled
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -189,6 +198,8 @@ class MainWindow : public QMainWindow {
   void connectDocks();
   void buildMenus();
   QDockWidget* addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area);
+  // Widths of the default layout's dock columns at 1600 px: the 3-D views keep over 60 % of it.
+  static constexpr int kLeftPanelsPx = 300, kRightPanelsPx = 330;
   void restoreSettings();
   void rebuildRecentMenu();
   QString dialogDir() const;  // where file dialogs start: the folder of the last file chosen
@@ -196,6 +207,8 @@ class MainWindow : public QMainWindow {
   QAction* partsAction_ = nullptr;
   QAction* compareAction_ = nullptr;
   QAction* wristAction_ = nullptr;
+  QAction* panelsAction_ = nullptr;  // View > Panels: off collapses every dock, on brings them back
+  QStringList hiddenPanels_;         // the docks that Panels off hid
   QMenu* recentMenu_ = nullptr;
 
   std::shared_ptr<const HandModel> hand_;
@@ -205,25 +218,19 @@ class MainWindow : public QMainWindow {
   widgets::TactilePanel* tactile_ = nullptr;
   widgets::GraspListPanel* grasps_ = nullptr;
   void refreshMapViews();  // view sphere, detail and planning choices after a map change
-  void finishPlanning();
   std::shared_ptr<const ObjectModel> source_;  // the map's source object (the session object may be a target)
   widgets::ViewSphereBrowser* sphere_ = nullptr;
   widgets::ViewDetail* detail_ = nullptr;
   widgets::PlanningPanel* planning_ = nullptr;
   widgets::DatabasePanel* database_ = nullptr;
-  std::unique_ptr<PlanReport> report_;
-  std::shared_ptr<const ObjectModel> planTarget_;
-  int shownResult_ = -1;
-  std::unique_ptr<WorkerJob<PlanReport>> planJob_;  // a plan or a search
   SweepParams searchParams_;  // set from tableCeilingSweep() in the constructor
-  std::shared_ptr<const ObjectModel> pendingPlanTarget_;
-  std::shared_ptr<const AffordanceMap> pendingPlanMap_, planMap_;  // what the results refer to
-  std::unique_ptr<WorkerJob<AffordanceMap>> mapJob_;
+  PlanSession* plans_ = nullptr;  // a child: targets, plan and search jobs, results, Accept
+  void planFinished();            // the session's report (or why there is none) in the panel
+  void chooseTarget(bool folder);  // "Open target…": a file (mesh, object.json) or an object folder
+  bool sameObject(const ObjectModel* a, const ObjectModel* b) const;  // by name and content, not by address
+  std::unique_ptr<WorkerJob<AffordanceMap>> mapJob_;  // reports through queued wake-ups, never polled
   QProgressBar* mapProgress_ = nullptr;
   QPushButton* mapCancel_ = nullptr;
-  QTimer* jobPoll_ = nullptr;
-  void pollJobs();  // progress bars, and the results of finished jobs
-  bool waitForJobs(const std::function<bool()>& busy, int timeoutMs);  // polls while busy() and time is left
   void finishMapBuild();
   void chooseMapBuild();
   void chooseSaveMapAs();
@@ -233,13 +240,11 @@ class MainWindow : public QMainWindow {
   QLabel* mainLabel_ = nullptr;
   QSplitter* views_ = nullptr;
   std::shared_ptr<const GraspWorld> sourceWorld_;
-  QString planTargetName_;
   bool compareEnabled_ = true;
   std::string compareObject_;  // what the compare view holds, to keep its camera while it stays
-  std::shared_ptr<const ObjectModel> compareTarget_;  // the bare target shown before any plan
   void updateCompare();
   QString databasePath_;
-  QStringList planTargets_;
+  QStringList classTargets_;  // the bundled and own objects of the map's class
   std::string planTargetsClass_;
   MapDocument* doc_ = nullptr;  // a child: the map, its file, undo and autosave
   QString lastError_;

@@ -17,6 +17,7 @@
 #include "core/semantic/semantic_grasp.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/planning_panel.h"
+#include "widgets/scene_view.h"
 #include "widgets/view_detail.h"
 #include "widgets/view_sphere_browser.h"
 
@@ -58,7 +59,7 @@ void MainWindow::refreshMapViews() {
   sphere_->setMap(doc_->map());
   QStringList tasks;
   if (doc_->map() && planTargetsClass_ != doc_->map()->meta.objectClass) {  // loading every object: once per class
-    planTargets_.clear();
+    classTargets_.clear();
     planTargetsClass_ = doc_->map()->meta.objectClass;
     // Bundled targets of the class, then the person's own objects of the class (any role).
     for (const std::string& dir : {defaultModelsDir(), userModelsDir().toStdString()}) {
@@ -66,8 +67,8 @@ void MainWindow::refreshMapViews() {
         try {
           const ObjectModel o = loadObject(name, dir);
           const bool mine = dir != defaultModelsDir();
-          if ((mine || o.info.role == "target") && o.info.objectClass == doc_->map()->meta.objectClass && !planTargets_.contains(QString::fromStdString(name)))
-            planTargets_ << QString::fromStdString(name);
+          if ((mine || o.info.role == "target") && o.info.objectClass == doc_->map()->meta.objectClass && !classTargets_.contains(QString::fromStdString(name)))
+            classTargets_ << QString::fromStdString(name);
         } catch (const Error&) {
           continue;  // a broken object is not a target
         }
@@ -77,7 +78,7 @@ void MainWindow::refreshMapViews() {
   if (doc_->map())
     for (const std::string& label : doc_->map()->labels())
       if (!tasks.contains(QString::fromStdString(label))) tasks << QString::fromStdString(label);
-  planning_->setChoices(planTargets_, tasks);
+  planning_->setChoices(classTargets_, tasks);
 }
 
 void MainWindow::selectEntry(long entry) {
@@ -165,10 +166,10 @@ bool MainWindow::showAuthoredGrasp(int row) {
   try {
     const SemanticGrasp g =
         fromRecord(doc_->map()->entries[static_cast<size_t>(r.entry)].grasps[static_cast<size_t>(r.index)].record, "map");
-    if (!session_->object() || session_->object()->info.name != source_->info.name)
-      if (!openObject(QString::fromStdString(source_->info.name), true)) return false;
+    if (!sameObject(session_->object(), source_.get())) adoptObject(*source_);  // the map's source itself
     const HandState s = hand_->stateFromJoints(g.wrist, g.joints);
     session_->setPregrasp(s);
+    scene_->fitView();
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     statusBar()->showMessage(lastError_);

@@ -50,23 +50,24 @@ void MainWindow::buildDocks() {
   sphereLayout->addWidget(sphere_, 1);
   sphereLayout->addWidget(detail_);
   sphereLayout->addWidget(snap);
-  auto* sphereDock = addDock("View sphere", "viewSphere", sphereBox, Qt::LeftDockWidgetArea);
+  addDock("View sphere", "viewSphere", sphereBox, Qt::LeftDockWidgetArea);
   connect(sphere_, &widgets::ViewSphereBrowser::entryClicked, this, &MainWindow::selectEntry);
   connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
   planning_ = new widgets::PlanningPanel(this);
-  auto* planDock = addDock("Planning", "planning", planning_, Qt::LeftDockWidgetArea);
-  tabifyDockWidget(sphereDock, planDock);
+  addDock("Planning", "planning", planning_, Qt::LeftDockWidgetArea);
   connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
   connect(planning_, &widgets::PlanningPanel::searchRequested, this, &MainWindow::startSearch);
-  connect(planning_->targetBox(), &QComboBox::textActivated, this, &MainWindow::setPlanTarget);
+  connect(planning_->targetBox(), &QComboBox::activated, this, [this] {
+    if (!setPlanTarget(planning_->target())) planning_->setResults({}, lastError_);
+  });
+  connect(planning_, &widgets::PlanningPanel::openTargetRequested, this, &MainWindow::chooseTarget);
   connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
   connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });
   connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {
     if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);
   });
   database_ = new widgets::DatabasePanel(this);
-  auto* dbDock = addDock("Database", "database", database_, Qt::LeftDockWidgetArea);
-  tabifyDockWidget(planDock, dbDock);
+  addDock("Database", "database", database_, Qt::LeftDockWidgetArea);
   connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
     if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
   });
@@ -76,16 +77,51 @@ void MainWindow::buildDocks() {
   auto* objectLayout = new QVBoxLayout(objectBox);
   objectLayout->addWidget(objectPanel_);
   objectLayout->addWidget(partsEditor_, 1);
-  auto* objectDock = addDock("Object", "object", objectBox, Qt::LeftDockWidgetArea);
+  addDock("Object", "object", objectBox, Qt::LeftDockWidgetArea);
   connect(partsEditor_, &widgets::PartsEditor::partsChanged, this, [this](const std::vector<PartRegion>& parts) {
     if (!setObjectParts(parts)) QMessageBox::warning(this, "Parts", lastError_);
   });
-  tabifyDockWidget(dbDock, objectDock);
-  sphereDock->raise();  // the view sphere's tab in front
   connect(objectPanel_, &widgets::ObjectPanel::applyRequested, this, [this](const ObjectSetup& setup) {
     if (!applyObjectSetup(setup)) QMessageBox::warning(this, "Object", lastError_);
   });
   connect(objectPanel_, &widgets::ObjectPanel::saveRequested, this, &MainWindow::chooseSaveObject);
+}
+
+void MainWindow::applyDefaultLayout() {
+  auto dock = [this](const char* name) { return findChild<QDockWidget*>(name); };
+  // The 3-D views keep the middle: on the right the hand, its tactile pads and the grasps, one
+  // above the other; on the left the view sphere, planning, database and object panels as tabs.
+  for (const char* name : {"hand", "tactile", "grasps"}) {
+    dock(name)->setFloating(false);
+    addDockWidget(Qt::RightDockWidgetArea, dock(name), Qt::Vertical);
+    dock(name)->show();
+  }
+  for (const char* name : {"viewSphere", "planning", "database", "object"}) {
+    dock(name)->setFloating(false);
+    addDockWidget(Qt::LeftDockWidgetArea, dock(name));
+    dock(name)->show();
+  }
+  for (const char* name : {"planning", "database", "object"}) tabifyDockWidget(dock("viewSphere"), dock(name));
+  dock("viewSphere")->raise();  // the view sphere's tab in front
+  hiddenPanels_.clear();
+  panelsAction_->setChecked(true);
+  resizeDocks({dock("viewSphere"), dock("hand")}, {kLeftPanelsPx, kRightPanelsPx}, Qt::Horizontal);
+}
+
+void MainWindow::setPanelsShown(bool shown) {
+  if (!shown) {
+    hiddenPanels_.clear();
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+      if (d->isVisible()) {
+        hiddenPanels_ << d->objectName();
+        d->hide();
+      }
+  } else {
+    for (const QString& name : hiddenPanels_)
+      if (auto* d = findChild<QDockWidget*>(name)) d->show();
+    hiddenPanels_.clear();
+  }
+  if (panelsAction_->isChecked() != shown) panelsAction_->setChecked(shown);
 }
 
 void MainWindow::connectDocks() {

@@ -5,7 +5,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QLabel>
@@ -13,6 +13,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoStack>
 #include <cmath>
 
@@ -36,14 +37,20 @@ void MainWindow::startMapBuild(const MapBuildParams& params) {
     return;
   }
   auto object = std::make_shared<const ObjectModel>(*session_->object());
+  // Wake-ups queued to the window's thread: the bar moves and the result is taken there.
   mapJob_ = std::make_unique<WorkerJob<AffordanceMap>>(
-      [object, params](const Progress& progress) { return buildMap(*object, params, progress); });
+      [object, params](const Progress& progress) { return buildMap(*object, params, progress); },
+      [this] { QMetaObject::invokeMethod(this, [this] { finishMapBuild(); }, Qt::QueuedConnection); },
+      [this] {
+        QMetaObject::invokeMethod(this, [this] {
+          if (mapJob_) mapProgress_->setValue(static_cast<int>(std::lround(1000.0 * mapJob_->fraction())));
+        }, Qt::QueuedConnection);
+      });
   mapProgress_->setValue(0);
   mapProgress_->show();
   mapCancel_->show();
   mapCancel_->setEnabled(true);
   statusBar()->showMessage(QString("building a map of %1…").arg(QString::fromStdString(object->info.name)));
-  jobPoll_->start();
 }
 
 void MainWindow::cancelMapBuild() {
@@ -53,33 +60,22 @@ void MainWindow::cancelMapBuild() {
 }
 
 bool MainWindow::waitForMapBuild(int timeoutMs) {
-  return waitForJobs([this] { return mapJob_ != nullptr; }, timeoutMs);
-}
-
-bool MainWindow::waitForJobs(const std::function<bool()>& busy, int timeoutMs) {
-  QElapsedTimer t;
-  t.start();
-  while (busy() && t.elapsed() < timeoutMs) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    pollJobs();
-  }
-  return !busy();
-}
-
-void MainWindow::pollJobs() {
-  if (planJob_) {
-    planning_->setProgress(planJob_->fraction());
-    if (planJob_->finished()) finishPlanning();
-  }
-  if (mapJob_) {
-    mapProgress_->setValue(static_cast<int>(std::lround(1000.0 * mapJob_->fraction())));
-    if (mapJob_->finished()) finishMapBuild();
-  }
-  if (!planJob_ && !mapJob_) jobPoll_->stop();
+  if (!mapJob_) return true;
+  QEventLoop loop;
+  connect(this, &MainWindow::mapBuildEnded, &loop, &QEventLoop::quit);
+  QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+  loop.exec();
+  return mapJob_ == nullptr;
 }
 
 void MainWindow::finishMapBuild() {
+  if (!mapJob_ || !mapJob_->finished()) return;  // a wake-up of a job already taken
   std::unique_ptr<WorkerJob<AffordanceMap>> job = std::move(mapJob_);
+  // Whatever follows, the build has ended (a waiting script or test goes on once this returns).
+  const struct Ended {
+    MainWindow* w;
+    ~Ended() { emit w->mapBuildEnded(); }
+  } ended{this};
   mapProgress_->hide();
   mapCancel_->hide();
   if (!job->result()) {

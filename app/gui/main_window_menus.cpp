@@ -39,6 +39,8 @@ void MainWindow::buildMenus() {
   partsAction_->setChecked(true);
   connect(partsAction_, &QAction::toggled, scene_, &widgets::SceneView::setPartsVisible);
   connect(partsAction_, &QAction::toggled, compare_, &widgets::SceneView::setPartsVisible);
+  QAction* fit = view->addAction("&Fit view", QKeySequence(Qt::Key_F), this, &MainWindow::fitView);
+  fit->setObjectName("fitView");
   view->addAction("Reset camera", scene_, &widgets::SceneView::resetCamera);
   wristAction_ = view->addAction("Wrist handles");
   wristAction_->setCheckable(true);
@@ -52,9 +54,23 @@ void MainWindow::buildMenus() {
     compareEnabled_ = on;
     updateCompare();
   });
+  view->addSeparator();
+  panelsAction_ = view->addAction("&Panels");
+  panelsAction_->setObjectName("panels");
+  panelsAction_->setCheckable(true);
+  panelsAction_->setChecked(true);
+  panelsAction_->setShortcut(QKeySequence("Ctrl+Shift+F"));
+  connect(panelsAction_, &QAction::toggled, this, &MainWindow::setPanelsShown);
   for (const char* name : {"hand", "tactile", "grasps", "viewSphere", "planning", "database", "object"})
     view->addAction(findChild<QDockWidget*>(name)->toggleViewAction());
+  QAction* restore = view->addAction("&Restore the default layout", this, &MainWindow::applyDefaultLayout);
+  restore->setObjectName("defaultLayout");
 
+}
+
+void MainWindow::fitView() {
+  scene_->fitView();
+  if (!compare_->parentWidget()->isHidden()) compare_->fitView();
 }
 
 void MainWindow::chooseObject() {

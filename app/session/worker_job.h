@@ -1,9 +1,10 @@
 #pragma once
 // The app's one way to run work off the GUI thread (a map build, a plan or search, a grasp's
-// volume): on its own thread, watched from the GUI thread. The window polls its progress, may ask
-// it to stop (the work sees `false` from its progress callback at its next report and throws
-// Cancelled), and takes the result or the error once done; `onFinished`, when given, is called on
-// the job's thread as it ends (to post a wake-up to the GUI thread instead of polling).
+// volume): on its own thread, watched from the GUI thread. Its owner may ask it to stop (the work
+// sees `false` from its progress callback at its next report and throws Cancelled), and takes the
+// result or the error once done. Nothing polls: `onFinished` is called on the job's thread as it
+// ends, and `onProgress` each time the done fraction moves by a thousandth or more (at most 1000
+// calls, however often the work reports); both post a wake-up to the owner's thread.
 #include <atomic>
 #include <exception>
 #include <functional>
@@ -19,11 +20,14 @@ namespace semgrasp::app {
 template <class T>
 class WorkerJob {
  public:
-  explicit WorkerJob(std::function<T(const Progress&)> work, std::function<void()> onFinished = {}) {
-    thread_ = std::thread([this, work = std::move(work), notify = std::move(onFinished)] {
-      const Progress progress = [this](size_t done, size_t total) {
+  explicit WorkerJob(std::function<T(const Progress&)> work, std::function<void()> onFinished = {},
+                     std::function<void()> onProgress = {}) {
+    thread_ = std::thread([this, work = std::move(work), notify = std::move(onFinished), moved = std::move(onProgress)] {
+      const Progress progress = [this, &moved](size_t done, size_t total) {
         done_.store(done);
         total_.store(total > 0 ? total : 1);
+        const long permille = static_cast<long>(1000.0 * fraction());
+        if (moved && lastPermille_.exchange(permille) != permille) moved();  // a planner may report from several threads
         return !cancel_.load();
       };
       try {
@@ -63,6 +67,7 @@ class WorkerJob {
   std::thread thread_;
   std::atomic<bool> cancel_{false}, finished_{false};
   std::atomic<size_t> done_{0}, total_{1};
+  std::atomic<long> lastPermille_{-1};
   std::optional<T> result_;  // written by the worker before finished_, read after
   std::string error_;
   bool cancelled_ = false;

@@ -2,15 +2,55 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "app/gui/main_window.h"
+#include "app/session/grasp_session.h"
+#include "core/common/atomic_file.h"
+#include "core/semantic/grasp_authoring.h"
 #include "core/contact/grasp_placement.h"
 #include "core/map/map_builder.h"
 #include "core/map/map_io.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp::test {
+
+AffordanceMap coarseMugMapWithExemplar(double stepDeg, int pixels) {
+  MapBuildParams p;
+  p.sphere.stepDeg = stepDeg;
+  p.camera.width = p.camera.height = pixels;
+  const ObjectModel mug = loadObject("ycb_025_mug", modelsDir());
+  AffordanceMap map = buildMap(mug, p);
+  app::GraspSession s(barrett());
+  s.setObject(mug);
+  HandState h = barrett()->stateFromDofs(wristOnViewSphere(*barrett(), mug.mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2),
+                                         Eigen::VectorXd::Zero(4));
+  approachToContact(*s.world(), h, 0.3, 0.5e-3, nullptr);
+  s.setPregrasp(h);
+  s.close();
+  const AuthoredGrasp a = authorGrasp(map, *s.object(), *s.world(), s.outcome(), s.beforeClose(), "pour-water");
+  EXPECT_TRUE(a.ok) << a.reason;
+  return map;
+}
+
+std::string folderMugTarget(const std::string& dir) {
+  const std::string folder = dir + "/my_mug";
+  std::filesystem::create_directories(folder);
+  const std::string bundled = modelsDir() + "/objects/mug_wide";
+  std::filesystem::copy_file(bundled + "/mug_wide.obj", folder + "/mug_wide.obj");
+  std::string json = readFileBytes(bundled + "/object.json");
+  const std::string name = "\"name\": \"mug_wide\"";
+  json.replace(json.find(name), name.size(), "\"name\": \"my_mug\"");
+  writeFileAtomically(folder + "/object.json", json);
+  return folder;
+}
+
+std::string bareMugScan(const std::string& dir) {
+  const std::string path = dir + "/my_scan.obj";
+  std::filesystem::copy_file(modelsDir() + "/objects/mug_wide/mug_wide.obj", path);
+  return path;
+}
 
 std::string lyingBoxObj(const std::string& dir) {
   const std::string path = dir + "/lying_box.obj";

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "core/map/affordance_map.h"
+
 namespace semgrasp::app {
 class MainWindow;
 }
@@ -27,6 +29,16 @@ double changedFraction(const QImage& a, const QImage& b, int tol = 24);
 // A map of the source mug (coarse by default, fast to build) holding the bundled pour-water
 // exemplar (approach 5, 270, roll 90), authored in the window and saved; returns its path.
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg = 10.0, int pixels = 64);
+
+// The same source map built without a window: the pour-water exemplar closed by a GraspSession
+// and authored into it (for the windowless sessions' tests).
+AffordanceMap coarseMugMapWithExemplar(double stepDeg = 10.0, int pixels = 64);
+
+// Targets a person brings, made from the bundled mug_wide: an object folder dir/my_mug (its
+// object.json renamed my_mug, so no bundled name finds it) and a bare mesh dir/my_scan.obj (no
+// class, no parts). Each returns its path.
+std::string folderMugTarget(const std::string& dir);
+std::string bareMugScan(const std::string& dir);
 
 // Writes dir/lying_box.obj: a 120 x 40 x 40 mm box along x, a "mug" drawn on its side in mm.
 std::string lyingBoxObj(const std::string& dir);

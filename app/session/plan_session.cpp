@@ -1,0 +1,180 @@
+#include "app/session/plan_session.h"
+
+#include <QDir>
+#include <QEventLoop>
+#include <QFileInfo>
+#include <QMetaObject>
+#include <QTimer>
+
+#include "core/database/grasp_database.h"
+#include "core/map/approach_methods.h"
+#include "core/planning/search_report.h"
+
+namespace semgrasp::app {
+
+PlanSession::PlanSession(std::shared_ptr<const HandModel> hand, QObject* parent) : QObject(parent), hand_(std::move(hand)) {}
+
+PlanSession::~PlanSession() { job_.reset(); }  // cancels and joins; its queued wake-ups die with this object
+
+bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QString* error) {
+  if (target_ && key == targetKey_) return true;
+  try {
+    ObjectModel o = loadObject(key.toStdString(), defaultModelsDir());
+    if (map) adoptMapClass(o, *map);
+    target_ = std::make_shared<const ObjectModel>(std::move(o));
+    targetKey_ = key;
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool PlanSession::startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error) {
+  if (!map) {
+    *error = "open a map first (File > Open map)";
+    return false;
+  }
+  if (!target_) {
+    *error = "choose a target first";
+    return false;
+  }
+  std::shared_ptr<const ObjectModel> object;
+  try {
+    findExemplars(*map, task.toStdString());  // a task the map has no exemplar of is refused here, not on the worker
+    ObjectModel o = *target_;
+    adoptMapClass(o, *map);  // the map may have changed since the target was opened
+    object = std::make_shared<const ObjectModel>(std::move(o));
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  PlannerParams p = plannerParams_;
+  p.estimator = approachMethod(kDefaultPlanMethod, map->meta.sphere.stepDeg);
+  // As Table 1 is measured: the source's part regions carried over to the target.
+  auto work = [map, object, p, hand = hand_, path = mapPath.toStdString(), taskName = task.toStdString()](const Progress& progress) {
+    const PriorChoice prior = partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
+    return planAndReport(*map, path, hand, *object, taskName, 0.0, p, kDefaultPlanMethod, progress, {}, prior);
+  };
+  if (!begin(object, work, error)) return false;
+  jobMap_ = std::move(map);
+  return true;
+}
+
+bool PlanSession::startSearch(const QString& task, const SweepParams& params, QString* error) {
+  if (!target_) {
+    *error = "choose a target first";
+    return false;
+  }
+  auto work = [object = target_, hand = hand_, params, taskName = task.toStdString()](const Progress& progress) {
+    return searchAndReport(hand, *object, taskName, params, progress);
+  };
+  return begin(target_, work, error);  // a search has no exemplar to show beside its grasps: no map
+}
+
+bool PlanSession::begin(std::shared_ptr<const ObjectModel> object, std::function<PlanReport(const Progress&)> work, QString* error) {
+  if (job_) {
+    *error = "a plan or search is running";
+    return false;
+  }
+  jobTarget_ = std::move(object);
+  jobMap_ = nullptr;
+  // Both wake-ups are queued to this object's thread, so the results are taken where they are shown.
+  job_ = std::make_unique<WorkerJob<PlanReport>>(
+      std::move(work), [this] { QMetaObject::invokeMethod(this, [this] { jobFinished(); }, Qt::QueuedConnection); },
+      [this] { QMetaObject::invokeMethod(this, [this] { jobProgressed(); }, Qt::QueuedConnection); });
+  return true;
+}
+
+void PlanSession::cancel() {
+  if (job_) job_->cancel();
+}
+
+double PlanSession::progress() const { return job_ ? job_->fraction() : 0.0; }
+
+bool PlanSession::waitForJob(int timeoutMs) {
+  if (!job_) return true;
+  QEventLoop loop;
+  connect(this, &PlanSession::finished, &loop, &QEventLoop::quit);
+  QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+  loop.exec();
+  return job_ == nullptr;
+}
+
+void PlanSession::jobProgressed() {
+  if (job_ && !job_->finished()) emit progressed(job_->fraction());
+}
+
+void PlanSession::jobFinished() {
+  if (!job_ || !job_->finished()) return;  // a wake-up of a job already taken
+  std::unique_ptr<WorkerJob<PlanReport>> job = std::move(job_);
+  if (job->result()) {
+    report_ = std::make_unique<PlanReport>(std::move(*job->result()));
+    resultTarget_ = std::move(jobTarget_);
+    resultMap_ = std::move(jobMap_);
+    status_ = planSummary(*report_);
+  } else {
+    report_.reset();
+    resultTarget_ = nullptr;
+    resultMap_ = nullptr;
+    status_ = job->cancelled() ? QString("cancelled") : "planning failed: " + QString::fromStdString(job->error());
+  }
+  shown_ = -1;
+  emit finished();
+}
+
+int PlanSession::resultCount() const { return report_ ? static_cast<int>(report_->result.grasps.size()) : 0; }
+
+bool PlanSession::show(int rank) {
+  if (rank < 0 || rank >= resultCount()) return false;
+  shown_ = rank;
+  return true;
+}
+
+std::optional<PlanSession::Exemplar> PlanSession::exemplarOf(int rank) const {
+  if (!resultMap_ || rank < 0 || rank >= resultCount()) return std::nullopt;
+  const PlannedGrasp& pg = report_->result.grasps[static_cast<size_t>(rank)];
+  const ExemplarUse& ex = report_->result.exemplars.at(pg.exemplar);
+  const MapEntry& entry = resultMap_->entries.at(ex.entry);
+  return Exemplar{fromRecord(entry.grasps.at(ex.index).record, "the planned map"), entry.direction};
+}
+
+bool PlanSession::accept(int rank, const QString& dbPath, QString* error) {
+  if (!report_ || rank < 0 || rank >= static_cast<int>(report_->rows.size())) {
+    *error = "no planned grasp to accept";
+    return false;
+  }
+  try {
+    QDir().mkpath(QFileInfo(dbPath).absolutePath());
+    GraspDatabase db(dbPath.toStdString());
+    db.insertPlan({report_->rows[static_cast<size_t>(rank)]});
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+QString planSummary(const PlanReport& report) {
+  const PlanResult& r = report.result;
+  if (r.grasps.empty()) return QString::fromStdString(r.reason);
+  if (report.search)
+    return QString("search: %1 pre-grasps closed, %2 stable, %3 fitting in %4 s; the best %5 shown")
+        .arg(report.closed)
+        .arg(report.stable)
+        .arg(report.fitting)
+        .arg(r.seconds, 0, 'f', 1)
+        .arg(r.grasps.size());
+  return QString("%1 grasps in %2 s; heading %3° from one view; %4 samples and %5 annealing states, "
+                 "%6 closed, %7 stable, %8 predicted to fit by the source's parts")
+      .arg(r.grasps.size())
+      .arg(r.seconds, 0, 'f', 1)
+      .arg(r.headingDeg, 0, 'f', 0)
+      .arg(r.stats.samples)
+      .arg(r.stats.states)
+      .arg(r.stats.closed)
+      .arg(r.stats.stable)
+      .arg(r.stats.predictedFit);
+}
+
+}  // namespace semgrasp::app

@@ -1,0 +1,96 @@
+#pragma once
+// Planning on a target, without a window: the target object itself (loaded once from whatever the
+// person gave: a bundled name, a saved object, an object folder, an object.json or a bare mesh),
+// one plan or search at a time on a worker thread, its report, the result being shown and its
+// exemplar, and Accept into a grasp database. The main window shows it; tests drive it alone.
+//
+// The object a result is shown on is the one that was planned on (resultTarget()), never reloaded
+// by its name: a folder or a bare mesh has no name to be found by.
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <optional>
+
+#include "app/session/worker_job.h"
+#include "core/hand/hand_model.h"
+#include "core/map/affordance_map.h"
+#include "core/mesh/object_model.h"
+#include "core/planning/grasp_sweep.h"
+#include "core/planning/plan_report.h"
+#include "core/semantic/semantic_grasp.h"
+
+namespace semgrasp::app {
+
+class PlanSession : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit PlanSession(std::shared_ptr<const HandModel> hand, QObject* parent = nullptr);
+  ~PlanSession() override;  // cancels a running job and waits for it
+
+  // The target. `key` is what the person gave (name or path); the object is loaded once and kept.
+  // A target without a class takes `map`'s (a bare scan). False with `error` set when it cannot
+  // be loaded; the target is then as it was.
+  bool openTarget(const QString& key, const AffordanceMap* map, QString* error);
+  const std::shared_ptr<const ObjectModel>& target() const { return target_; }
+  const QString& targetKey() const { return targetKey_; }
+
+  // One job at a time, on target(): false with `error` when one runs, there is no target, or the
+  // map has no such task. A plan works on `map` as it is now (the person may keep editing theirs).
+  bool startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error);
+  bool startSearch(const QString& task, const SweepParams& params, QString* error);
+  // The planner's budget and ranking (defaults: as Table 1 is planned); step 2's estimator is
+  // always kDefaultPlanMethod at the map's step.
+  void setPlannerParams(const PlannerParams& p) { plannerParams_ = p; }
+  void cancel();
+  bool running() const { return job_ != nullptr; }
+  double progress() const;          // 0..1 of the running job, 0 when none
+  bool waitForJob(int timeoutMs);   // runs the event loop until the job is done; false on timeout
+
+  // The last finished job: its report (null after a cancel or a failure: status() says why), the
+  // object its grasps are on and, for a plan, the map copy its exemplars refer to.
+  const PlanReport* report() const { return report_.get(); }
+  const std::shared_ptr<const ObjectModel>& resultTarget() const { return resultTarget_; }
+  const std::shared_ptr<const AffordanceMap>& resultMap() const { return resultMap_; }
+  const QString& status() const { return status_; }  // "cancelled", "planning failed: …" or the summary
+  int resultCount() const;
+
+  // The result being shown (-1: none). A search's grasps have no exemplar.
+  bool show(int rank);
+  int shown() const { return shown_; }
+  struct Exemplar {
+    SemanticGrasp grasp;
+    ViewDirection direction;  // of its map entry
+  };
+  std::optional<Exemplar> exemplarOf(int rank) const;  // throws on a corrupt record
+
+  // Stores result `rank` in the grasp database at `dbPath` (created with its folder if need be).
+  bool accept(int rank, const QString& dbPath, QString* error);
+
+ signals:
+  void progressed(double fraction);  // while a job runs
+  void finished();                   // a job ended: report() is new, or status() says why there is none
+
+ private:
+  bool begin(std::shared_ptr<const ObjectModel> object, std::function<PlanReport(const Progress&)> work, QString* error);
+  void jobFinished();
+  void jobProgressed();
+
+  std::shared_ptr<const HandModel> hand_;
+  PlannerParams plannerParams_;
+  std::shared_ptr<const ObjectModel> target_;
+  QString targetKey_;
+  std::unique_ptr<WorkerJob<PlanReport>> job_;
+  std::shared_ptr<const ObjectModel> jobTarget_;
+  std::shared_ptr<const AffordanceMap> jobMap_;
+  std::unique_ptr<PlanReport> report_;
+  std::shared_ptr<const ObjectModel> resultTarget_;
+  std::shared_ptr<const AffordanceMap> resultMap_;
+  QString status_;
+  int shown_ = -1;
+};
+
+// The panel's summary line of a finished report.
+QString planSummary(const PlanReport& report);
+
+}  // namespace semgrasp::app

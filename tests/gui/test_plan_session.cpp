@@ -1,0 +1,148 @@
+// The windowless planning session on its own: targets a person brings (an object folder, a bare
+// mesh), plan and search on a worker thread, the result on the very object that was planned on,
+// its exemplar, Accept into a database, Cancel, an empty plan, and what it refuses.
+#include <QCoreApplication>
+#include <QSignalSpy>
+#include <gtest/gtest.h>
+
+#include "app/session/plan_session.h"
+#include "core/database/grasp_database.h"
+#include "core/planning/search_report.h"
+#include "tests/gui/gui_support.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+// A smaller budget than Table 1's, enough for stable pour-water grasps on mug_wide: these tests
+// are about the session, not the planner's reach.
+PlannerParams quickPlan() {
+  PlannerParams p;
+  p.samples = 800;
+  p.iterations = 800;
+  p.robustCandidates = 2;
+  return p;
+}
+
+const AffordanceMap& mugMap() {
+  static const AffordanceMap map = test::coarseMugMapWithExemplar();
+  return map;
+}
+
+TEST(PlanSession, OpensAFolderAndABareMeshAndKeepsEachObject) {
+  app::PlanSession s(test::barrett());
+  QString error;
+  const std::string dir = test::tempDir("plan-session-targets");
+  const QString folder = QString::fromStdString(test::folderMugTarget(dir));
+  ASSERT_TRUE(s.openTarget(folder, &mugMap(), &error)) << error.toStdString();
+  ASSERT_NE(s.target(), nullptr);
+  EXPECT_EQ(s.target()->info.name, "my_mug") << "the folder's own object, not the bundled mug_wide";
+  EXPECT_FALSE(s.target()->info.parts.empty());
+  const ObjectModel* folderObject = s.target().get();
+  EXPECT_TRUE(s.openTarget(folder, &mugMap(), &error));
+  EXPECT_EQ(s.target().get(), folderObject) << "opened once, not reloaded";
+  const QString scan = QString::fromStdString(test::bareMugScan(dir));
+  ASSERT_TRUE(s.openTarget(scan, &mugMap(), &error)) << error.toStdString();
+  EXPECT_EQ(s.target()->info.name, "my_scan");
+  EXPECT_EQ(s.target()->info.objectClass, "mug") << "a bare scan takes the map's class";
+  EXPECT_EQ(s.targetKey(), scan);
+  // A path that is not there names itself, and the target stays.
+  EXPECT_FALSE(s.openTarget(QString::fromStdString(dir + "/nothing.obj"), &mugMap(), &error));
+  EXPECT_TRUE(error.contains("nothing.obj")) << error.toStdString();
+  EXPECT_EQ(s.target()->info.name, "my_scan");
+}
+
+TEST(PlanSession, PlansShowsAndAcceptsOnAFolderTargetWithoutAWindow) {
+  app::PlanSession s(test::barrett());
+  s.setPlannerParams(quickPlan());
+  QString error;
+  const std::string dir = test::tempDir("plan-session-folder");
+  ASSERT_TRUE(s.openTarget(QString::fromStdString(test::folderMugTarget(dir)), &mugMap(), &error));
+  QSignalSpy finished(&s, &app::PlanSession::finished);
+  QSignalSpy progressed(&s, &app::PlanSession::progressed);
+  auto map = std::make_shared<const AffordanceMap>(mugMap());
+  ASSERT_TRUE(s.startPlan(map, "mug.sgmap", "pour-water", &error)) << error.toStdString();
+  EXPECT_TRUE(s.running());
+  EXPECT_FALSE(s.startSearch("pour-water", tableCeilingSweep(), &error)) << "one job at a time";
+  EXPECT_TRUE(error.contains("running")) << error.toStdString();
+  ASSERT_TRUE(s.waitForJob(300000));
+  EXPECT_EQ(finished.count(), 1);
+  EXPECT_GE(progressed.count(), 1) << "progress arrives without polling";
+  ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
+  ASSERT_GE(s.resultCount(), 1) << s.status().toStdString();
+  EXPECT_EQ(s.resultTarget()->info.name, "my_mug");
+  EXPECT_EQ(s.resultTarget()->contentHash, s.target()->contentHash) << "the result is on the object planned on";
+  EXPECT_EQ(s.resultMap(), map);
+  EXPECT_TRUE(s.status().contains("grasps in")) << s.status().toStdString();
+  EXPECT_EQ(s.shown(), -1);
+  EXPECT_FALSE(s.show(s.resultCount()));
+  ASSERT_TRUE(s.show(0));
+  EXPECT_EQ(s.shown(), 0);
+  const auto ex = s.exemplarOf(0);
+  ASSERT_TRUE(ex.has_value());
+  EXPECT_EQ(ex->grasp.label, "pour-water");
+  EXPECT_NEAR(ex->direction.lonDeg, 270.0, 10.0) << "the exemplar's entry: authored at lon 270 on a 10-degree map";
+  const std::string db = test::tempDir("plan-session-db") + "/sub/grasps.db";
+  ASSERT_TRUE(s.accept(0, QString::fromStdString(db), &error)) << error.toStdString();
+  const auto rows = GraspDatabase(db).find("my_mug", "pour-water");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].epsilon, s.report()->result.grasps[0].outcome.quality.epsilon);
+  EXPECT_FALSE(s.accept(s.resultCount() + 5, QString::fromStdString(db), &error));
+}
+
+// A search keeps only grasps that fit the task by the target's own parts: a folder has them (a
+// bare scan has none, so its search finds nothing to offer).
+TEST(PlanSession, SearchesAFolderTargetAndAcceptsWhatItFinds) {
+  app::PlanSession s(test::barrett());
+  QString error;
+  ASSERT_TRUE(s.openTarget(QString::fromStdString(test::folderMugTarget(test::tempDir("plan-session-search"))), &mugMap(), &error));
+  SweepParams small;  // a few side approaches, as the window's search test uses
+  small.grid.latDeg = {15.0};
+  small.grid.lonStepDeg = 90.0;
+  small.grid.rollDeg = {90.0, 270.0};
+  small.grid.spreadRad = {0.0};
+  small.grid.flexRad = {0.0, 0.6};
+  ASSERT_TRUE(s.startSearch("pour-water", small, &error)) << error.toStdString();
+  ASSERT_TRUE(s.waitForJob(300000));
+  ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
+  ASSERT_GE(s.resultCount(), 1) << s.status().toStdString();
+  EXPECT_TRUE(s.report()->search);
+  EXPECT_EQ(s.resultMap(), nullptr);
+  EXPECT_FALSE(s.exemplarOf(0).has_value()) << "a search's grasp has no exemplar";
+  EXPECT_TRUE(s.status().startsWith("search:")) << s.status().toStdString();
+  const std::string db = test::tempDir("plan-session-search-db") + "/grasps.db";
+  ASSERT_TRUE(s.accept(0, QString::fromStdString(db), &error)) << error.toStdString();
+  EXPECT_EQ(GraspDatabase(db).find("my_mug", "pour-water").size(), 1u);
+}
+
+TEST(PlanSession, CancelLeavesNoReportAndAnEmptyPlanSaysWhy) {
+  app::PlanSession s(test::barrett());
+  QString error;
+  auto map = std::make_shared<const AffordanceMap>(mugMap());
+  EXPECT_FALSE(s.startPlan(map, "", "pour-water", &error)) << "no target yet";
+  ASSERT_TRUE(s.openTarget("mug_wide", map.get(), &error)) << error.toStdString();
+  EXPECT_FALSE(s.startPlan(map, "", "answer-phone", &error)) << "the map has no such exemplar";
+  EXPECT_TRUE(error.contains("pour-water")) << "the map's labels are named: " << error.toStdString();
+  EXPECT_FALSE(s.startPlan(nullptr, "", "pour-water", &error));
+  ASSERT_TRUE(s.startPlan(map, "", "pour-water", &error)) << error.toStdString();
+  s.cancel();
+  ASSERT_TRUE(s.waitForJob(120000));
+  EXPECT_EQ(s.report(), nullptr);
+  EXPECT_EQ(s.status(), "cancelled");
+  EXPECT_FALSE(s.show(0));
+  // No samples and one annealing step (too few to close the hand): no grasp, and the report says why.
+  PlannerParams none = quickPlan();
+  none.samples = 0;
+  none.iterations = 1;
+  none.chains = 1;
+  s.setPlannerParams(none);
+  ASSERT_TRUE(s.startPlan(map, "", "pour-water", &error)) << error.toStdString();
+  ASSERT_TRUE(s.waitForJob(120000));
+  ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
+  EXPECT_EQ(s.resultCount(), 0);
+  EXPECT_FALSE(s.status().isEmpty()) << "an empty result has a reason";
+  EXPECT_EQ(s.status().toStdString(), s.report()->result.reason);
+}
+
+}  // namespace
+}  // namespace semgrasp
