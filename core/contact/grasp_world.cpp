@@ -36,6 +36,32 @@ std::shared_ptr<Bvh> buildBvh(const TriangleMesh& mesh) {
 // Points spread over the link surface (a barycentric grid per triangle), thinned to one per
 // voxel, each with its face normal: the points of a link that can touch something. Vertices alone
 // would leave the large flat faces (the palm) unsampled.
+// Groups points by 10 mm block (ordered map: deterministic): appends each block, with its
+// bounding sphere, and returns the point indices in block order.
+std::vector<size_t> blocksOf(const std::vector<Eigen::Vector3d>& points, std::vector<GraspWorld::LinkSamples::Block>& blocks) {
+  std::map<std::array<long, 3>, std::vector<size_t>> byBlock;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& p = points[i];
+    byBlock[{std::lround(std::floor(p.x() / 0.01)), std::lround(std::floor(p.y() / 0.01)), std::lround(std::floor(p.z() / 0.01))}]
+        .push_back(i);
+  }
+  std::vector<size_t> order;
+  for (const auto& [key, idx] : byBlock) {
+    GraspWorld::LinkSamples::Block b;
+    b.first = order.size();
+    b.count = idx.size();
+    Eigen::AlignedBox3d bb;
+    for (size_t i : idx) bb.extend(points[i]);
+    b.centre = bb.center();
+    for (size_t i : idx) {
+      b.radius = std::max(b.radius, (points[i] - b.centre).norm());
+      order.push_back(i);
+    }
+    blocks.push_back(b);
+  }
+  return order;
+}
+
 GraspWorld::LinkSamples sampleLink(const TriangleMesh& mesh, double spacing) {
   GraspWorld::LinkSamples s;
   if (mesh.empty()) return s;
@@ -59,31 +85,15 @@ GraspWorld::LinkSamples sampleLink(const TriangleMesh& mesh, double spacing) {
         s.normals.push_back(n.normalized());
       }
   }
-  // Regroup the samples by 10 mm block (ordered map: deterministic).
-  std::map<std::array<long, 3>, std::vector<size_t>> byBlock;
-  for (size_t i = 0; i < s.points.size(); ++i) {
-    const Eigen::Vector3d& p = s.points[i];
-    byBlock[{std::lround(std::floor(p.x() / 0.01)), std::lround(std::floor(p.y() / 0.01)),
-             std::lround(std::floor(p.z() / 0.01))}]
-        .push_back(i);
-  }
+  const auto reorder = blocksOf(s.points, s.blocks);
   std::vector<Eigen::Vector3d> pts, nrm;
-  for (const auto& [key, idx] : byBlock) {
-    GraspWorld::LinkSamples::Block b;
-    b.first = pts.size();
-    b.count = idx.size();
-    Eigen::AlignedBox3d bb;
-    for (size_t i : idx) bb.extend(s.points[i]);
-    b.centre = bb.center();
-    for (size_t i : idx) {
-      b.radius = std::max(b.radius, (s.points[i] - b.centre).norm());
-      pts.push_back(s.points[i]);
-      nrm.push_back(s.normals[i]);
-    }
-    s.blocks.push_back(b);
+  for (size_t i : reorder) {
+    pts.push_back(s.points[i]);
+    nrm.push_back(s.normals[i]);
   }
   s.points = std::move(pts);
   s.normals = std::move(nrm);
+  for (size_t i : blocksOf(mesh.vertices, s.vertexBlocks)) s.vertices.push_back(mesh.vertices[i]);
   const Eigen::AlignedBox3d box = mesh.bounds();
   s.centre = box.center();
   for (const auto& p : mesh.vertices) s.radius = std::max(s.radius, (p - s.centre).norm());
@@ -178,7 +188,16 @@ bool GraspWorld::belowTable(int link, const Eigen::Isometry3d& pose) const {
   // The link's bounding sphere clear of the table settles it without visiting the vertices.
   const auto& s = samples_[static_cast<size_t>(link)];
   if ((pose * s.centre).z() - s.radius > options_.tableZ) return false;
-  return tableDistance(link, pose, nullptr) < 0.0;
+  // Only the height of each vertex is needed (one row of the pose), and only in blocks whose
+  // sphere reaches below the table; the first vertex below settles it.
+  const Eigen::RowVector3d up = pose.linear().row(2);
+  const double z0 = pose.translation().z() - options_.tableZ;
+  for (const auto& b : s.vertexBlocks) {
+    if (up.dot(b.centre) + z0 - b.radius >= 0.0) continue;
+    for (size_t i = b.first; i < b.first + b.count; ++i)
+      if (up.dot(s.vertices[i]) + z0 < 0.0) return true;
+  }
+  return false;
 }
 
 LinkDistance GraspWorld::linkDistance(int link, const Eigen::Isometry3d& pose) const {

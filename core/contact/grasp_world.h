@@ -67,6 +67,10 @@ class GraspWorld {
       size_t first = 0, count = 0;
     };
     std::vector<Block> blocks;
+    // The link mesh's vertices grouped the same way (bounding spheres over `vertices`): the table
+    // test skips every block whose sphere is clear of it.
+    std::vector<Eigen::Vector3d> vertices;
+    std::vector<Block> vertexBlocks;
   };
   const LinkSamples& samples(int link) const { return samples_[static_cast<size_t>(link)]; }
 
