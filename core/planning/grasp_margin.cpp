@@ -150,7 +150,17 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
   GraspEvalParams gp = p.grasp;
   gp.quality.computeVolume = false;
   const int threads = resolveThreadCount(p.threads);
-  for (int round = 0; round < p.robustRounds && !work.cancelled(); ++round) {
+  // Enough grasps a robot can count on: p.top distinct ones that meet both bars.
+  auto enoughSolid = [&] {
+    std::vector<const PlannedGrasp*> solid;
+    for (size_t i : measured)
+      if (solidGrasp(p, grasps[i]) && std::none_of(solid.begin(), solid.end(), [&](const PlannedGrasp* k) {
+            return nearlySame(S.hand, *k, grasps[i]);
+          }))
+        solid.push_back(&grasps[i]);
+    return solid.size() >= static_cast<size_t>(std::max(1, p.top));
+  };
+  for (int round = 0; round < p.robustRounds && !work.cancelled() && !enoughSolid(); ++round) {
     // Small moves around the leaders, closed; the strongest of their children that fit are measured.
     std::sort(measured.begin(), measured.end(), [&](size_t a, size_t b) { return ranksFirst(p, grasps[a], grasps[b]); });
     const size_t leaders = std::min<size_t>(measured.size(), static_cast<size_t>(p.robustLeaders));

@@ -23,7 +23,8 @@ void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarI
                      PlanStats& stats, WorkCounter& work);
 
 // The robustness climb, after the refinement: the robustness of the best grasp of each of the
-// strongest families predicted to fit is measured; then, p.robustRounds times, the
+// strongest families predicted to fit is measured; then, until p.top distinct grasps meet both
+// bars or p.robustRounds rounds have passed, the
 // p.robustLeaders best of the measured (ranksFirst) are moved a little (kClimbStep) p.robustMoves
 // times each and closed, and the strongest of their children that fit with margin are measured
 // too. The children join `grasps` (chain -2), judged, with their robustness set.

@@ -81,7 +81,7 @@ struct PlannerParams {
   RobustnessParams robustness;        // the re-executions (robustness.seed is offset by the planner's seed)
   int robustCandidates = 8;           // the best of this many families whose robustness is measured (0: none)
   double similarityWeight = 0.5;      // ranking: margin-and-robustness units per metre of score (eq. 1 + part term)
-  int robustRounds = 2;               // rounds of the robustness climb (grasp_margin.h)
+  int robustRounds = 6;               // at most this many rounds of the robustness climb (grasp_margin.h)
   int robustLeaders = 2;              // ... the measured grasps moved in each
   int robustMoves = 6;                // ... the moves of each
   double marginBar = 0.5;             // candidates with at least this margin (of the best predicted to fit) ...
