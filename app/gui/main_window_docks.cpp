@@ -1,5 +1,6 @@
-// The main window's docks: the hand, tactile and grasp panels on the right; the view sphere,
-// planning, database and object panels tabbed on the left; and what each one's signals do.
+// The main window's docks: one column on the right (the hand, view sphere, planning, database and
+// object panels as tabs above the tactile and grasp panels), collapsed and restored from the View
+// menu; and what each one's signals do.
 #include <QComboBox>
 #include <QDockWidget>
 #include <QMessageBox>
@@ -50,11 +51,11 @@ void MainWindow::buildDocks() {
   sphereLayout->addWidget(sphere_, 1);
   sphereLayout->addWidget(detail_);
   sphereLayout->addWidget(snap);
-  addDock("View sphere", "viewSphere", sphereBox, Qt::LeftDockWidgetArea);
+  addDock("View sphere", "viewSphere", sphereBox, Qt::RightDockWidgetArea);
   connect(sphere_, &widgets::ViewSphereBrowser::entryClicked, this, &MainWindow::selectEntry);
   connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
   planning_ = new widgets::PlanningPanel(this);
-  addDock("Planning", "planning", planning_, Qt::LeftDockWidgetArea);
+  addDock("Planning", "planning", planning_, Qt::RightDockWidgetArea);
   connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
   connect(planning_, &widgets::PlanningPanel::searchRequested, this, &MainWindow::startSearch);
   connect(planning_->targetBox(), &QComboBox::activated, this, [this] {
@@ -67,7 +68,7 @@ void MainWindow::buildDocks() {
     if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);
   });
   database_ = new widgets::DatabasePanel(this);
-  addDock("Database", "database", database_, Qt::LeftDockWidgetArea);
+  addDock("Database", "database", database_, Qt::RightDockWidgetArea);
   connect(database_, &widgets::DatabasePanel::previewRequested, this, [this](const DbGrasp& g) {
     if (!previewGrasp(g)) QMessageBox::warning(this, "Preview", lastError_);
   });
@@ -77,7 +78,7 @@ void MainWindow::buildDocks() {
   auto* objectLayout = new QVBoxLayout(objectBox);
   objectLayout->addWidget(objectPanel_);
   objectLayout->addWidget(partsEditor_, 1);
-  addDock("Object", "object", objectBox, Qt::LeftDockWidgetArea);
+  addDock("Object", "object", objectBox, Qt::RightDockWidgetArea);
   connect(partsEditor_, &widgets::PartsEditor::partsChanged, this, [this](const std::vector<PartRegion>& parts) {
     if (!setObjectParts(parts)) QMessageBox::warning(this, "Parts", lastError_);
   });
@@ -89,23 +90,23 @@ void MainWindow::buildDocks() {
 
 void MainWindow::applyDefaultLayout() {
   auto dock = [this](const char* name) { return findChild<QDockWidget*>(name); };
-  // The 3-D views keep the middle: on the right the hand, its tactile pads and the grasps, one
-  // above the other; on the left the view sphere, planning, database and object panels as tabs.
-  for (const char* name : {"hand", "tactile", "grasps"}) {
-    dock(name)->setFloating(false);
-    addDockWidget(Qt::RightDockWidgetArea, dock(name), Qt::Vertical);
-    dock(name)->show();
+  // One column of panels on the right, so the 3-D views keep the rest of the width: the hand's
+  // panel in front of the view sphere, planning, database and object tabs, and below them the
+  // tactile pads and the grasp list, which a person reads while moving the hand.
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    d->setFloating(false);
+    d->show();
   }
+  for (const char* name : {"hand", "tactile", "grasps"}) addDockWidget(Qt::RightDockWidgetArea, dock(name), Qt::Vertical);
   for (const char* name : {"viewSphere", "planning", "database", "object"}) {
-    dock(name)->setFloating(false);
-    addDockWidget(Qt::LeftDockWidgetArea, dock(name));
-    dock(name)->show();
+    addDockWidget(Qt::RightDockWidgetArea, dock(name));
+    tabifyDockWidget(dock("hand"), dock(name));
   }
-  for (const char* name : {"planning", "database", "object"}) tabifyDockWidget(dock("viewSphere"), dock(name));
-  dock("viewSphere")->raise();  // the view sphere's tab in front
+  dock("hand")->raise();
   hiddenPanels_.clear();
   panelsAction_->setChecked(true);
-  resizeDocks({dock("viewSphere"), dock("hand")}, {kLeftPanelsPx, kRightPanelsPx}, Qt::Horizontal);
+  resizeDocks({dock("hand")}, {kPanelsPx}, Qt::Horizontal);
+  resizeDocks({dock("hand"), dock("tactile"), dock("grasps")}, {kTabbedPanelsPx, kTactilePx, kGraspListPx}, Qt::Vertical);
 }
 
 void MainWindow::setPanelsShown(bool shown) {

@@ -1,10 +1,11 @@
 // What the main window remembers between sessions (QSettings: ~/.config/SemGrasp/SemGrasp.conf):
-// its geometry and dock layout, the recent files (File > Open recent), the grasp database, the
+// its geometry and dock layout (panels collapsed or not), the recent files (File > Open recent), the grasp database, the
 // folder file dialogs start in, and the View menu's toggles.
 #include <QAction>
 #include <QFileInfo>
 #include <QMenu>
 #include <QSettings>
+#include <QSignalBlocker>
 
 #include "app/gui/main_window.h"
 
@@ -61,6 +62,11 @@ void MainWindow::restoreSettings() {
   QSettings s;
   if (s.contains("window/geometry")) restoreGeometry(s.value("window/geometry").toByteArray());
   if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+  hiddenPanels_ = s.value("view/hiddenPanels").toStringList();  // collapsed when the person quit: they come back on Panels
+  {
+    const QSignalBlocker keep(panelsAction_);  // the docks are as restoreState left them
+    panelsAction_->setChecked(hiddenPanels_.isEmpty());
+  }
   partsAction_->setChecked(s.value("view/parts", true).toBool());
   compareAction_->setChecked(s.value("view/compare", true).toBool());
   wristAction_->setChecked(s.value("view/wristHandles", true).toBool());
@@ -73,6 +79,7 @@ void MainWindow::saveSettings() const {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
+  s.setValue("view/hiddenPanels", hiddenPanels_);
   s.setValue("view/parts", partsAction_->isChecked());
   s.setValue("view/compare", compareAction_->isChecked());
   s.setValue("view/wristHandles", wristAction_->isChecked());

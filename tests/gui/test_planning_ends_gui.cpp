@@ -1,0 +1,74 @@
+// How planning ends in the real window: the progress bar after a cancelled, an empty and a
+// finished run; an empty plan offering Search, which a person clicks; a search's rows with no
+// eq. 1 distance, and the source still in sight beside a search's grasp.
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTest>
+
+#include "app/gui/main_window.h"
+#include "core/planning/plan_report.h"
+#include "tests/gui/gui_support.h"
+#include "tests/support/test_support.h"
+#include "widgets/planning_panel.h"
+
+namespace semgrasp {
+namespace {
+
+TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(test::barrett());
+  w.show();
+  test::mugMapWithExemplar(w, "ends");
+  widgets::PlanningPanel* panel = w.planningPanel();
+  panel->targetBox()->setCurrentText("mug_wide");
+  // Cancelled.
+  QTest::mouseClick(panel->planButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.planning());
+  QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForPlanning(120000));
+  EXPECT_EQ(panel->summary()->text(), "cancelled");
+  EXPECT_EQ(panel->progressBar()->value(), 0);
+  EXPECT_TRUE(panel->searchInsteadButton()->isHidden()) << "a cancel is not an empty result";
+  // Empty: one annealing step and no samples close no hand.
+  PlannerParams none;
+  none.samples = 0;
+  none.iterations = 1;
+  none.chains = 1;
+  w.planSession()->setPlannerParams(none);
+  QTest::mouseClick(panel->planButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
+  EXPECT_EQ(panel->results()->rowCount(), 0);
+  EXPECT_EQ(panel->progressBar()->value(), 0);
+  EXPECT_FALSE(panel->summary()->text().isEmpty());
+  ASSERT_FALSE(panel->searchInsteadButton()->isHidden()) << "the next step is offered";
+  // The offer taken: the ceiling on the same target; its rows have no eq. 1 distance.
+  SweepParams small;
+  small.grid.latDeg = {15.0};
+  small.grid.lonStepDeg = 90.0;
+  small.grid.rollDeg = {90.0, 270.0};
+  small.grid.spreadRad = {0.0};
+  small.grid.flexRad = {0.0, 0.6};
+  w.setSearchParams(small);
+  QTest::mouseClick(panel->searchInsteadButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.planning());
+  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_NE(w.planReport(), nullptr);
+  EXPECT_TRUE(w.planReport()->search);
+  ASSERT_GE(panel->results()->rowCount(), 1) << panel->summary()->text().toStdString();
+  EXPECT_EQ(panel->progressBar()->value(), 0);
+  const int distance = 4;
+  EXPECT_EQ(panel->results()->horizontalHeaderItem(distance)->text(), "eq. 1 distance");
+  for (int r = 0; r < panel->results()->rowCount(); ++r) EXPECT_EQ(panel->results()->item(r, distance)->text(), "—") << r;
+  EXPECT_EQ(w.object()->info.name, "mug_wide");
+  EXPECT_TRUE(w.compareCaption().startsWith("Source ycb_025_mug")) << "the source stays beside a search's grasp: "
+                                                                   << w.compareCaption().toStdString();
+}
+
+}  // namespace
+}  // namespace semgrasp
