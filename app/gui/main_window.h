@@ -219,7 +219,6 @@ class MainWindow : public QMainWindow {
   widgets::TactilePanel* tactile_ = nullptr;
   widgets::GraspListPanel* grasps_ = nullptr;
   void refreshMapViews();  // view sphere, detail and planning choices after a map change
-  std::shared_ptr<const ObjectModel> source_;  // the map's source object (the session object may be a target)
   widgets::ViewSphereBrowser* sphere_ = nullptr;
   widgets::ViewDetail* detail_ = nullptr;
   widgets::PlanningPanel* planning_ = nullptr;
@@ -240,7 +239,6 @@ class MainWindow : public QMainWindow {
   QLabel* compareLabel_ = nullptr;
   QLabel* mainLabel_ = nullptr;
   QSplitter* views_ = nullptr;
-  std::shared_ptr<const GraspWorld> sourceWorld_;
   bool compareEnabled_ = true;
   std::string compareObject_;  // what the compare view holds, to keep its camera while it stays
   void updateCompare();

@@ -41,15 +41,14 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
       throw FileError(path.toStdString(), "was built on another mesh of " + map.meta.objectName + " (hash " + map.meta.objectHash +
                                               ", the bundled one is " + object.mesh.contentHash() + ")");
     if (!openObject(QString::fromStdString(map.meta.objectName), quiet)) return false;
-    source_ = std::make_shared<const ObjectModel>(*session_->object());
-    sourceWorld_ = session_->world();
-    doc_->open(std::move(map), path, source != path);  // the grasp list and views follow (mapChanged)
+    // The document owns the source as opened, and the session's world of it.
+    doc_->open(std::move(map), path, source != path, {std::make_shared<const ObjectModel>(*session_->object()), session_->world()});
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     if (!quiet) QMessageBox::warning(this, "Cannot open the map", lastError_);
     return false;
   }
-  detail_->setSource(doc_->map(), source_);
+  detail_->setSource(doc_->map(), doc_->source());
   updateCompare();  // the session object is now the source
   if (!grasps_->grasps().empty()) showAuthoredGrasp(0);  // the first grasp, on the hand and the view sphere
   return true;
@@ -161,12 +160,12 @@ void MainWindow::chooseMap() {
 
 bool MainWindow::showAuthoredGrasp(int row) {
   const auto& rows = grasps_->grasps();
-  if (!doc_->map() || !source_ || row < 0 || row >= static_cast<int>(rows.size())) return false;
+  if (!doc_->map() || !doc_->source() || row < 0 || row >= static_cast<int>(rows.size())) return false;
   const auto& r = rows[static_cast<size_t>(row)];
   try {
     const SemanticGrasp g =
         fromRecord(doc_->map()->entries[static_cast<size_t>(r.entry)].grasps[static_cast<size_t>(r.index)].record, "map");
-    if (!sameObject(session_->object(), source_.get())) adoptObject(*source_);  // the map's source itself
+    if (!sameObject(session_->object(), doc_->source().get())) adoptObject(*doc_->source());  // the map's source itself
     const HandState s = hand_->stateFromJoints(g.wrist, g.joints);
     session_->setPregrasp(s);
     scene_->fitView();

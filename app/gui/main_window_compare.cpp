@@ -25,7 +25,7 @@ QString nameOf(const ObjectModel& o) { return QString::fromStdString(o.info.name
 void MainWindow::updateCompare() {
   QWidget* box = compare_->parentWidget();
   const ObjectModel* object = session_->object();
-  const bool onSource = source_ && sameObject(object, source_.get());
+  const bool onSource = doc_->source() && sameObject(object, doc_->source().get());
   mainLabel_->setText(object ? QString("%1 %2").arg(onSource ? "Source" : "Object", nameOf(*object)) : QString());
   const int shown = plans_->shown();
   const bool haveResult = shown >= 0;
@@ -38,17 +38,17 @@ void MainWindow::updateCompare() {
   int index = 1;  // the compare view's place in the splitter: sources on the left
   try {
     const auto exemplar = haveResult ? plans_->exemplarOf(shown) : std::nullopt;
-    if (compareEnabled_ && haveResult && sameObject(object, resultTarget) && source_ && sourceWorld_ && exemplar) {
+    if (compareEnabled_ && haveResult && sameObject(object, resultTarget) && doc_->source() && doc_->sourceWorld() && exemplar) {
       const PlannedGrasp& pg = plans_->report()->result.grasps[static_cast<size_t>(shown)];
       state = hand_->stateFromJoints(exemplar->grasp.wrist, exemplar->grasp.joints);
       GraspEvalParams p = session_->params();
       p.quality.computeVolume = false;
-      const GraspOutcome o = evaluateState(*sourceWorld_, *state, p);
+      const GraspOutcome o = evaluateState(*doc_->sourceWorld(), *state, p);
       contacts = o.grasp.contacts;
-      show = source_.get();
+      show = doc_->source().get();
       index = 0;
       caption = QString("Exemplar on the source %1: %2 at lat %3°, lon %4°, ε %5")
-                    .arg(nameOf(*source_), QString::fromStdString(exemplar->grasp.label))
+                    .arg(nameOf(*doc_->source()), QString::fromStdString(exemplar->grasp.label))
                     .arg(exemplar->direction.latDeg)
                     .arg(exemplar->direction.lonDeg)
                     .arg(o.quality.epsilon, 0, 'f', 3);
@@ -57,10 +57,10 @@ void MainWindow::updateCompare() {
                               .arg(shown + 1)
                               .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
                               .arg(plans_->report()->checks[static_cast<size_t>(shown)].ok ? "holds" : "FAILS"));
-    } else if (compareEnabled_ && haveResult && sameObject(object, resultTarget) && source_) {
-      show = source_.get();  // a search's grasp has no exemplar, but the source stays in sight
+    } else if (compareEnabled_ && haveResult && sameObject(object, resultTarget) && doc_->source()) {
+      show = doc_->source().get();  // a search's grasp has no exemplar, but the source stays in sight
       index = 0;
-      caption = QString("Source %1 (a search's grasps have no exemplar)").arg(nameOf(*source_));
+      caption = QString("Source %1 (a search's grasps have no exemplar)").arg(nameOf(*doc_->source()));
     } else if (compareEnabled_ && onSource && target) {
       if (haveResult && sameObject(resultTarget, target)) {
         const PlannedGrasp& pg = plans_->report()->result.grasps[static_cast<size_t>(shown)];

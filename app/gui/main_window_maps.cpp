@@ -91,10 +91,8 @@ void MainWindow::finishMapBuild() {
     statusBar()->showMessage(lastError_);
     return;
   }
-  source_ = std::make_shared<const ObjectModel>(*session_->object());
-  sourceWorld_ = session_->world();
-  doc_->adopt(std::move(built));  // a new map, nothing on disk yet
-  detail_->setSource(doc_->map(), source_);
+  doc_->adopt(std::move(built), {std::make_shared<const ObjectModel>(*session_->object()), session_->world()});  // nothing on disk yet
+  detail_->setSource(doc_->map(), doc_->source());
   updateCompare();
   statusBar()->showMessage(QString("map of %1: %2 views in %3 s (File > Save map as to keep it)")
                                .arg(QString::fromStdString(doc_->map()->meta.objectName))

@@ -50,7 +50,7 @@ bool MainWindow::setObjectParts(const std::vector<PartRegion>& parts) {
     return false;
   }
   session_->setParts(parts);  // not the mesh: the content hash, the world and the maps stay valid
-  if (source_ && source_->info.name == session_->object()->info.name) source_ = std::make_shared<const ObjectModel>(*session_->object());
+  if (sameObject(doc_->source().get(), session_->object())) doc_->setSourceParts(parts);
   scene_->setParts(parts);
   statusBar()->showMessage(QString("%1 parts on %2: Save (Object panel) keeps them")
                                .arg(parts.size())
@@ -85,7 +85,7 @@ bool MainWindow::haveObject() {
 
 bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
   if (!haveObject()) return false;
-  if (source_ && doc_->map() && session_->object()->info.name == source_->info.name) {
+  if (doc_->source() && doc_->map() && session_->object()->info.name == doc_->source()->info.name) {
     lastError_ = QString("%1 is the source of the open map: changing its geometry would leave the map behind; "
                          "open the mesh on its own to set it up")
                      .arg(QString::fromStdString(session_->object()->info.name));

@@ -33,8 +33,9 @@ bool MapDocument::hasNewerAutosave(const QString& mapPath) {
   return QFileInfo::exists(autosave) && QFileInfo(autosave).lastModified() > QFileInfo(mapPath).lastModified();
 }
 
-void MapDocument::open(AffordanceMap map, const QString& path, bool recovered) {
+void MapDocument::open(AffordanceMap map, const QString& path, bool recovered, MapSource source) {
   map_ = std::make_shared<AffordanceMap>(std::move(map));
+  source_ = std::move(source);
   path_ = path;
   undo_->clear();
   differsFromFile_ = recovered;  // recovered changes are not in the file yet
@@ -43,13 +44,21 @@ void MapDocument::open(AffordanceMap map, const QString& path, bool recovered) {
   emit modifiedChanged();
 }
 
-void MapDocument::adopt(AffordanceMap map) {
+void MapDocument::adopt(AffordanceMap map, MapSource source) {
   map_ = std::make_shared<AffordanceMap>(std::move(map));
+  source_ = std::move(source);
   path_.clear();
   undo_->clear();
   differsFromFile_ = true;  // nothing on disk yet
   emit changed();
   emit modifiedChanged();
+}
+
+void MapDocument::setSourceParts(const std::vector<PartRegion>& parts) {
+  if (!source_.object) return;
+  auto object = std::make_shared<ObjectModel>(*source_.object);
+  object->info.parts = parts;
+  source_.object = std::move(object);
 }
 
 bool MapDocument::save(QString* error) {

@@ -74,5 +74,23 @@ TEST(MapDocument, ANewMapIsModifiedAndHasNoAutosave) {
   EXPECT_TRUE(doc.writeAutosave(&why)) << "no file to sit beside: nothing written, nothing failed";
 }
 
+TEST(MapDocument, OwnsItsSourceObjectAndWorld) {
+  app::MapDocument doc;
+  EXPECT_EQ(doc.source(), nullptr);
+  auto mug = std::make_shared<const ObjectModel>(loadObject("ycb_025_mug", test::modelsDir()));
+  auto world = std::make_shared<const GraspWorld>(test::barrett(), mug->mesh, WorldOptions{true, 0.0});
+  doc.open(loadMap(test::dataDir() + "/v1/mug_v1.sgmap"), "mug.sgmap", false, {mug, world});
+  EXPECT_EQ(doc.source(), mug);
+  EXPECT_EQ(doc.sourceWorld(), world);
+  // New part regions: a new object of the same mesh, the world kept, the caller's copy untouched.
+  doc.setSourceParts({PartRegion{"opening", Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones() * 0.01)}});
+  ASSERT_EQ(doc.source()->info.parts.size(), 1u);
+  EXPECT_EQ(doc.source()->contentHash, mug->contentHash);
+  EXPECT_EQ(doc.sourceWorld(), world);
+  EXPECT_NE(mug->info.parts.size(), 1u);
+  doc.adopt(loadMap(test::dataDir() + "/v1/mug_v1.sgmap"));
+  EXPECT_EQ(doc.source(), nullptr) << "another map, another source";
+}
+
 }  // namespace
 }  // namespace semgrasp
