@@ -60,9 +60,11 @@ TEST(ReadmeShots, EachMainView) {
   ASSERT_EQ(w.map()->entries.size(), 8100u);
   EXPECT_GT(w.tactilePanel()->activeCells(), 0);
 
+  raiseDock(w, "hand");
   const QImage authoring = shoot(&w, "app_authoring.png");
   EXPECT_GT(test::bluishFraction(w.sceneView()->grab().toImage()), 0.02) << "the hand is in the view";
 
+  raiseDock(w, "viewSphere");  // a tab behind the hand's panel
   const QImage sphere = shoot(w.findChild<QDockWidget*>("viewSphere"), "app_view_sphere.png");
   EXPECT_GT(sphere.width(), 200);
   EXPECT_EQ(w.viewSphere()->entriesWithGrasps(), 1);
@@ -74,6 +76,7 @@ TEST(ReadmeShots, EachMainView) {
   ASSERT_FALSE(w.planReport()->result.grasps.empty());
   raiseDock(w, "planning");
   const QImage planning = shoot(&w, "app_planning.png");
+  EXPECT_GE(static_cast<double>(w.centralWidget()->width()) / w.width(), 0.60) << "the 3-D views have the room";
   EXPECT_TRUE(w.compareCaption().startsWith("Exemplar on the source")) << w.compareCaption().toStdString();
   EXPECT_GT(test::bluishFraction(w.compareView()->grab().toImage()), 0.02) << "the exemplar's hand beside the result";
   EXPECT_GT(test::changedFraction(authoring, planning), 0.05) << "planning changed what the window shows";
@@ -95,7 +98,7 @@ TEST(ReadmeShots, EachMainView) {
   w.partsEditor()->addPart("opening", Eigen::AlignedBox3d(Eigen::Vector3d(-0.02, -0.02, 0.11), Eigen::Vector3d(0.02, 0.02, 0.14)));
   raiseDock(w, "object");
   shoot(&w, "app_object.png");
-  raiseDock(w, "viewSphere");
+  raiseDock(w, "hand");
 }
 
 }  // namespace
