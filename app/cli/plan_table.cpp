@@ -33,7 +33,7 @@ std::string planTableHeader() {
   char buf[240];
   std::snprintf(buf, sizeof buf, "%-22s %-15s %5s | %-36s | %-36s | %6s | %s", "target", "task", "yaw",
                 "#1 eps %ceil robust / dist / task", "#2 eps %ceil robust / dist / task", "s",
-                "ceiling: fitting (grid+refined) / stable / closed, best eps, robust");
+                "ceiling: fitting (grid+refined) / stable / closed, best eps, robust, solid");
   return buf;
 }
 
@@ -180,8 +180,9 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             if (rep.result.grasps.empty()) row["reason"] = rep.result.reason;
             char ceilingCell[120] = "";
             if (cs)
-              std::snprintf(ceilingCell, sizeof ceilingCell, "%ld+%ld / %ld / %ld, best %.4f r%.2f", cs->fitting, cs->refinedFitting, ceiling.stable,
-                            ceiling.closed, best, cs->bestRobustness());
+              std::snprintf(ceilingCell, sizeof ceilingCell, "%ld+%ld / %ld / %ld, best %.4f r%.2f, solid %d", cs->fitting, cs->refinedFitting,
+                            ceiling.stable, ceiling.closed, best, cs->bestRobustness(),
+                            cs->solidCount(tp.marginBar, tp.robustnessBar));
             std::snprintf(line, sizeof line, "%-22s %-15s %5g | %-36s | %-36s | %6.1f | %s", target.c_str(), task.c_str(), yaw,
                           cells[0].empty() ? "none" : cells[0].c_str(), cells[1].empty() ? "none" : cells[1].c_str(),
                           rep.result.seconds, ceilingCell);
@@ -190,6 +191,9 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             row["ceiling"] = {{"closed", ceiling.closed}, {"stable", ceiling.stable}, {"fitting", cs->fitting},
                               {"seconds", ceiling.seconds}, {"total", ceiling.total}, {"best_epsilon", best},
                               {"grid_best_epsilon", cs->gridBestEpsilon}, {"best_robustness", cs->bestRobustness()},
+                              {"solid", cs->solidCount(tp.marginBar, tp.robustnessBar)},
+                              {"best_robust_epsilon", cs->bestRobustEpsilon(tp.robustnessBar)},
+                              {"measured", std::min<long>(static_cast<long>(cs->best.size()), tp.sweep.robustTop)},
                               {"refined", cs->refined}, {"refined_fitting", cs->refinedFitting}, {"topped_up", topUps}};
             if (cs->fitting + cs->refinedFitting == 0)
               row["ceiling"]["reason"] = "the sweep closed " + std::to_string(ceiling.closed) + " pre-grasps on " + target + ": " +

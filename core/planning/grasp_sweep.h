@@ -45,7 +45,7 @@ struct SweepParams {
   int refineSize = 64;
   int refineCentres = 8;  // the best of this many grasp families (grasp_family.h) per round
   RobustnessParams robustness;  // measured on the `robustTop` best fitting grasps per task
-  int robustTop = 3;
+  int robustTop = 3;  // (the table's ceiling measures all it keeps: tableCeilingSweep)
   GraspEvalParams grasp;
   bool table = true;  // the object stands on z = 0
   uint64_t seed = 1;
@@ -84,6 +84,11 @@ struct TaskSweep {
   std::vector<SweptGrasp> best;  // fitting, best epsilon first (at most `keep`)
   double bestEpsilon() const { return best.empty() ? 0.0 : best.front().outcome.quality.epsilon; }
   double bestRobustness() const;  // the highest measured among `best` (0 when none)
+  // Of `best`, those measured that meet both bars: epsilon at least marginBar of the best, and
+  // robustness at least robustnessBar. Fewer than 2 says the ceiling itself cannot show two grasps
+  // a robot can count on, among those it measured.
+  int solidCount(double marginBar, double robustnessBar) const;
+  double bestRobustEpsilon(double robustnessBar) const;  // the best epsilon measured that robust (0: none)
 };
 
 struct SweepResult {

@@ -13,6 +13,9 @@ SweepParams tableCeilingSweep() {
   SweepParams p;
   p.grid.latDeg = {0.0, 20.0, 40.0, 60.0, 85.0};
   p.grid.flexRad = {0.0, 1.0};
+  // Robustness of every kept grasp, so a row can say whether two meet both bars at all.
+  p.keep = 16;
+  p.robustTop = 16;
   return p;
 }
 

@@ -64,6 +64,20 @@ double TaskSweep::bestRobustness() const {
   return r;
 }
 
+int TaskSweep::solidCount(double marginBar, double robustnessBar) const {
+  int n = 0;
+  for (const SweptGrasp& g : best)
+    n += g.robustness >= robustnessBar && g.outcome.quality.epsilon >= marginBar * bestEpsilon();
+  return n;
+}
+
+double TaskSweep::bestRobustEpsilon(double robustnessBar) const {
+  double e = 0.0;
+  for (const SweptGrasp& g : best)
+    if (g.robustness >= robustnessBar) e = std::max(e, g.outcome.quality.epsilon);
+  return e;
+}
+
 void refineTaskSweep(const GraspWorld& world, const ObjectModel& object, TaskSweep& t, const SweepParams& p,
                      const std::vector<SweptGrasp>& given) {
   const HandModel& hand = world.hand();

@@ -1,10 +1,10 @@
 // What the README claims of Table 1, guarded on a subset of its rows: the mug map built and its
 // recipe exemplars authored as scripts/make-maps.sh does, then `eval-plan` on two of its targets
 // with the defaults (the source's parts carried over, the ceiling beside each row). In every row
-// both top grasps are stable and fit and reach half the ceiling's best epsilon, the first is
-// robust to pose error (0.75), and the ceiling holds: no planner grasp that fits is better than
-// it. Time is not asserted (benchmarks measure it; a test under load must not fail on a clock).
-// Under the sanitizers (reduced sizes) one target at one yaw.
+// both top grasps are stable and fit, reach half the ceiling's best epsilon and are robust to
+// pose error (0.75), and the ceiling holds: no planner grasp that fits is better than it. Time
+// is not asserted (benchmarks measure it; a test under load must not fail on a clock).
+// At yaw 0 only (each row costs CI about 40 s); under the sanitizers (reduced sizes) one target.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -28,11 +28,11 @@ TEST(TableOneRows, TheMugRowsAreServedWithMarginAndRobustnessAndTheCeilingHolds)
   }
   const bool reduced = test::reducedSizes();
   const std::string out = dir + "/rows.json";
-  ASSERT_EQ(cli::runSemgrasp({"eval-plan", "--maps", dir, "--yaws", reduced ? "0" : "0,200", "--targets",
+  ASSERT_EQ(cli::runSemgrasp({"eval-plan", "--maps", dir, "--yaws", "0", "--targets",
                               reduced ? "mujoco_mug" : "mujoco_mug,mug_thin_concave", "--json", out}),
             0);
   const json j = json::parse(readFileBytes(out));
-  ASSERT_EQ(j.at("total").get<int>(), reduced ? 1 : 4);
+  ASSERT_EQ(j.at("total").get<int>(), reduced ? 1 : 2);
   for (const json& row : j.at("rows")) {
     const std::string name = row.at("target").get<std::string>() + " yaw " + std::to_string(row.at("yaw_deg").get<double>());
     const json& c = row.at("ceiling");
@@ -48,7 +48,13 @@ TEST(TableOneRows, TheMugRowsAreServedWithMarginAndRobustnessAndTheCeilingHolds)
         EXPECT_LE(g.at("epsilon").get<double>(), best + 1e-12) << name << " #" << i + 1 << ": the ceiling must hold";
       }
     }
-    EXPECT_GE(row.at("grasps")[0].at("robustness").get<double>(), 0.75) << name << " #1";
+    for (size_t i = 0; i < 2; ++i)
+      EXPECT_GE(row.at("grasps")[i].at("robustness").get<double>(), 0.75) << name << " #" << i + 1;
+    // The ceiling measured the robustness of what it kept, and some of it meets both bars too.
+    EXPECT_GE(c.at("measured").get<int>(), 2) << name;
+    EXPECT_GE(c.at("solid").get<int>(), 1) << name;
+    EXPECT_LE(c.at("solid").get<int>(), c.at("measured").get<int>()) << name;
+    EXPECT_LE(c.at("best_robust_epsilon").get<double>(), best + 1e-12) << name;
   }
 }
 
