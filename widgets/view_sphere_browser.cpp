@@ -1,5 +1,7 @@
 #include "widgets/view_sphere_browser.h"
 
+#include "widgets/label_colours.h"
+
 #include <QFontMetricsF>
 #include <QHelpEvent>
 #include <QMouseEvent>
@@ -17,8 +19,6 @@ constexpr double kEmptyDot = 2.5;   // px radius of an entry with an empty bag
 constexpr double kGraspDot = 5.0;   // px radius of an entry holding grasps
 constexpr double kRing = 8.0;       // px radius of the selection ring
 constexpr double kPickRadius = 6.0; // px: a press this close to a dot hits it
-const QColor kEmpty(160, 160, 160);
-const QColor kGrasp(255, 140, 0);
 const QColor kSelected(0, 120, 215);
 
 QString degrees(double d) { return QString::number(d, 'g', 6); }
@@ -181,15 +181,17 @@ void ViewSphereBrowser::paintEvent(QPaintEvent*) {
                    QString("%1 directions\n%2 with grasps").arg(map_->size()).arg(withGrasps_));
   // Empty bags first so that the entries holding grasps are drawn on top.
   painter.setPen(Qt::NoPen);
-  painter.setBrush(kEmpty);
+  painter.setBrush(kEmptyEntryColour);
   for (size_t i = 0; i < map_->size(); ++i)
     if (map_->entries[i].grasps.empty())
       painter.drawEllipse(entryPosition(static_cast<long>(i)), kEmptyDot, kEmptyDot);
-  painter.setPen(QPen(kGrasp.darker(150), 1));
-  painter.setBrush(kGrasp);
   for (size_t i = 0; i < map_->size(); ++i)
-    if (!map_->entries[i].grasps.empty())
+    if (!map_->entries[i].grasps.empty()) {
+      const QColor colour = entryColour(*map_, map_->entries[i]);  // by label, as the 3-D sphere
+      painter.setPen(QPen(colour.darker(150), 1));
+      painter.setBrush(colour);
       painter.drawEllipse(entryPosition(static_cast<long>(i)), kGraspDot, kGraspDot);
+    }
   if (selected_ >= 0) {
     painter.setPen(QPen(kSelected, 2));
     painter.setBrush(Qt::NoBrush);

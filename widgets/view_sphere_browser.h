@@ -1,8 +1,9 @@
 #pragma once
 // The map's sampled approach directions seen from above the object: an azimuthal equidistant
 // projection of the upper hemisphere (lat 90 at the centre, lat 0 on the outer circle, lon 0 to
-// the right, lon 90 up). Each entry is a dot, grey when its bag is empty and a larger orange dot
-// when it holds grasps; the selected entry wears a ring. Hover names an entry; a click selects it.
+// the right, lon 90 up). Each entry is a dot, grey when its bag is empty and a larger dot coloured
+// by its label when it holds grasps (widgets/label_colours.h, as the 3-D sphere); the selected
+// entry wears a ring. Hover names an entry; a click selects it.
 #include <QPointF>
 #include <QRectF>
 #include <QString>

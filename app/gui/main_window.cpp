@@ -26,6 +26,7 @@
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
 #include "widgets/tactile_panel.h"
+#include "widgets/view_sphere_3d.h"
 
 namespace semgrasp::app {
 
@@ -122,6 +123,7 @@ void MainWindow::showOutcome() {
   if (s.world()) tactile_->setReadings(s.outcome().tactile);
   handPanel_->setDofs(hand_->dofsOf(s.state()));
   handPanel_->setWrist(s.state().wrist);
+  sphere3d_->setHandApproach(s.state().wrist.linear().col(2));  // the wrist's z is the approach axis
   const GraspQuality& q = s.outcome().quality;
   handPanel_->setQuality(q.epsilon, q.volume, QString::fromStdString(q.reason));
 }

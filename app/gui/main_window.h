@@ -45,6 +45,7 @@ class GraspListPanel;
 class PlanningPanel;
 class ViewDetail;
 class ViewSphereBrowser;
+class ViewSphere3D;
 class HandPanel;
 class SceneView;
 class TactilePanel;
@@ -117,6 +118,7 @@ class MainWindow : public QMainWindow {
   widgets::TactilePanel* tactilePanel() const { return tactile_; }
   widgets::GraspListPanel* graspList() const { return grasps_; }
   widgets::ViewSphereBrowser* viewSphere() const { return sphere_; }
+  widgets::ViewSphere3D* viewSphere3d() const { return sphere3d_; }
   widgets::ViewDetail* viewDetail() const { return detail_; }
   widgets::PlanningPanel* planningPanel() const { return planning_; }
 
@@ -220,6 +222,7 @@ class MainWindow : public QMainWindow {
   widgets::GraspListPanel* grasps_ = nullptr;
   void refreshMapViews();  // view sphere, detail and planning choices after a map change
   widgets::ViewSphereBrowser* sphere_ = nullptr;
+  widgets::ViewSphere3D* sphere3d_ = nullptr;
   widgets::ViewDetail* detail_ = nullptr;
   widgets::PlanningPanel* planning_ = nullptr;
   widgets::DatabasePanel* database_ = nullptr;

@@ -19,6 +19,7 @@
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
 #include "widgets/view_detail.h"
+#include "widgets/view_sphere_3d.h"
 #include "widgets/view_sphere_browser.h"
 
 namespace semgrasp::app {
@@ -56,6 +57,8 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
 
 void MainWindow::refreshMapViews() {
   sphere_->setMap(doc_->map());
+  if (sphere3d_->selected() != sphere_->selected() || !doc_->map()) sphere3d_->setSelected(sphere_->selected());
+  sphere3d_->setMap(doc_->map(), doc_->source());
   QStringList tasks;
   if (doc_->map() && planTargetsClass_ != doc_->map()->meta.objectClass) {  // loading every object: once per class
     classTargets_.clear();
@@ -82,6 +85,7 @@ void MainWindow::refreshMapViews() {
 
 void MainWindow::selectEntry(long entry) {
   sphere_->setSelected(entry);
+  sphere3d_->setSelected(entry);  // the two pictures of the sphere say the same
   if (!detail_->showEntry(entry)) statusBar()->showMessage(detail_->errorText());
 }
 

@@ -6,6 +6,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QUndoStack>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include "app/gui/main_window.h"
@@ -21,6 +22,7 @@
 #include "widgets/scene_view.h"
 #include "widgets/tactile_panel.h"
 #include "widgets/view_detail.h"
+#include "widgets/view_sphere_3d.h"
 #include "widgets/view_sphere_browser.h"
 
 namespace semgrasp::app {
@@ -43,16 +45,22 @@ void MainWindow::buildDocks() {
   grasps_ = new widgets::GraspListPanel(this);
   addDock("Semantic grasps", "grasps", grasps_, Qt::RightDockWidgetArea);
   auto* sphereBox = new QWidget(this);
+  sphere3d_ = new widgets::ViewSphere3D(sphereBox);
   sphere_ = new widgets::ViewSphereBrowser(sphereBox);
   detail_ = new widgets::ViewDetail(sphereBox);
   auto* snap = new QPushButton("Put the hand on this direction", sphereBox);
   snap->setObjectName("snapHand");
+  // The sphere around the object to orbit, and beside it the same points as a map from above.
+  auto* spheres = new QHBoxLayout;
+  spheres->addWidget(sphere3d_, 1);
+  spheres->addWidget(sphere_, 1);
   auto* sphereLayout = new QVBoxLayout(sphereBox);
-  sphereLayout->addWidget(sphere_, 1);
+  sphereLayout->addLayout(spheres, 1);
   sphereLayout->addWidget(detail_);
   sphereLayout->addWidget(snap);
   addDock("View sphere", "viewSphere", sphereBox, Qt::RightDockWidgetArea);
   connect(sphere_, &widgets::ViewSphereBrowser::entryClicked, this, &MainWindow::selectEntry);
+  connect(sphere3d_, &widgets::ViewSphere3D::entryClicked, this, &MainWindow::selectEntry);
   connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
   planning_ = new widgets::PlanningPanel(this);
   addDock("Planning", "planning", planning_, Qt::RightDockWidgetArea);

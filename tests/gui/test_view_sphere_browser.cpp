@@ -105,7 +105,7 @@ TEST(ViewSphereBrowser, ShowsWhichBagsHoldGrasps) {
   const QColor full = shot.pixelColor(b.entryPosition(withGrasp).toPoint());
   const QColor idle = shot.pixelColor(b.entryPosition(empty).toPoint());
   EXPECT_NE(full, idle);
-  EXPECT_GT(full.red(), full.blue() + 100) << "a bag with grasps is orange";
+  EXPECT_GT(full.red(), full.blue() + 100) << "a bag with pour-water grasps is vermilion";
   EXPECT_EQ(idle.red(), idle.green()) << "an empty bag is grey";
   EXPECT_EQ(idle.green(), idle.blue());
   EXPECT_EQ(b.entryText(withGrasp).toStdString(), "entry " + std::to_string(withGrasp) + ": lat 30, lon 270, 1 grasp (pour-water)");
