@@ -1,6 +1,8 @@
 // How the planner orders its grasps (grasp_ranking.h).
 #include "core/planning/grasp_ranking.h"
 
+#include "core/planning/grasp_family.h"
+
 #include <cmath>
 
 namespace semgrasp::planner {
@@ -32,15 +34,7 @@ bool ranksBefore(const PlannedGrasp& a, const PlannedGrasp& b, bool fitFirst) {
 }
 
 bool nearlySame(const HandModel& hand, const PlannedGrasp& a, const PlannedGrasp& b) {
-  const HandState& s = a.outcome.grasp.state;
-  const HandState& t = b.outcome.grasp.state;
-  if ((s.wrist.translation() - t.wrist.translation()).norm() > 0.003) return false;
-  if (Eigen::AngleAxisd(s.wrist.linear().transpose() * t.wrist.linear()).angle() > 3.0 * M_PI / 180) return false;
-  for (int ji : hand.reportedJoints()) {
-    const int i = hand.joints()[static_cast<size_t>(ji)].stateIndex;
-    if (std::abs(s.joints[i] - t.joints[i]) > 0.02) return false;
-  }
-  return true;
+  return nearlySameState(hand, a.outcome.grasp.state, b.outcome.grasp.state);
 }
 
 }  // namespace semgrasp::planner

@@ -18,7 +18,7 @@ bool leadsRound(const PlannedGrasp& a, const PlannedGrasp& b, bool byMargin);
 // score, then a fixed order.
 bool ranksBefore(const PlannedGrasp& a, const PlannedGrasp& b, bool fitFirst);
 
-// Wrists within 3 mm and 3 degrees and every reported joint within 0.02 rad.
+// nearlySameState (grasp_family.h) of their closed states.
 bool nearlySame(const HandModel& hand, const PlannedGrasp& a, const PlannedGrasp& b);
 
 }  // namespace semgrasp::planner

@@ -18,13 +18,6 @@ constexpr double kShiftM = 0.003;   // the first round's steps (sigma); each rou
 constexpr double kTurnRad = 3.0 * M_PI / 180.0;
 constexpr double kPostureRad = 0.1;
 
-// Wrists within 3 mm and 3 degrees and every joint within 0.02 rad: one grasp, found twice.
-bool sameGrasp(const HandState& s, const HandState& t) {
-  if ((s.wrist.translation() - t.wrist.translation()).norm() > 0.003) return false;
-  if (Eigen::AngleAxisd(s.wrist.linear().transpose() * t.wrist.linear()).angle() > 3.0 * M_PI / 180) return false;
-  return s.joints.size() == t.joints.size() && (s.joints - t.joints).cwiseAbs().maxCoeff() <= 0.02;
-}
-
 // Best epsilon first (ties keep their order), near-duplicates dropped; with `families`, only the
 // best of each family (grasp_family.h), then the next distinct ones fill up to `n`.
 std::vector<SweptGrasp> strongestDistinct(const HandModel& hand, std::vector<SweptGrasp> pool, size_t n, bool families) {
@@ -38,7 +31,7 @@ std::vector<SweptGrasp> strongestDistinct(const HandModel& hand, std::vector<Swe
       if (used[i]) continue;
       const HandState& s = pool[i].outcome.grasp.state;
       if (std::any_of(out.begin(), out.end(), [&](const SweptGrasp& k) {
-            return byFamily ? sameFamily(hand, k.outcome.grasp.state, s) : sameGrasp(k.outcome.grasp.state, s);
+            return byFamily ? sameFamily(hand, k.outcome.grasp.state, s) : nearlySameState(hand, k.outcome.grasp.state, s);
           }))
         continue;
       used[i] = 1;
