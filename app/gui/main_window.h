@@ -202,7 +202,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area);
   // The default layout's dock column: as narrow as the hand panel allows (about 520 px), so the
   // 3-D views keep two thirds of a 1600 px window; its height shared by the tabs, tactile, grasps.
-  static constexpr int kPanelsPx = 500, kTabbedPanelsPx = 560, kTactilePx = 200, kGraspListPx = 190;
+  static constexpr int kPanelsPx = 520, kTabbedPanelsPx = 560, kTactilePx = 200, kGraspListPx = 190;
   void restoreSettings();
   void rebuildRecentMenu();
   QString dialogDir() const;  // where file dialogs start: the folder of the last file chosen
