@@ -118,6 +118,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
         }
         int topUps = 0;
         if (cs && cs->checkable) topUps = topUpCeiling(ownWorld, obj, *cs, tp, reports, &table.ceilingSeconds);
+        const int solid = cs ? cs->solidCount(tp.marginBar, tp.robustnessBar) : 0;  // after the top-up
         for (size_t yi = 0; yi < tp.yaws.size(); ++yi) {
           const double yaw = tp.yaws[yi];
           ++table.totalRows;
@@ -181,8 +182,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             char ceilingCell[120] = "";
             if (cs)
               std::snprintf(ceilingCell, sizeof ceilingCell, "%ld+%ld / %ld / %ld, best %.4f r%.2f, solid %d", cs->fitting, cs->refinedFitting,
-                            ceiling.stable, ceiling.closed, best, cs->bestRobustness(),
-                            cs->solidCount(tp.marginBar, tp.robustnessBar));
+                            ceiling.stable, ceiling.closed, best, cs->bestRobustness(), solid);
             std::snprintf(line, sizeof line, "%-22s %-15s %5g | %-36s | %-36s | %6.1f | %s", target.c_str(), task.c_str(), yaw,
                           cells[0].empty() ? "none" : cells[0].c_str(), cells[1].empty() ? "none" : cells[1].c_str(),
                           rep.result.seconds, ceilingCell);
@@ -191,7 +191,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             row["ceiling"] = {{"closed", ceiling.closed}, {"stable", ceiling.stable}, {"fitting", cs->fitting},
                               {"seconds", ceiling.seconds}, {"total", ceiling.total}, {"best_epsilon", best},
                               {"grid_best_epsilon", cs->gridBestEpsilon}, {"best_robustness", cs->bestRobustness()},
-                              {"solid", cs->solidCount(tp.marginBar, tp.robustnessBar)},
+                              {"solid", solid},
                               {"best_robust_epsilon", cs->bestRobustEpsilon(tp.robustnessBar)},
                               {"measured", std::min<long>(static_cast<long>(cs->best.size()), tp.sweep.robustTop)},
                               {"refined", cs->refined}, {"refined_fitting", cs->refinedFitting}, {"topped_up", topUps}};

@@ -102,4 +102,12 @@ double bluishFraction(const QImage& image) {
   return static_cast<double>(blue) / (static_cast<double>(x.width()) * x.height());
 }
 
+PlannerParams quickPlan() {
+  PlannerParams p;
+  p.samples = 800;
+  p.iterations = 800;
+  p.robustCandidates = 2;
+  return p;
+}
+
 }  // namespace semgrasp::test

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/map/affordance_map.h"
+#include "core/planning/semantic_planner.h"
 
 namespace semgrasp::app {
 class MainWindow;
@@ -45,5 +46,9 @@ std::string lyingBoxObj(const std::string& dir);
 
 // Fraction of pixels that are the hand's blue (b well above r and g).
 double bluishFraction(const QImage& image);
+
+// A smaller planner budget than Table 1's, enough for stable pour-water grasps on the mugs: the
+// GUI tests are about the app and its sessions, not the planner's reach.
+PlannerParams quickPlan();
 
 }  // namespace semgrasp::test

@@ -31,15 +31,6 @@ namespace {
 
 using test::barrett;
 
-// As test_plan_session.cpp: a budget that finds stable pour-water grasps on mug_wide quickly.
-PlannerParams quickPlan() {
-  PlannerParams p;
-  p.samples = 800;
-  p.iterations = 800;
-  p.robustCandidates = 2;
-  return p;
-}
-
 // Answers the next file dialog with `path` once it is open (a person typing it and pressing Open).
 void answerFileDialog(const QString& path) {
   QTimer::singleShot(0, [path] {
@@ -95,7 +86,7 @@ TEST(AnyTargetGui, AnObjectFolderOpenedFromThePanelIsPlannedAndAccepted) {
   app::MainWindow w(barrett());
   w.show();
   test::mugMapWithExemplar(w, "folder-target");
-  w.planSession()->setPlannerParams(quickPlan());
+  w.planSession()->setPlannerParams(test::quickPlan());
   const std::string dir = test::tempDir("gui-folder-target");
   const QString folder = QString::fromStdString(test::folderMugTarget(dir));
   answerFileDialog(folder);
@@ -109,7 +100,7 @@ TEST(AnyTargetGui, ABareMeshOpenedFromThePanelIsPlannedAndAccepted) {
   app::MainWindow w(barrett());
   w.show();
   test::mugMapWithExemplar(w, "scan-target");
-  w.planSession()->setPlannerParams(quickPlan());
+  w.planSession()->setPlannerParams(test::quickPlan());
   const std::string dir = test::tempDir("gui-scan-target");
   answerFileDialog(QString::fromStdString(test::bareMugScan(dir)));
   QTest::mouseClick(w.planningPanel()->openTargetButton(), Qt::LeftButton);

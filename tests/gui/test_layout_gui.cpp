@@ -108,11 +108,7 @@ TEST(LayoutGui, APlanResultAndFitViewKeepTheWholeHandInThePicture) {
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   test::mugMapWithExemplar(w, "fit");
-  PlannerParams quick;
-  quick.samples = 800;
-  quick.iterations = 800;
-  quick.robustCandidates = 2;
-  w.planSession()->setPlannerParams(quick);
+  w.planSession()->setPlannerParams(test::quickPlan());
   w.planningPanel()->targetBox()->setCurrentText("mujoco_mug");
   w.startPlanning("mujoco_mug", "pour-water");
   ASSERT_TRUE(w.waitForPlanning(300000));

@@ -14,16 +14,6 @@
 namespace semgrasp {
 namespace {
 
-// A smaller budget than Table 1's, enough for stable pour-water grasps on mug_wide: these tests
-// are about the session, not the planner's reach.
-PlannerParams quickPlan() {
-  PlannerParams p;
-  p.samples = 800;
-  p.iterations = 800;
-  p.robustCandidates = 2;
-  return p;
-}
-
 const AffordanceMap& mugMap() {
   static const AffordanceMap map = test::coarseMugMapWithExemplar();
   return map;
@@ -54,7 +44,7 @@ TEST(PlanSession, OpensAFolderAndABareMeshAndKeepsEachObject) {
 
 TEST(PlanSession, PlansShowsAndAcceptsOnAFolderTargetWithoutAWindow) {
   app::PlanSession s(test::barrett());
-  s.setPlannerParams(quickPlan());
+  s.setPlannerParams(test::quickPlan());
   QString error;
   const std::string dir = test::tempDir("plan-session-folder");
   ASSERT_TRUE(s.openTarget(QString::fromStdString(test::folderMugTarget(dir)), &mugMap(), &error));
@@ -131,7 +121,7 @@ TEST(PlanSession, CancelLeavesNoReportAndAnEmptyPlanSaysWhy) {
   EXPECT_EQ(s.status(), "cancelled");
   EXPECT_FALSE(s.show(0));
   // No samples and one annealing step (too few to close the hand): no grasp, and the report says why.
-  PlannerParams none = quickPlan();
+  PlannerParams none = test::quickPlan();
   none.samples = 0;
   none.iterations = 1;
   none.chains = 1;
