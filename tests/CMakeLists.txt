@@ -69,6 +69,15 @@ if(SEMGRASP_BUILD_GUI)
   endif()
 endif()
 
+# LeakSanitizer's tracer crash at exit (issue 24; docs/reliability.md): the smallest program that
+# shows it, run with the asan preset's ASAN_OPTIONS, which must carry the workaround.
+if(SEMGRASP_SANITIZE)
+  add_test(NAME LsanTracer.DynamicTlsAtExit
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lsan-tracer-repro.sh --check)
+  set_tests_properties(LsanTracer.DynamicTlsAtExit PROPERTIES LABELS unit
+                       ENVIRONMENT "CC=${CMAKE_C_COMPILER}")
+endif()
+
 if(SEMGRASP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# LeakSanitizer's tracer crash at exit ("Tracer caught signal 11 ... LeakSanitizer has encountered
+# a fatal error"; issue 24, docs/reliability.md), reproduced two ways.
+#
+#   bash scripts/lsan-tracer-repro.sh [RUNS]
+#       The smallest program that shows it (tests/sanitizer/dtls_exit.c): built with the C compiler
+#       ($CC, else gcc) and -fsanitize=address, run RUNS times (default 5) with the asan test
+#       preset's ASAN_OPTIONS minus the workaround, then RUNS times with the preset's own. Prints
+#       the crashes of each. Exits 1 if the preset's options still crash. If the program does not
+#       crash without the workaround either, the runtime has been fixed (LLVM b1bd52cd) and it says
+#       the workaround can go.
+#   bash scripts/lsan-tracer-repro.sh --check
+#       What CTest runs in the asan build (LsanTracer.DynamicTlsAtExit): the program 3 times with
+#       the ASAN_OPTIONS it was given (the preset's), none may crash; and once without the
+#       workaround, to report whether the runtime still has the bug.
+#   bash scripts/lsan-tracer-repro.sh --gui RUNS TEST [off|on]
+#       The old crash in the real process: build/asan's GUI test binary runs one TEST RUNS times,
+#       two at a time (each under its own Xvfb) beside two CPU hogs, with the preset's options
+#       (on, the default) or without the workaround (off). Counts tracer crashes and the runs in
+#       which LeakSanitizer scanned a misread TLS block (log_threads=1), and prints the range and
+#       the crash of each. Needs the asan build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+preset_asan_options() {
+  python3 - "$root/CMakePresets.json" <<'PY'
+import json, sys
+presets = json.load(open(sys.argv[1]))["testPresets"]
+print(next(p for p in presets if p["name"] == "asan")["environment"]["ASAN_OPTIONS"])
+PY
+}
+without_workaround() { echo "$1" | tr ':' '\n' | grep -v '^intercept_tls_get_addr=' | paste -sd: -; }
+
+build_program() {
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  local cc=${CC:-gcc}
+  "$cc" -O1 -g -fPIC -shared tests/sanitizer/dtls_module.c -o "$work/libdtls_module.so"
+  "$cc" -O1 -g -fsanitize=address tests/sanitizer/dtls_exit.c -o "$work/dtls_exit" -ldl -lpthread
+}
+
+# run_program OPTIONS RUNS: prints how many of RUNS exits crashed in the tracer.
+run_program() {
+  local crashes=0 i
+  for ((i = 0; i < $2; ++i)); do
+    if ASAN_OPTIONS=$1 "$work/dtls_exit" 64 "$work/libdtls_module.so" >"$work/out" 2>&1; then :; fi
+    if grep -q 'Tracer caught signal' "$work/out"; then crashes=$((crashes + 1)); fi
+  done
+  echo "$crashes"
+}
+
+case "${1:-}" in
+  --check)
+    build_program
+    with=${ASAN_OPTIONS:-$(preset_asan_options)}
+    if ! echo "$with" | grep -q 'intercept_tls_get_addr=0'; then
+      echo "ASAN_OPTIONS ($with) lacks intercept_tls_get_addr=0, the workaround of issue 24"
+      exit 1
+    fi
+    crashes=$(run_program "$with" 3)
+    echo "with ASAN_OPTIONS=$with: $crashes of 3 exits crashed in LeakSanitizer's tracer"
+    bare=$(run_program "$(without_workaround "$with")" 1)
+    if [[ $bare == 0 ]]; then
+      echo "without intercept_tls_get_addr=0 it does not crash either: this runtime has the fix;" \
+           "the workaround in CMakePresets.json can go"
+    else
+      echo "without intercept_tls_get_addr=0 it still crashes: the runtime has the bug (workaround needed)"
+    fi
+    [[ $crashes == 0 ]]
+    ;;
+  --gui)
+    runs=${2:?runs}
+    test=${3:?test name}
+    mode=${4:-on}
+    bin=$root/build/asan/tests/semgrasp_gui_tests
+    [[ -x $bin ]] || { echo "no $bin: build the asan preset first"; exit 2; }
+    options=$(preset_asan_options)
+    [[ $mode == off ]] && options=$(without_workaround "$options")
+    out=$(mktemp -d)
+    echo "$runs runs of $test, ASAN_OPTIONS=$options, logs in $out"
+    export ASAN_OPTIONS=$options UBSAN_OPTIONS=print_stacktrace=1 SEMGRASP_TEST_REDUCED=1
+    # log_threads: LeakSanitizer prints each range it scans, so the range it died in is the last.
+    export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0:log_threads=1"
+    # Two CPU hogs for the load of a full run (both cores of the machine this was measured on).
+    hogs=()
+    for _ in 1 2; do (while :; do :; done) & hogs+=($!); done
+    trap 'kill "${hogs[@]}" 2>/dev/null || true' EXIT
+    # Two copies at a time, each with its own X server (the tests move the one pointer).
+    for ((i = 0; i < runs; i += 2)); do
+      pids=()
+      xvfb-run -a -s "-screen 0 1920x1200x24" "$bin" --gtest_filter="$test" >"$out/run$i.log" 2>&1 &
+      pids+=($!)
+      if ((i + 1 < runs)); then
+        sleep 2  # xvfb-run -a picks a free display number; starting both at once can pick the same
+        xvfb-run -a -s "-screen 0 1920x1200x24" "$bin" --gtest_filter="$test" >"$out/run$((i + 1)).log" 2>&1 &
+        pids+=($!)
+      fi
+      wait "${pids[@]}" || true
+    done
+    crashed=$(grep -l 'Tracer caught signal' "$out"/run*.log | wc -l)
+    passed=$(grep -l '\[  PASSED  \] 1 test' "$out"/run*.log | wc -l)
+    # A real DTLS block is an ASan heap chunk (0x6000_0000_0000 and up); a misread one starts at
+    # the value of ASan's chunk header (allocating thread << 32 | stack id), far below.
+    misread=$(grep -lE '==DTLS [0-9]+ at 0x0000[0-9a-f]{8}-' "$out"/run*.log | wc -l)
+    echo "test body passed in $passed of $runs; tracer crashed in $crashed of $runs;" \
+         "runs that scanned a misread TLS block: $misread of $runs"
+    for f in $(grep -l 'Tracer caught signal' "$out"/run*.log); do
+      echo "$(basename "$f"): $(grep -E '==DTLS [0-9]+ at' "$f" | tail -1 | sed 's/^==[0-9]*==//')" \
+           "$(grep -o 'Tracer caught signal.*' "$f")"
+    done
+    ;;
+  *)
+    runs=${1:-5}
+    build_program
+    with=$(preset_asan_options)
+    bare=$(without_workaround "$with")
+    echo "without the workaround (ASAN_OPTIONS=$bare): $(run_program "$bare" "$runs") of $runs exits crashed"
+    crashes=$(run_program "$with" "$runs")
+    echo "with the preset's options (ASAN_OPTIONS=$with): $crashes of $runs exits crashed"
+    if [[ $(run_program "$bare" 1) == 0 ]]; then
+      echo "this runtime does not crash without the workaround: it has the fix, the workaround can go"
+    fi
+    [[ $crashes == 0 ]]
+    ;;
+esac
