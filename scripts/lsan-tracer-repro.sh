@@ -14,11 +14,12 @@
 #       the ASAN_OPTIONS it was given (the preset's), none may crash; and once without the
 #       workaround, to report whether the runtime still has the bug.
 #   bash scripts/lsan-tracer-repro.sh --gui RUNS TEST [off|on]
-#       The old crash in the real process: build/asan's GUI test binary runs one TEST RUNS times,
-#       two at a time (each under its own Xvfb) beside two CPU hogs, with the preset's options
-#       (on, the default) or without the workaround (off). Counts tracer crashes and the runs in
-#       which LeakSanitizer scanned a misread TLS block (log_threads=1), and prints the range and
-#       the crash of each. Needs the asan build.
+#       The old crash in the real process: the GUI test binary of build/asan (or $BUILD) runs one
+#       TEST RUNS times, two at a time (each under its own Xvfb) beside HOGS CPU hogs (default 2),
+#       with the preset's options (on, the default) or without the workaround (off). Counts the
+#       tracer crashes and the runs in which LeakSanitizer scanned a misread TLS block
+#       (log_threads=1), prints the range and the crash of each, and where each run's heap TLS
+#       blocks began modulo 4096 (ASan verbosity=2). Needs the asan build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -73,19 +74,21 @@ case "${1:-}" in
     runs=${2:?runs}
     test=${3:?test name}
     mode=${4:-on}
-    bin=$root/build/asan/tests/semgrasp_gui_tests
+    bin=${BUILD:-$root/build/asan}/tests/semgrasp_gui_tests
     [[ -x $bin ]] || { echo "no $bin: build the asan preset first"; exit 2; }
     options=$(preset_asan_options)
     [[ $mode == off ]] && options=$(without_workaround "$options")
     out=$(mktemp -d)
     echo "$runs runs of $test, ASAN_OPTIONS=$options, logs in $out"
-    export ASAN_OPTIONS=$options UBSAN_OPTIONS=print_stacktrace=1 SEMGRASP_TEST_REDUCED=1
+    # verbosity=2: the runtime logs every dynamic TLS block it records ("tls_beg: ..."), and
+    # "glibc >=2.19 suspected" for each one it misreads.
+    export ASAN_OPTIONS=$options:verbosity=2 UBSAN_OPTIONS=print_stacktrace=1 SEMGRASP_TEST_REDUCED=1
     # log_threads: LeakSanitizer prints each range it scans, so the range it died in is the last.
     export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0:log_threads=1"
-    # Two CPU hogs for the load of a full run (both cores of the machine this was measured on).
+    # CPU hogs for the load of a full run: HOGS of them (default 2, the cores it was measured on).
     hogs=()
-    for _ in 1 2; do (while :; do :; done) & hogs+=($!); done
-    trap 'kill "${hogs[@]}" 2>/dev/null || true' EXIT
+    for ((h = 0; h < ${HOGS:-2}; ++h)); do (while :; do :; done) & hogs+=($!); done
+    trap 'if ((${#hogs[@]})); then kill "${hogs[@]}" 2>/dev/null || true; fi' EXIT
     # Two copies at a time, each with its own X server (the tests move the one pointer).
     for ((i = 0; i < runs; i += 2)); do
       pids=()
@@ -98,14 +101,25 @@ case "${1:-}" in
       fi
       wait "${pids[@]}" || true
     done
-    crashed=$(grep -l 'Tracer caught signal' "$out"/run*.log | wc -l)
-    passed=$(grep -l '\[  PASSED  \] 1 test' "$out"/run*.log | wc -l)
+    count() { { grep -lE "$1" "$out"/run*.log || true; } | wc -l; }
+    crashed=$(count 'Tracer caught signal')
+    passed=$(count '\[  PASSED  \] 1 test')
     # A real DTLS block is an ASan heap chunk (0x6000_0000_0000 and up); a misread one starts at
     # the value of ASan's chunk header (allocating thread << 32 | stack id), far below.
-    misread=$(grep -lE '==DTLS [0-9]+ at 0x0000[0-9a-f]{8}-' "$out"/run*.log | wc -l)
+    misread=$(count '==DTLS [0-9]+ at 0x[0-4][0-9a-f]{11}-')
     echo "test body passed in $passed of $runs; tracer crashed in $crashed of $runs;" \
          "runs that scanned a misread TLS block: $misread of $runs"
-    for f in $(grep -l 'Tracer caught signal' "$out"/run*.log); do
+    # Where each run's heap-allocated TLS blocks began, modulo 4096 (0x010 is the one misread).
+    # In the GUI tests that is one block: libLLVM-15's 24 bytes of thread_local, malloc'd in the
+    # main thread when llvmpipe first compiles a shader (48-byte chunks: 256 places in a page).
+    echo "heap TLS blocks' start mod 4096, per run:"
+    for f in "$out"/run*.log; do
+      for begin in $(grep -o 'tls_beg: 0x6[0-9a-f]*' "$f" | cut -d' ' -f2); do
+        printf ' 0x%03x' $((begin % 4096))
+      done
+      echo
+    done | sort | uniq -c
+    for f in $(grep -l 'Tracer caught signal' "$out"/run*.log || true); do
       echo "$(basename "$f"): $(grep -E '==DTLS [0-9]+ at' "$f" | tail -1 | sed 's/^==[0-9]*==//')" \
            "$(grep -o 'Tracer caught signal.*' "$f")"
     done
