@@ -20,6 +20,11 @@
 #       tracer crashes and the runs in which LeakSanitizer scanned a misread TLS block
 #       (log_threads=1), prints the range and the crash of each, and where each run's heap TLS
 #       blocks began modulo 4096 (ASan verbosity=2). Needs the asan build.
+#   bash scripts/lsan-tracer-repro.sh --steer RUNS TEST [off|on]
+#       The old crash in the real process every time: as --gui, one copy at a time and no hogs, with
+#       tests/sanitizer/steer_llvm_tls.c preloaded, which puts the main thread's libLLVM-15 TLS
+#       block at 16 mod 4096 (where about one run in 256 puts it by chance). off: the tracer crashes
+#       after "[  PASSED  ] 1 test." in every run; on (the preset's options): no run crashes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -123,6 +128,38 @@ case "${1:-}" in
       echo "$(basename "$f"): $(grep -E '==DTLS [0-9]+ at' "$f" | tail -1 | sed 's/^==[0-9]*==//')" \
            "$(grep -o 'Tracer caught signal.*' "$f")"
     done
+    ;;
+  --steer)
+    runs=${2:?runs}
+    test=${3:?test name}
+    mode=${4:-on}
+    bin=${BUILD:-$root/build/asan}/tests/semgrasp_gui_tests
+    [[ -x $bin ]] || { echo "no $bin: build the asan preset first"; exit 2; }
+    options=$(preset_asan_options)
+    [[ $mode == off ]] && options=$(without_workaround "$options")
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+    "${CC:-gcc}" -O1 -fPIC -shared tests/sanitizer/steer_llvm_tls.c -o "$work/libsteer.so" -ldl
+    runtime=$("${CC:-gcc}" -print-file-name=libasan.so)
+    echo "$runs runs of $test with the LLVM TLS block steered, ASAN_OPTIONS=$options"
+    crashed=0 passed=0 clean=0
+    for ((i = 0; i < runs; ++i)); do
+      status=0
+      ASAN_OPTIONS=$options UBSAN_OPTIONS=print_stacktrace=1 SEMGRASP_TEST_REDUCED=1 \
+        LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0:log_threads=1" \
+        xvfb-run -a -s "-screen 0 1920x1200x24" env LD_PRELOAD="$runtime $work/libsteer.so" \
+        "$bin" --gtest_filter="$test" >"$work/run.log" 2>&1 || status=$?
+      grep -q '\[  PASSED  \] 1 test' "$work/run.log" && passed=$((passed + 1))
+      ((status == 0)) && clean=$((clean + 1))
+      if grep -q 'Tracer caught signal' "$work/run.log"; then
+        crashed=$((crashed + 1))
+        echo "run $i: $(grep -E '==DTLS [0-9]+ at' "$work/run.log" | tail -1 | sed 's/^==[0-9]*==//')" \
+             "$(grep -o 'Tracer caught signal.*' "$work/run.log")"
+      fi
+      grep -q '^steer:' "$work/run.log" || { echo "run $i: the block was not steered"; cat "$work/run.log"; exit 2; }
+    done
+    echo "test body passed in $passed of $runs; tracer crashed in $crashed of $runs;" \
+         "process exited 0 in $clean of $runs"
     ;;
   *)
     runs=${1:-5}
