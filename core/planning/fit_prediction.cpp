@@ -35,6 +35,40 @@ std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::
   return out;
 }
 
+// The triangles of `target` (world) that reach into a part's box grown by `slack`, in the parts
+// frame: the checks read the object's surface only inside its parts, and a hook judges every
+// stable sample, so the rest of a dense mesh is left out.
+TriangleMesh surfaceNearParts(const TriangleMesh& target, const Eigen::Isometry3d& partsFromWorld,
+                              const std::vector<PartRegion>& parts, double slack) {
+  TriangleMesh out;
+  if (target.empty() || parts.empty()) return out;
+  std::vector<int> index(target.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> local(target.vertices.size());
+  for (size_t i = 0; i < target.vertices.size(); ++i) local[i] = partsFromWorld * target.vertices[i];
+  for (const Eigen::Vector3i& t : target.triangles) {
+    Eigen::AlignedBox3d b(local[static_cast<size_t>(t[0])]);
+    b.extend(local[static_cast<size_t>(t[1])]);
+    b.extend(local[static_cast<size_t>(t[2])]);
+    const bool near = std::any_of(parts.begin(), parts.end(), [&](const PartRegion& r) {
+      return Eigen::AlignedBox3d(r.box.min().array() - slack, r.box.max().array() + slack).intersects(b);
+    });
+    if (!near) continue;
+    Eigen::Vector3i u;
+    for (int k = 0; k < 3; ++k) {
+      int& v = index[static_cast<size_t>(t[k])];
+      if (v < 0) {
+        v = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(local[static_cast<size_t>(t[k])]);
+      }
+      u[k] = v;
+    }
+    out.triangles.push_back(u);
+  }
+  return out;
+}
+
+constexpr double kSurfaceSlackM = 0.01;  // more than the checks' own slack (5 mm)
+
 }  // namespace
 
 Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed, double cap) {
@@ -46,11 +80,12 @@ Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed,
 }
 
 FitPrediction::FitPrediction(const HandModel& hand, const std::string& task, const std::string& objectClass,
-                             const PlacedParts& placed, const Eigen::Vector3d& margin, double clearance)
+                             const PlacedParts& placed, const Eigen::Vector3d& margin, double clearance, const TriangleMesh& target)
     : hand_(hand), task_(task), partsFromWorld_(placed.frame.inverse()) {
   predicted_.info.name = "the target (parts from the prior)";
   predicted_.info.objectClass = objectClass;
   predicted_.info.parts = conservativeParts(placed, task, margin, clearance);
+  predicted_.mesh = surfaceNearParts(target, partsFromWorld_, predicted_.info.parts, kSurfaceSlackM);
   const auto tasks = tasksOfClass(objectClass);
   usable_ = !placed.parts.empty() && std::find(tasks.begin(), tasks.end(), task) != tasks.end() && taskCheckable(task, predicted_);
   if (const PartRegion* p = predicted_.part(taskTargetPart(task))) {

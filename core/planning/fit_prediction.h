@@ -30,8 +30,10 @@ Eigen::Vector3d mappingMargin(const PartPrior& prior, const PlacedParts& placed,
 
 class FitPrediction {
  public:
+  // `target` (world frame, may be empty) is the target's own surface: where a check reads the
+  // object's geometry (a hook's bar section), it reads the target's, inside the placed parts.
   FitPrediction(const HandModel& hand, const std::string& task, const std::string& objectClass, const PlacedParts& placed,
-                const Eigen::Vector3d& margin, double clearance = 0.0);
+                const Eigen::Vector3d& margin, double clearance = 0.0, const TriangleMesh& target = {});
 
   // `state` and `contacts` in the world (posed target) frame.
   FitVerdict judge(const HandState& state, const std::vector<Contact>& contacts) const;
@@ -42,7 +44,7 @@ class FitPrediction {
  private:
   const HandModel& hand_;
   std::string task_;
-  ObjectModel predicted_;  // the class and the conservative parts; no mesh
+  ObjectModel predicted_;  // the class, the conservative parts and the target's surface near them (parts frame)
   Eigen::Isometry3d partsFromWorld_ = Eigen::Isometry3d::Identity();
   bool usable_ = false;
   bool hasCentre_ = false;

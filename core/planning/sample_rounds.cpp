@@ -97,6 +97,9 @@ std::optional<std::vector<ChainOutput>> sampleInRounds(const Search& S, const Sa
     std::sort(order.begin(), order.end(), [&](const PlannedGrasp* a, const PlannedGrasp* b) { return leadsRound(*a, *b, p.centreOnMargin); });
     if (order.empty()) continue;  // nothing stable yet: the next round is centred as this one
     centres.clear();
+    // While nothing is predicted to fit, the exemplar's own approach stays a centre: the best so
+    // far are then only the nearest misses, and a round centred on misses alone can keep missing.
+    if (predictedFit == 0) centres.push_back(first);
     for (size_t e = 0; e < order.size() && static_cast<int>(e) < std::max(1, p.elites); ++e) {
       SampleCentre c = first;
       c.pose = posesOf[static_cast<size_t>(order[e]->iteration)];

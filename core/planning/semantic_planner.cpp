@@ -64,7 +64,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   if (!prior.empty()) r.parts = placeParts(prior, posedTarget, r.headingDeg);
   r.partsOnTarget = prior.onTarget && !prior.empty();
   const FitPrediction fit(hand, task, map.meta.objectClass, r.parts, mappingMargin(prior, r.parts, p.predictMargin),
-                          p.fitClearanceM);
+                          p.fitClearanceM, posedTarget);
   WorldOptions wo;
   wo.table = p.table;
   const GraspWorld world(handPtr, posedTarget, wo);

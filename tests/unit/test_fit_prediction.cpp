@@ -1,0 +1,81 @@
+// The planner's fit prediction (the source's parts carried over) reads the target's own surface
+// where a check needs the object's geometry: a hook's bar section. From the placed boxes alone,
+// a lever's grip band reaches down its neck, the bar's centre line lands below the bar, and every
+// strong hook from above is predicted not to fit.
+#include <gtest/gtest.h>
+
+#include "core/contact/grasp_placement.h"
+#include "core/grasp/grasp_outcome.h"
+#include "core/grasp/task_constraints.h"
+#include "core/planning/fit_prediction.h"
+#include "core/planning/part_prior.h"
+#include "tests/support/test_support.h"
+
+namespace semgrasp {
+namespace {
+
+using test::barrett;
+
+struct LeverHooks {
+  ObjectModel lever = loadObject("handle_lever", test::modelsDir());
+  PartPrior prior = sourcePartPrior(loadObject("gazebo_door_handle", test::modelsDir()));
+  PlacedParts placed = placeParts(prior, lever.mesh, 0.0);
+  Eigen::Vector3d margin = mappingMargin(prior, placed, 0.15);
+  FitPrediction withSurface{*barrett(), "push-sideways", "handle", placed, margin, 0.0, lever.mesh};
+  FitPrediction boxesOnly{*barrett(), "push-sideways", "handle", placed, margin, 0.0};
+};
+
+Contact on(const char* link, const Eigen::Vector3d& p) {
+  Contact c;
+  c.link = barrett()->linkIndex(link);
+  c.linkName = link;
+  c.position = p;
+  return c;
+}
+
+}  // namespace
+
+// The strongest hook `semgrasp search` finds on handle_lever (its #1 on 2026-12-23, epsilon 0.063):
+// the palm 57 degrees above the bar on its -y side, fingers 1 and 2 curled under it.
+TEST(FitPrediction, AHookFromAboveIsPredictedByTheTargetsSurface) {
+  const LeverHooks h;
+  const GraspWorld world(barrett(), h.lever.mesh, {true, 0.0});
+  const Eigen::Isometry3d wrist(Eigen::Translation3d(-0.00461, -0.09636, 0.18420) *
+                                Eigen::Quaterniond(-0.281310, 0.959565, 0.000655, 0.009977).normalized());
+  const HandState start = barrett()->stateFromJoints(wrist, {0.0609, 0.9395, 0.3234, 0.9395, 0.3234, 0.9395, 0.3234});
+  const GraspOutcome g = closeAndEvaluate(world, start);
+  ASSERT_GT(g.quality.epsilon, 0.03);
+  const ConstraintCheck own = checkTaskConstraint("push-sideways", h.lever, *barrett(), g.grasp.state, g.grasp.contacts);
+  ASSERT_TRUE(own.ok) << own.detail;  // by the lever's own parts it is a hook
+  const FitVerdict v = h.withSurface.judge(g.grasp.state, g.grasp.contacts);
+  EXPECT_TRUE(v.predictable);
+  EXPECT_TRUE(v.fits) << v.detail;
+  EXPECT_EQ(v.shortfall, 0.0);
+  // Why the surface is read: the placed box's own section puts the bar's centre too low.
+  const FitVerdict b = h.boxesOnly.judge(g.grasp.state, g.grasp.contacts);
+  EXPECT_FALSE(b.fits) << b.detail;
+  EXPECT_NE(b.detail.find("0 curl behind the bar"), std::string::npos) << b.detail;
+}
+
+// A person would not call a fingertip pinch across the lever's bar a hook, and the prediction,
+// reading the same surface, does not either.
+TEST(FitPrediction, APinchOnTheLeverIsPredictedNotToFit) {
+  const LeverHooks h;
+  const Eigen::AlignedBox3d bar = h.lever.part("grip_mid")->box;
+  const Eigen::Vector3d mid = bar.center();
+  const double top = bar.max().z(), bottom = bar.min().z();
+  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();  // 4 cm in front of the bar, facing it (+y)
+  palm.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  palm.translation() = mid - Eigen::Vector3d(0, 0.04, 0);
+  const HandState s = barrett()->stateFromDofs(palm * barrett()->palmFrame().inverse(), Eigen::VectorXd::Zero(4));
+  const std::vector<Contact> pinch = {on("bh_finger_13_link", {mid.x() - 0.015, mid.y(), top}),
+                                      on("bh_finger_23_link", {mid.x() + 0.015, mid.y(), top}),
+                                      on("bh_finger_33_link", {mid.x(), mid.y(), bottom})};
+  ASSERT_FALSE(checkTaskConstraint("push-sideways", h.lever, *barrett(), s, pinch).ok);
+  const FitVerdict v = h.withSurface.judge(s, pinch);
+  EXPECT_TRUE(v.predictable);
+  EXPECT_FALSE(v.fits) << v.detail;
+  EXPECT_GT(v.shortfall, 0.0);
+}
+
+}  // namespace semgrasp
