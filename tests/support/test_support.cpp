@@ -13,6 +13,14 @@ std::shared_ptr<const HandModel> barrett() {
   return hand;
 }
 
+Contact contactOn(const char* link, const Eigen::Vector3d& p) {
+  Contact c;
+  c.link = barrett()->linkIndex(link);
+  c.linkName = link;
+  c.position = p;
+  return c;
+}
+
 std::string modelsDir() { return SEMGRASP_MODEL_DIR; }
 std::string dataDir() { return SEMGRASP_TEST_DATA_DIR; }
 bool reducedSizes() {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/contact/auto_grasp.h"
 #include "core/hand/hand_model.h"
 #include "core/mesh/object_model.h"
 #include "core/mesh/triangle_mesh.h"
@@ -20,6 +21,9 @@ bool reducedSizes();
 
 // The bundled Barrett hand, loaded once per test program.
 std::shared_ptr<const HandModel> barrett();
+
+// A hand-made contact of the bundled Barrett hand's link `link` at `p` (object frame).
+Contact contactOn(const char* link, const Eigen::Vector3d& p);
 
 // An axis-aligned box mesh with outward-facing triangles.
 TriangleMesh boxMesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max);

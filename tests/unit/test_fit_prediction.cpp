@@ -25,13 +25,7 @@ struct LeverHooks {
   FitPrediction boxesOnly{*barrett(), "push-sideways", "handle", placed, margin, 0.0};
 };
 
-Contact on(const char* link, const Eigen::Vector3d& p) {
-  Contact c;
-  c.link = barrett()->linkIndex(link);
-  c.linkName = link;
-  c.position = p;
-  return c;
-}
+Contact on(const char* link, const Eigen::Vector3d& p) { return test::contactOn(link, p); }
 
 }  // namespace
 

@@ -17,13 +17,7 @@ namespace {
 
 using test::barrett;
 
-Contact on(const char* link, const Eigen::Vector3d& p) {
-  Contact c;
-  c.link = barrett()->linkIndex(link);
-  c.linkName = link;
-  c.position = p;
-  return c;
-}
+Contact on(const char* link, const Eigen::Vector3d& p) { return test::contactOn(link, p); }
 
 // The open hand with its palm centre at `palm`, approach axis (palm normal) along `facing`.
 HandState palmAt(const Eigen::Vector3d& palm, const Eigen::Vector3d& facing) {
