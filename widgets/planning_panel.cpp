@@ -167,7 +167,8 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
                                               finite ? p.distance : none);
     if (!p.hasDistance) distance->setToolTip("a search's grasp has no exemplar to be compared with");
     table_->setItem(r, kDistance, distance);
-    QTableWidgetItem* task = sortableItem(p.constraintOk ? "holds" : "FAILS", p.constraintOk ? 1.0 : 0.0);
+    QTableWidgetItem* task = !p.checkable ? sortableItem("not checkable", 0.5)
+                                          : sortableItem(p.constraintOk ? "holds" : "FAILS", p.constraintOk ? 1.0 : 0.0);
     task->setToolTip(p.constraint);
     table_->setItem(r, kTask, task);
   }

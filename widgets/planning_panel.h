@@ -25,6 +25,7 @@ struct PlanRow {
   bool hasDistance = true;   // false for a search's grasp: it has no exemplar ("—")
   double robustness = -1.0;  // -1: not measured
   bool constraintOk = false;
+  bool checkable = true;     // false on a target without the task's parts: neither holds nor fails
   QString constraint;
 };
 

@@ -59,7 +59,7 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
     const double checked = i < rep.checkedRobustness.size() ? rep.checkedRobustness[i] : -1.0;
     std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  eps/best %.2f  robustness %s (by its own parts %s)  task %s (%s)\n",
                 i + 1, g.outcome.quality.epsilon, g.outcome.quality.volume, g.distance, g.margin, fraction(g.robustness).c_str(),
-                fraction(checked).c_str(), !rep.checkable ? "not checkable" : rep.checks[i].ok ? "holds" : "FAILS",
+                fraction(checked).c_str(), rep.verdict(i),
                 rep.checks[i].detail.c_str());
   }
   if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());

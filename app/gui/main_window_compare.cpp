@@ -56,7 +56,7 @@ void MainWindow::updateCompare() {
                               .arg(nameOf(*resultTarget))
                               .arg(shown + 1)
                               .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
-                              .arg(plans_->report()->checks[static_cast<size_t>(shown)].ok ? "holds" : "FAILS"));
+                              .arg(plans_->report()->verdict(static_cast<size_t>(shown))));
     } else if (compareEnabled_ && haveResult && sameObject(object, resultTarget) && doc_->source()) {
       show = doc_->source().get();  // a search's grasp has no exemplar, but the source stays in sight
       index = 0;
@@ -71,7 +71,7 @@ void MainWindow::updateCompare() {
                       .arg(nameOf(*target))
                       .arg(shown + 1)
                       .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
-                      .arg(plans_->report()->checks[static_cast<size_t>(shown)].ok ? "holds" : "FAILS");
+                      .arg(plans_->report()->verdict(static_cast<size_t>(shown)));
       } else {
         show = target;
         caption = QString("Target %1 (plan a task to see its grasps here)").arg(nameOf(*target));

@@ -30,6 +30,7 @@ std::vector<widgets::PlanRow> rowsOf(const PlanReport& report) {
     const double checked = i < report.checkedRobustness.size() ? report.checkedRobustness[i] : -1.0;
     row.robustness = checked >= 0.0 ? checked : r.grasps[i].robustness;
     row.constraintOk = report.checks[i].ok;
+    row.checkable = report.checkable;
     row.constraint = QString::fromStdString(report.checks[i].detail);
     rows.push_back(row);
   }
@@ -128,7 +129,7 @@ bool MainWindow::showResult(int rank) {
                                .arg(rank + 1)
                                .arg(QString::fromStdString(target.info.name))
                                .arg(g.quality.epsilon, 0, 'f', 4)
-                               .arg(plans_->report()->checks[static_cast<size_t>(rank)].ok ? "holds" : "FAILS"));
+                               .arg(plans_->report()->verdict(static_cast<size_t>(rank))));
   return true;
 }
 

@@ -25,6 +25,8 @@ struct PlanReport {
   std::vector<ConstraintCheck> checks;  // per grasp, in the target's own frame, with their detail
   std::vector<double> checkedRobustness;  // per grasp: robustness judged by the target's own parts (-1: not checkable)
   bool checkable = true;                // the target has the task's parts (a bare scan does not)
+  // The check's word for grasp i: "holds", "FAILS", or "not checkable" on a target without parts.
+  const char* verdict(size_t i) const { return !checkable ? "not checkable" : checks[i].ok ? "holds" : "FAILS"; }
   bool search = false;                  // grasps of a ceiling sweep, not of the planner
   long closed = 0, stable = 0, fitting = 0;  // a sweep's counts (search only)
 };

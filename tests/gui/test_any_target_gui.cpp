@@ -107,6 +107,11 @@ TEST(AnyTargetGui, ABareMeshOpenedFromThePanelIsPlannedAndAccepted) {
   ASSERT_NE(w.planSession()->target(), nullptr);
   EXPECT_EQ(w.planSession()->target()->info.objectClass, "mug") << "a bare scan takes the map's class";
   planShowAndAccept(w, "my_scan", dir + "/grasps.db");
+  // A scan has no part regions: its task fit is not checkable, never "FAILS" (as the CLI says).
+  const QTableWidget* results = w.planningPanel()->results();
+  ASSERT_GT(results->rowCount(), 0);
+  for (int r = 0; r < results->rowCount(); ++r)
+    EXPECT_EQ(results->item(r, results->columnCount() - 1)->text().toStdString(), "not checkable") << "row " << r;
   // A file that is no mesh is refused in the panel, naming it; the target stays.
   const std::string junk = dir + "/junk.obj";
   std::filesystem::copy_file(dir + "/grasps.db", junk);
