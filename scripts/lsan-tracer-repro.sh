@@ -56,6 +56,18 @@ run_program() {
   echo "$crashes"
 }
 
+# --gui and --steer: RUNS TEST [on|off] into runs, test, mode, bin and options (the preset's
+# ASAN_OPTIONS, without the workaround for "off").
+gui_args() {
+  runs=${2:?runs}
+  test=${3:?test name}
+  mode=${4:-on}
+  bin=${BUILD:-$root/build/asan}/tests/semgrasp_gui_tests
+  [[ -x $bin ]] || { echo "no $bin: build the asan preset first"; exit 2; }
+  options=$(preset_asan_options)
+  if [[ $mode == off ]]; then options=$(without_workaround "$options"); fi
+}
+
 case "${1:-}" in
   --check)
     build_program
@@ -76,13 +88,7 @@ case "${1:-}" in
     [[ $crashes == 0 ]]
     ;;
   --gui)
-    runs=${2:?runs}
-    test=${3:?test name}
-    mode=${4:-on}
-    bin=${BUILD:-$root/build/asan}/tests/semgrasp_gui_tests
-    [[ -x $bin ]] || { echo "no $bin: build the asan preset first"; exit 2; }
-    options=$(preset_asan_options)
-    [[ $mode == off ]] && options=$(without_workaround "$options")
+    gui_args "$@"
     out=$(mktemp -d)
     echo "$runs runs of $test, ASAN_OPTIONS=$options, logs in $out"
     # verbosity=2: the runtime logs every dynamic TLS block it records ("tls_beg: ..."), and
@@ -130,13 +136,7 @@ case "${1:-}" in
     done
     ;;
   --steer)
-    runs=${2:?runs}
-    test=${3:?test name}
-    mode=${4:-on}
-    bin=${BUILD:-$root/build/asan}/tests/semgrasp_gui_tests
-    [[ -x $bin ]] || { echo "no $bin: build the asan preset first"; exit 2; }
-    options=$(preset_asan_options)
-    [[ $mode == off ]] && options=$(without_workaround "$options")
+    gui_args "$@"
     work=$(mktemp -d)
     trap 'rm -rf "$work"' EXIT
     "${CC:-gcc}" -O1 -fPIC -shared tests/sanitizer/steer_llvm_tls.c -o "$work/libsteer.so" -ldl
