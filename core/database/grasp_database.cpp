@@ -16,6 +16,9 @@ namespace semgrasp {
 
 namespace {
 
+constexpr int kBusyTimeoutMs = 30000;  // how long a writer waits for another's lock
+constexpr int kWalRetryMs = 10;        // ... asking again this often where SQLite will not wait
+
 const char* kSchema =
     "CREATE TABLE IF NOT EXISTS plans (id INTEGER PRIMARY KEY, created_utc TEXT NOT NULL);"
     "CREATE TABLE IF NOT EXISTS grasps ("
@@ -78,7 +81,7 @@ struct GraspDatabase::Impl {
     db = nullptr;
     if (sqlite3_open_v2(name.c_str(), &db, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK)
       fail("cannot open the grasp database");
-    sqlite3_busy_timeout(db, 30000);  // concurrent writers wait for each other
+    sqlite3_busy_timeout(db, kBusyTimeoutMs);  // concurrent writers wait for each other
   }
   void readHeader(int* version, std::string* tables) const {
     exec("BEGIN", "cannot read the grasp database");
@@ -91,7 +94,7 @@ struct GraspDatabase::Impl {
   // An older schema is brought up to date in the same transaction (schema 1 -> 2: the robustness
   // column, NULL for the grasps stored before it), so a crash leaves the old file or the new one.
   void createOrCheckWritable(bool create) {
-    exec("PRAGMA journal_mode=WAL", "cannot set the journal mode");
+    setWal();
     exec("PRAGMA foreign_keys=ON", "cannot enable foreign keys");
     exec("BEGIN IMMEDIATE", "cannot take the write lock (grasps cannot be stored in it)");
     // Another process may have created or upgraded the schema since the first read: then it is there, whole.
@@ -102,6 +105,17 @@ struct GraspDatabase::Impl {
       exec(("PRAGMA user_version=" + std::to_string(kDatabaseSchemaVersion)).c_str(), "cannot set the schema version");
     exec("COMMIT", create ? "cannot create the schema" : "cannot write (grasps cannot be stored in it)");
     schema = kDatabaseSchemaVersion;
+  }
+  // WAL needs the write lock. Asked while this connection holds a read lock and another holds the
+  // write lock (two processes creating one file), SQLite answers "locked" at once, without the
+  // busy handler, to avoid a deadlock: the statement has then released its lock, so ask again.
+  void setWal() const {
+    for (int waitedMs = 0;; waitedMs += kWalRetryMs) {
+      const int rc = sqlite3_exec(db, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr);
+      if (rc == SQLITE_OK) return;
+      if ((rc != SQLITE_BUSY && rc != SQLITE_LOCKED) || waitedMs >= kBusyTimeoutMs) fail("cannot set the journal mode");
+      sqlite3_sleep(kWalRetryMs);
+    }
   }
   // The first column of the first row of `sql` as text ("" for no row or NULL); `what` names a failure.
   std::string scalar(const char* sql, const std::string& what) const {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -80,6 +81,32 @@ TEST(GraspDatabase, ConcurrentWritersLoseNothing) {
   GraspDatabase db(path);
   EXPECT_EQ(db.find("mug_a", "pour-water").size(), 80u);
   EXPECT_EQ(db.find("mug_b", "pour-water").size(), 80u);
+}
+
+// Two processes creating one new file at once: each switches it to WAL, which needs the write
+// lock. SQLite answers "locked" at once, without its busy handler, to a connection that asks for
+// the lock while holding a read lock and another holds the write lock (a deadlock it avoids), so
+// the busy timeout alone did not help: `plan --db` failed under load with "cannot set the journal
+// mode: database is locked" (PlanCli.TwoPlanProcessesShareOneDatabase, 2026-12-24). Here a
+// second connection holds the write lock of a fresh rollback-journal file for 300 ms.
+TEST(GraspDatabase, OpensWhileAnotherConnectionHoldsTheWriteLockOfANewFile) {
+  const std::string path = test::tempDir("db-wal-race") + "/g.db";
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+  std::thread release([other] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr);
+  });
+  try {
+    GraspDatabase db(path);
+    db.insertPlan({row("mug", "pour-water", 0.1)});
+    EXPECT_EQ(db.find("mug", "pour-water").size(), 1u);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  release.join();
+  sqlite3_close(other);
 }
 
 TEST(GraspDatabase, ForeignCorruptOrNewerFilesAreRefused) {
