@@ -48,6 +48,10 @@ SweepPose localSample(const SampleCentre& c, const HandModel& hand, const Sample
     }
   }
   p.spreadRad = std::clamp(p.spreadRad + n(rng) * s.postureRad, spreadLo, spreadHi);
+  // One in four far samples takes any spread: the exemplar's is one choice of its author, and a
+  // stronger family of the same task can need another (the bar's strong hooks from above, 0.8).
+  if (s.anySpreadEvery > 0 && index % 4 == 3 && (index / 4) % static_cast<size_t>(s.anySpreadEvery) == 0)
+    p.spreadRad = spreadLo + (spreadHi - spreadLo) * 0.5 * (1.0 + u(rng));
   p.flexRad = std::clamp(p.flexRad + n(rng) * s.postureRad, flexLo, flexHi);
   const Eigen::Vector3d j(u(rng) * c.aimHalf.x(), u(rng) * c.aimHalf.y(), u(rng) * c.aimHalf.z());
   p.aim = c.pose.aim + c.aimAxes * j;

@@ -7,7 +7,8 @@
 // outside the object and stops at first touch. Sample 0 is the centre itself; of the others, one
 // in four steps near (nearDirDeg), two in four far (farDirDeg), and one in four restarts at a
 // uniformly drawn direction and roll (the exemplar's direction is an estimate, and a target may
-// be served only from elsewhere), each with the posture near the exemplar's.
+// be served only from elsewhere), each with the posture near the exemplar's, except that the
+// fourth of each four draws its spread anywhere in the hand's range (anySpreadEvery).
 #include <cstdint>
 
 #include "core/hand/hand_model.h"
@@ -25,6 +26,7 @@ struct SampleSpread {
   double nearDirDeg = 12.0;  // direction and roll steps of the near samples (sigma)
   double farDirDeg = 35.0;   // ... and of the far ones
   double postureRad = 0.3;   // spread and pre-flexion steps (sigma)
+  int anySpreadEvery = 1;    // of the far samples that come fourth in four, one in this many draws its spread uniformly over the hand's range (0: none)
   bool table = true;         // directions stay above the table's horizon
 };
 
