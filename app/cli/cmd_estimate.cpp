@@ -3,15 +3,82 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
+#include "app/cli/sweep_io.h"
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
+#include "core/map/frame_estimate.h"
 #include "core/map/map_io.h"
 
 namespace semgrasp::cli {
 namespace {
 
+nlohmann::json neighboursJson(const AffordanceMap& map, const ApproachEstimate& est) {
+  nlohmann::json nb = nlohmann::json::array();
+  for (const auto& n : est.neighbours)
+    nb.push_back({{"lat_deg", map.entries[n.entry].direction.latDeg}, {"lon_deg", map.entries[n.entry].direction.lonDeg}, {"chi2", n.distance}});
+  return nb;
+}
+
+void printNeighbours(const AffordanceMap& map, const ApproachEstimate& est) {
+  std::printf("  neighbours:");
+  for (size_t i = 0; i < est.neighbours.size(); ++i) {
+    const auto& d = map.entries[est.neighbours[i].entry].direction;
+    std::printf(" %s(%g,%g) chi2 %.4f", i == est.chosen ? "*" : "", d.latDeg, d.lonDeg, est.neighbours[i].distance);
+  }
+  std::printf("\n");
+}
+
+// The cut of --depth-range and --box (depth_frame.h's FrameCut).
+FrameCut frameCut(const Args& args) {
+  FrameCut cut;
+  if (args.has("depth-range")) {
+    const auto [nearM, farM] = args.pair("depth-range");
+    if (!(nearM >= 0.0) || !(farM > nearM)) throw InvalidArgument("--depth-range takes NEAR,FAR in metres with 0 <= NEAR < FAR");
+    cut.nearM = nearM;
+    cut.farM = farM;
+  }
+  if (args.has("box")) {
+    const std::vector<double> b = parseNumberList(args.str("box"), "--box");
+    if (b.size() != 6 || !(b[0] < b[3] && b[1] < b[4] && b[2] < b[5]))
+      throw InvalidArgument("--box takes X0,Y0,Z0,X1,Y1,Z1 in metres (table frame), each minimum below its maximum");
+    cut.box = Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
+  }
+  return cut;
+}
+
+// --depth: step 2 from a sensor's frame, with no target to render and no truth to compare with.
+int runFrame(const Args& args, const AffordanceMap& map) {
+  const std::string png = args.required("depth"), camera = args.required("camera");
+  const double scale = args.number("depth-scale", kMillimetre);
+  const DepthFrame frame = loadDepthFrame(png, camera, scale);
+  const FrameView view = cutOutObject(frame, frameCut(args));
+  const ApproachEvalParams params = approachParams(args, map);
+  const ApproachEstimate est = estimateFromFrame(map, view, params);
+  const double headingDeg = wrapLongitudeDeg(view.direction.lonDeg - est.direction.lonDeg);
+  std::printf("%s (%d x %d, %zu pixels with a depth, %zu kept) seen from lat %.1f lon %.1f (table frame); map of %s; %s\n",
+              png.c_str(), frame.camera.width, frame.camera.height, view.readings, view.points.size(), view.direction.latDeg,
+              view.direction.lonDeg, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());
+  std::printf("  estimate  lat %6.1f lon %6.1f (the map's object frame): the object is turned %.1f deg about +z\n",
+              est.direction.latDeg, est.direction.lonDeg, headingDeg);
+  printNeighbours(map, est);
+  if (args.has("json"))
+    writeJson(args.str("json"), {{"depth", png},
+                                 {"camera", camera},
+                                 {"map", args.str("map")},
+                                 {"readings", view.readings},
+                                 {"kept", view.points.size()},
+                                 {"view", {{"lat_deg", view.direction.latDeg}, {"lon_deg", view.direction.lonDeg}}},
+                                 {"centre", {view.centre.x(), view.centre.y(), view.centre.z()}},
+                                 {"estimate", {{"lat_deg", est.direction.latDeg}, {"lon_deg", est.direction.lonDeg}}},
+                                 {"heading_deg", headingDeg},
+                                 {"neighbours", neighboursJson(map, est)},
+                                 {"chosen", est.chosen}});
+  return 0;
+}
+
 int run(const Args& args) {
   const AffordanceMap map = loadMap(args.required("map"));
+  if (args.form() == "--depth") return runFrame(args, map);
   const ObjectModel target = loadObject(args.required("target"), modelsDirFrom(args));
   const auto [lat, lon] = args.pair("view");
   if (lat < -90 || lat > 90) throw InvalidArgument("--view latitude must be in [-90, 90] degrees");
@@ -33,17 +100,9 @@ int run(const Args& args) {
               params.yawDeg, lat, lon, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());
   std::printf("  estimate  lat %6.1f lon %6.1f\n  truth     lat %6.1f lon %6.1f (target frame)\n  error     %.1f deg  (%.2f ms)\n",
               est.direction.latDeg, est.direction.lonDeg, truth.latDeg, truth.lonDeg, err, queryMs);
-  std::printf("  neighbours:");
-  for (size_t i = 0; i < est.neighbours.size(); ++i) {
-    const auto& d = map.entries[est.neighbours[i].entry].direction;
-    std::printf(" %s(%g,%g) chi2 %.4f", i == est.chosen ? "*" : "", d.latDeg, d.lonDeg, est.neighbours[i].distance);
-  }
-  std::printf("\n");
+  printNeighbours(map, est);
   if (args.has("json")) {
-    nlohmann::json nb = nlohmann::json::array();
-    for (const auto& n : est.neighbours) {
-      nb.push_back({{"lat_deg", map.entries[n.entry].direction.latDeg}, {"lon_deg", map.entries[n.entry].direction.lonDeg}, {"chi2", n.distance}});
-    }
+    const nlohmann::json nb = neighboursJson(map, est);
     writeJson(args.str("json"), {{"target", target.info.name},
                                  {"map", args.str("map")},
                                  {"yaw_deg", params.yawDeg},
@@ -67,9 +126,19 @@ SEMGRASP_COMMAND(CommandInfo{
       approachOptions() +
       Options{{"depth-png", "PNG", "", "the depth view as a picture"},
               {"json", "FILE", "", "write the estimate, the truth and the neighbours as JSON"},
-              modelsOption()}}},
+              modelsOption()}},
+     {Options{{"map", "MAP", "", "the source object's map", true},
+              {"depth", "FRAME.png", "", "a depth frame: 16-bit grey PNG of depth units, 0 = no reading", true},
+              {"camera", "CAMERA.json", "", "its camera: intrinsics and pose in the table frame", true},
+              {"depth-scale", "M", "0.001", "metres per depth unit (0.001: millimetres, as Kinect, RealSense and TUM)"},
+              {"depth-range", "NEAR,FAR", "", "keep only depths in this range (metres)"},
+              {"box", "X0,Y0,Z0,X1,Y1,Z1", "", "keep only points in this box (metres, table frame)"}} +
+          approachOptions() + Options{{"json", "FILE", "", "write the estimate and the neighbours as JSON"}},
+      "", "--depth", ""}},
     "--yaw turns the target about +z before viewing; truth and error are in the target's own frame.\n"
-    "--extra-views adds views after known hand motions (orbit about the vertical by dlon, or dlat).",
+    "--extra-views adds views after known hand motions (orbit about the vertical by dlon, or dlat).\n"
+    "--depth: the view is a sensor's frame, a 16-bit grey PNG of depth units, with its camera file (intrinsics and\n"
+    "pose in the table frame, as render --depth-raw --camera-out write them); the table below 5 mm is cut away.",
     run});
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/grasp/grasp_record.h"
+#include "core/render/depth_frame.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -66,6 +67,16 @@ int run(const Args& args) {
   saveDepthPng(img, out);
   std::printf("%s from lat %g lon %g: %zu of %d object pixels -> %s\n", object.info.name.c_str(), lat, lon, img.hitCount(),
               cam.width * cam.height, out.c_str());
+  if (args.has("depth-raw") != args.has("camera-out")) throw UsageError("--depth-raw and --camera-out go together: a frame needs its camera");
+  if (args.has("depth-raw")) {
+    // The frame as a sensor would write it: depth units in 16 bits, the camera beside it.
+    const double scale = args.number("depth-scale", kMillimetre);
+    const DepthFrame frame = frameOfView(img);
+    writeDepthPng16(args.str("depth-raw"), frame.camera.width, frame.camera.height, frame.depthM, scale);
+    writeSensorCamera(args.str("camera-out"), frame.camera);
+    std::printf("  depth frame (16-bit, %g m per unit) -> %s, its camera -> %s\n", scale, args.str("depth-raw").c_str(),
+                args.str("camera-out").c_str());
+  }
   if (args.has("feature-png")) {
     const Feature f = shapeContext(img);
     BarChart c;
@@ -88,6 +99,9 @@ Options viewOptions() {
           {"output", "PNG", "", "the picture to write", true},
           {"yaw", "DEG", "0", "turn of the object about +z before viewing"},
           {"feature-png", "PNG", "", "its shape-context histogram as a bar chart"},
+          {"depth-raw", "FRAME.png", "", "the depth as a sensor's frame: a 16-bit grey PNG of depth units (estimate --depth reads it)"},
+          {"camera-out", "CAMERA.json", "", "... and its camera: intrinsics and pose in the table frame"},
+          {"depth-scale", "M", "0.001", "metres per depth unit of --depth-raw"},
           {"resolution", "PX", std::to_string(cam.width), "width and height of the view"},
           {"fov-x", "DEG", numberText(cam.fovXDeg), "horizontal field of view"},
           {"fov-y", "DEG", numberText(cam.fovYDeg), "vertical field of view"},

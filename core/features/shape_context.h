@@ -24,6 +24,11 @@ using Feature = std::vector<float>;
 // All zeros when the image holds no object pixel (the caller decides whether that is an error).
 Feature shapeContext(const DepthImage& image, const ShapeContextParams& params = {});
 
+// The same feature of points given in a camera frame (z the depth axis; points with z <= 0 are
+// skipped): what a depth frame from a sensor with its own intrinsics gives (depth_frame.h). For
+// an image's back-projected pixels it is shapeContext(image).
+Feature shapeContextOfPoints(const std::vector<Eigen::Vector3d>& cameraFramePoints, const ShapeContextParams& params = {});
+
 // Chi-squared distance of the paper: 1/2 sum (a - b)^2 / (a + b), bins empty in both skipped.
 double chi2Distance(const float* a, const float* b, int n);
 

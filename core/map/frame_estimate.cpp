@@ -1,0 +1,56 @@
+// Step 2 from a sensor's depth frame (frame_estimate.h).
+#include "core/map/frame_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/features/shape_context.h"
+
+namespace semgrasp {
+
+FrameView cutOutObject(const DepthFrame& frame, const FrameCut& cut) {
+  const SensorCamera& cam = frame.camera;
+  if (frame.depthM.size() != static_cast<size_t>(cam.width) * static_cast<size_t>(cam.height))
+    throw InvalidArgument("a depth frame needs width x height depths");
+  FrameView v;
+  std::vector<Eigen::Vector3d> world;
+  Eigen::AlignedBox3d bounds;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const double z = static_cast<double>(frame.at(x, y));
+      if (!(z > 0.0) || !std::isfinite(z)) continue;
+      ++v.readings;
+      if (z < cut.nearM || z > cut.farM) continue;
+      const Eigen::Vector3d p = cam.worldFromCamera * frame.point(x, y);
+      if (p.z() < cut.tableClearanceM) continue;
+      if (cut.box && !cut.box->contains(p)) continue;
+      world.push_back(p);
+      bounds.extend(p);
+    }
+  if (world.empty())
+    throw InvalidArgument("the cut keeps no point of the frame (" + std::to_string(v.readings) + " pixels with a depth; depth range " +
+                          std::to_string(cut.nearM) + ".." + std::to_string(cut.farM) + " m, " +
+                          (cut.box ? "inside the box, " : "") + "at least " + std::to_string(cut.tableClearanceM) +
+                          " m above the table)");
+  v.centre = bounds.center();
+  const Eigen::Vector3d eye = cam.worldFromCamera.translation();
+  const Eigen::Vector3d toCamera = (eye - v.centre).normalized();
+  v.direction = {std::asin(std::clamp(toCamera.z(), -1.0, 1.0)) * 180.0 / M_PI,
+                 wrapLongitudeDeg(std::atan2(toCamera.y(), toCamera.x()) * 180.0 / M_PI)};
+  const Eigen::Matrix3d viewFromWorld = viewRotation(v.direction).transpose();
+  v.points.reserve(world.size());
+  for (const auto& p : world) v.points.push_back(viewFromWorld * (p - eye));
+  return v;
+}
+
+ApproachEstimate estimateFromFrame(const AffordanceMap& map, const FrameView& view, const ApproachMethod& method) {
+  if (!method.extraViews.empty())
+    throw InvalidArgument("one depth frame gives one view: the method's extra views (after hand motions) cannot be taken from it");
+  std::vector<ViewObservation> views{observation(shapeContextOfPoints(view.points, map.meta.feature), 0, method)};
+  EstimatorParams ep = method.estimator;
+  ep.knownLatDeg = view.direction.latDeg;  // the sensor's elevation above the table, from its pose
+  return estimateApproach(map, views, ep);
+}
+
+}  // namespace semgrasp

@@ -1,0 +1,40 @@
+#pragma once
+// Step 2 from a sensor's depth frame (depth_frame.h) instead of a rendered view: the object's
+// points are cut out of the frame, turned into the map's view frame and described by the shape
+// context of points, then matched against the map as a rendered view would be.
+//
+// The points are used directly, not reprojected into the map's camera. The feature needs only
+// 3-D points in a camera frame, and only the rotation differs between the sensor's frame and the
+// map's convention (z toward the object's centre, x along the latitude line): a rotation about
+// the sensor's own optical centre is exact, needs no resampling, and makes no holes. The sensor's
+// distance and field of view are left as they are: d, alpha and beta are normalised per view.
+#include <limits>
+#include <optional>
+
+#include "core/map/view_estimate.h"
+#include "core/render/depth_frame.h"
+
+namespace semgrasp {
+
+struct FrameCut {
+  double nearM = 0.0;  // depth range kept (camera z, metres)
+  double farM = std::numeric_limits<double>::infinity();
+  std::optional<Eigen::AlignedBox3d> box;  // kept points lie in this box (table frame), when given
+  double tableClearanceM = 0.005;          // points less than this above the table plane z = 0 are the table's
+};
+
+struct FrameView {
+  std::vector<Eigen::Vector3d> points;  // the object's points in the map's view frame (camera at the origin)
+  ViewDirection direction;              // world: from the points' centre toward the camera
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // world: the centre of the points' bounding box
+  size_t readings = 0;                  // pixels with a depth
+};
+
+// Throws InvalidArgument naming the cut when it keeps no point.
+FrameView cutOutObject(const DepthFrame& frame, const FrameCut& cut);
+
+// The estimate from one frame's view; the gravity prior takes the view's elevation. A method's
+// extra views need hand motions a single frame does not have: they are refused.
+ApproachEstimate estimateFromFrame(const AffordanceMap& map, const FrameView& view, const ApproachMethod& method);
+
+}  // namespace semgrasp
