@@ -74,7 +74,12 @@ std::vector<float> readDepthPng16(const std::string& path, double metresPerUnit,
     throw FileError(path, std::string("is a ") + (sixteen ? "16" : "8") + "-bit " + (grey ? "grey" : "colour") +
                               " PNG; a depth frame is a 16-bit grey PNG of depth units (0 = no reading)");
   }
-  refuseNonLinearEncoding(bytes, path);
+  try {
+    refuseNonLinearEncoding(bytes, path);
+  } catch (...) {
+    png_image_free(&img);  // begun reads hold libpng's state until freed
+    throw;
+  }
   img.format = PNG_FORMAT_LINEAR_Y;
   std::vector<uint16_t> units(static_cast<size_t>(img.width) * img.height);
   if (!png_image_finish_read(&img, nullptr, units.data(), 0, nullptr))
