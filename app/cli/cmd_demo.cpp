@@ -62,6 +62,10 @@ std::string approachRow(const AffordanceMap& map, const ObjectModel& source, con
     }
     std::snprintf(buf, sizeof buf, " | %5.1f %5.1f %6.2f", 100 * r.within10, 100 * r.within20, r.msPerQuery);
     line += buf;
+    if (r.symmetryOrder > 1) {  // a symmetric target's turned views are as right as its own
+      std::snprintf(buf, sizeof buf, " (up to its symmetry: %.1f %.1f)", 100 * r.upToSymmetry.within10, 100 * r.upToSymmetry.within20);
+      line += buf;
+    }
     nlohmann::json row = toJson(r, false);
     row["class"] = source.info.objectClass;
     row["source"] = source.info.name;

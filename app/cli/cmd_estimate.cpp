@@ -2,12 +2,13 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
+#include "app/cli/frame_io.h"
 #include "app/cli/output.h"
-#include "app/cli/sweep_io.h"
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
 #include "core/map/frame_estimate.h"
 #include "core/map/map_io.h"
+#include "core/mesh/turn_symmetry.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -28,30 +29,11 @@ void printNeighbours(const AffordanceMap& map, const ApproachEstimate& est) {
   std::printf("\n");
 }
 
-// The cut of --depth-range and --box (depth_frame.h's FrameCut).
-FrameCut frameCut(const Args& args) {
-  FrameCut cut;
-  if (args.has("depth-range")) {
-    const auto [nearM, farM] = args.pair("depth-range");
-    if (!(nearM >= 0.0) || !(farM > nearM)) throw InvalidArgument("--depth-range takes NEAR,FAR in metres with 0 <= NEAR < FAR");
-    cut.nearM = nearM;
-    cut.farM = farM;
-  }
-  if (args.has("box")) {
-    const std::vector<double> b = parseNumberList(args.str("box"), "--box");
-    if (b.size() != 6 || !(b[0] < b[3] && b[1] < b[4] && b[2] < b[5]))
-      throw InvalidArgument("--box takes X0,Y0,Z0,X1,Y1,Z1 in metres (table frame), each minimum below its maximum");
-    cut.box = Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
-  }
-  return cut;
-}
-
 // --depth: step 2 from a sensor's frame, with no target to render and no truth to compare with.
 int runFrame(const Args& args, const AffordanceMap& map) {
   const std::string png = args.required("depth"), camera = args.required("camera");
-  const double scale = args.number("depth-scale", kMillimetre);
-  const DepthFrame frame = loadDepthFrame(png, camera, scale);
-  const FrameView view = cutOutObject(frame, frameCut(args));
+  const DepthFrame frame = frameFrom(args);
+  const FrameView view = cutOutObject(frame, frameCutFrom(args, frame));
   const ApproachEvalParams params = approachParams(args, map);
   const ApproachEstimate est = estimateFromFrame(map, view, params);
   const double headingDeg = wrapLongitudeDeg(view.direction.lonDeg - est.direction.lonDeg);
@@ -99,10 +81,14 @@ int run(const Args& args) {
     saveDepthPng(withSensorNoise(renderView(*renderer, posed, world, map.meta.camera), params.noise, 0), args.str("depth-png"));
   const ViewDirection truth{lat, wrapLongitudeDeg(lon - params.yawDeg)};
   const double err = angleBetweenDeg(truth.unit(), est.direction.unit());
+  const int order = turnSymmetryOrder(target.mesh);
+  const double errSym = angleUpToTurnsDeg(est.direction.unit(), truth.unit(), order);
   std::printf("target %s (yaw %g deg) viewed from lat %g lon %g; map of %s; %s\n", target.info.name.c_str(),
               params.yawDeg, lat, lon, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());
   std::printf("  estimate  lat %6.1f lon %6.1f\n  truth     lat %6.1f lon %6.1f (target frame)\n  error     %.1f deg  (%.2f ms)\n",
               est.direction.latDeg, est.direction.lonDeg, truth.latDeg, truth.lonDeg, err, queryMs);
+  if (order > 1)
+    std::printf("  error up to the target's symmetry (%d turns about the vertical map it onto itself): %.1f deg\n", order, errSym);
   printNeighbours(map, est);
   if (args.has("json")) {
     const nlohmann::json nb = neighboursJson(map, est);
@@ -113,6 +99,8 @@ int run(const Args& args) {
                                  {"estimate", {{"lat_deg", est.direction.latDeg}, {"lon_deg", est.direction.lonDeg}}},
                                  {"truth", {{"lat_deg", truth.latDeg}, {"lon_deg", truth.lonDeg}}},
                                  {"error_deg", err},
+                                 {"symmetry_order", order},
+                                 {"error_up_to_symmetry_deg", errSym},
                                  {"neighbours", nb},
                                  {"chosen", est.chosen},
                                  {"ms", queryMs}});
@@ -130,13 +118,7 @@ SEMGRASP_COMMAND(CommandInfo{
       Options{{"depth-png", "PNG", "", "the depth view as a picture"},
               {"json", "FILE", "", "write the estimate, the truth and the neighbours as JSON"},
               modelsOption()}},
-     {Options{{"map", "MAP", "", "the source object's map", true},
-              {"depth", "FRAME.png", "", "a depth frame: 16-bit grey PNG of depth units, 0 = no reading", true},
-              {"camera", "CAMERA.json", "", "its camera: intrinsics and pose in the table frame", true},
-              {"depth-scale", "M", "0.001", "metres per depth unit (0.001: millimetres, as Kinect, RealSense and TUM)"},
-              {"depth-range", "NEAR,FAR", "", "keep only depths in this range (metres)"},
-              {"box", "X0,Y0,Z0,X1,Y1,Z1", "", "keep only points in this box (metres, table frame)"}} +
-          approachOptions() + Options{{"json", "FILE", "", "write the estimate and the neighbours as JSON"}},
+     {Options{{"map", "MAP", "", "the source object's map", true}} + frameOptions() + approachOptions() + Options{{"json", "FILE", "", "write the estimate and the neighbours as JSON"}},
       "", "--depth", ""}},
     "--yaw turns the target about +z before viewing; truth and error are in the target's own frame.\n"
     "--extra-views adds views after known hand motions (orbit about the vertical by dlon, or dlat).\n"

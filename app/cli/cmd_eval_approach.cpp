@@ -45,6 +45,13 @@ int run(const Args& args) {
               100 * r.within10, 100 * r.within20, r.meanErrorDeg);
   std::printf("  error histogram (10 deg brackets):");
   for (const int h : r.histogram) std::printf(" %d", h);
+  if (r.symmetryOrder > 1)
+    std::printf("\n  up to the target's symmetry (it looks the same after a %s about the vertical: %d correct "
+                "directions): %.1f %% under 10 deg, %.1f %% under 20 deg, mean error %.1f deg",
+                r.symmetryOrder == 2 ? "half turn" : ("turn of 360/" + std::to_string(r.symmetryOrder) + " deg").c_str(), r.symmetryOrder,
+                100 * r.upToSymmetry.within10, 100 * r.upToSymmetry.within20, r.upToSymmetry.meanErrorDeg);
+  else
+    std::printf("\n  the target has no turn symmetry about the vertical: the plain error is the only one");
   std::printf("\n  %.3f ms per query (feature + search + vote), %.3f ms per depth view, %.1f s total\n", r.msPerQuery,
               r.msPerRender, r.seconds);
   if (args.has("plot")) {
@@ -80,7 +87,7 @@ SEMGRASP_COMMAND(CommandInfo{
               threadsOption(),
               modelsOption()}}},
     "Error = angle between the estimated and the true approach direction in the target's frame.\n"
-    "--method: paper (default), weighted, multiview, gravity, multiview+gravity, orbit (see README).",
+    "--method: paper (default), weighted, multiview, gravity, multiview+gravity, three-views, orbit (docs/method.md).",
     run});
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/cli/commands.h"
+#include "app/cli/frame_io.h"
 #include "app/cli/grasp_io.h"
 #include "app/cli/output.h"
 #include "app/cli/plan_io.h"
@@ -26,8 +27,10 @@ int run(const Args& args) {
   adoptMapClass(target, map);
   const std::string task = args.required("task");
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
+  const bool fromFrame = args.form() == "--depth";
+  const std::string method = args.str("method", fromFrame ? kFramePlanMethod : kDefaultPlanMethod);
   PlannerParams p;
-  p.estimator = approachMethod(args.str("method", kDefaultPlanMethod), map.meta.sphere.stepDeg);
+  p.estimator = approachMethod(method, map.meta.sphere.stepDeg);
   p.seed = static_cast<uint64_t>(args.integer("seed", 1));
   p.top = args.integer("top", 2);
   p.iterations = args.integer("iterations", p.iterations);
@@ -40,12 +43,22 @@ int run(const Args& args) {
   p.table = !args.flag("no-table");
   p.grasp = graspEvalParams(args);
   readMarginOptions(args, p);
-  if (args.has("initial")) {
+  if (!fromFrame && args.has("initial")) {
     const auto [lat, lon] = args.pair("initial");
     p.initial = {lat, lon};
   }
+  nlohmann::json frameDoc;
+  if (fromFrame) {  // step 2 from the sensor's frame: its view direction is where the hand starts
+    const DepthFrame frame = frameFrom(args);
+    const FrameView view = cutOutObject(frame, frameCutFrom(args, frame));
+    p.initial = view.direction;
+    p.givenEstimate = estimateFromFrame(map, view, p.estimator);
+    frameDoc = {{"depth", args.str("depth")}, {"camera", args.str("camera")}, {"readings", view.readings}, {"kept", view.points.size()},
+                {"view", {{"lat_deg", view.direction.latDeg}, {"lon_deg", view.direction.lonDeg}}}};
+    std::printf("step 2 from %s: %zu of %zu pixels with a depth kept, seen from lat %.1f lon %.1f (table frame)\n",
+                args.str("depth").c_str(), view.points.size(), view.readings, view.direction.latDeg, view.direction.lonDeg);
+  }
   const double yaw = args.number("yaw", 0.0);
-  const std::string method = args.str("method", kDefaultPlanMethod);
   const PriorChoice prior = partPriorFor(map, target, yaw, args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : "source",
                                          modelsDirFrom(args));
   // Opened first: a database that cannot take the grasps is refused before minutes of planning.
@@ -61,25 +74,34 @@ int run(const Args& args) {
     const int64_t plan = db->insertPlan(rep.rows);
     std::printf("  stored %zu grasps as plan %lld in %s\n", rep.rows.size(), static_cast<long long>(plan), args.str("db").c_str());
   }
-  if (args.has("json")) writeJson(args.str("json"), nlohmann::json::parse(rep.json));
+  if (args.has("json")) {
+    nlohmann::json j = nlohmann::json::parse(rep.json);
+    if (fromFrame) j["depth_frame"] = frameDoc;
+    writeJson(args.str("json"), j);
+  }
   return 0;
 }
 
-Options planOptions() {
+// With a frame, step 2 comes from it: no initial direction to render from, a one-view method.
+Options planOptions(bool fromFrame) {
   const PlannerParams p;
+  Options start = fromFrame ? frameOptions()
+                            : Options{{"initial", "LAT,LON", numberText(p.initial.latDeg) + "," + numberText(p.initial.lonDeg),
+                                       "the hand's arbitrary initial direction (degrees, world frame)"}};
   return Options{{"map", "MAP", "", "the source object's map, holding the exemplar grasps (build-map, author)", true},
-                 {"target", "OBJECT", "", "the object to plan on", true},
+                 {"target", "OBJECT", "", fromFrame ? "the object to plan on: the one the frame shows" : "the object to plan on", true},
                  {"task", "LABEL", "", "the task: a label of the map's exemplars", true},
-                 {"yaw", "DEG", "0", "turn of the target about +z"},
+                 {"yaw", "DEG", "0", fromFrame ? "turn of the target about +z, as the frame shows it" : "turn of the target about +z"},
                  {"top", "N", "2", "grasps reported"},
-                 {"seed", "N", "1", "seed of the sampling and annealing"},
-                 {"initial", "LAT,LON", numberText(p.initial.latDeg) + "," + numberText(p.initial.lonDeg),
-                  "the hand's arbitrary initial direction (degrees, world frame)"},
-                 {"iterations", "N", std::to_string(p.iterations), "annealing iterations per chain, shared by the exemplars"},
+                 {"seed", "N", "1", "seed of the sampling and annealing"}} +
+         start +
+         Options{{"iterations", "N", std::to_string(p.iterations), "annealing iterations per chain, shared by the exemplars"},
                  {"chains", "N", std::to_string(p.chains), "annealing chains"},
                  {"samples", "N", std::to_string(p.samples), "sampled pre-grasps at most, shared by the exemplars"},
                  {"threads", "N", std::to_string(p.threads), "worker threads; 0: all cores"},
-                 {"method", "NAME", kDefaultPlanMethod, "the approach estimator (as eval-approach --method)"},
+                 {"method", "NAME", fromFrame ? kFramePlanMethod : kDefaultPlanMethod,
+                  fromFrame ? "the approach estimator: a one-view method (as eval-approach --method)"
+                            : "the approach estimator (as eval-approach --method)"},
                  {"alpha", "M_PER_RAD", numberText(p.alpha), "eq. 1 joint weight, metres per radian"},
                  {"offset-weight", "W", numberText(p.offsetWeight), "annealing energy per squared wrist offset (over its range)"},
                  {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"}} +
@@ -97,10 +119,12 @@ Options planOptions() {
 
 SEMGRASP_COMMAND(CommandInfo{
     "plan", "plan semantic grasps on a target: exemplar, approach estimate, local search, ranking by parts and eq. 1",
-    {{planOptions()}},
+    {{planOptions(false)}, {planOptions(true), "", "--depth", ""}},
     "--target: a bundled name, an object folder, an object.json or a bare mesh (a bare mesh takes the map's class;\n"
     "its task fit is then reported as not checkable). The planner reads the source's part regions carried over to\n"
-    "the target (the default), the target's own (--target-parts), or none (--no-parts).",
+    "the target (the default), the target's own (--target-parts), or none (--no-parts).\n"
+    "--depth: step 2 from a sensor's frame (as estimate --depth) instead of a rendered view; the hand starts from the\n"
+    "frame's view direction, and the grasps are still closed on --target, which must be what the frame shows.",
     run});
 
 }  // namespace

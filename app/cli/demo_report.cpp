@@ -34,13 +34,21 @@ std::string demoReportMarkdown(const nlohmann::json& exemplars, const nlohmann::
           (e.at("ok").get<bool>() ? fixed(e.at("epsilon").get<double>(), 4) : "not authored") + " | " +
           e.at("comment").get<std::string>() + " | " + picture(e) + " |\n";
   if (!approach.empty()) {
-    md += "\n## Approach-direction accuracy\n\n% of trials with an error under 10° and 20°, and ms per query.\n\n"
-          "| source | target | method | yaw | < 10° | < 20° | ms |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& r : approach)
+    md += "\n## Approach-direction accuracy\n\n% of trials with an error under 10° and 20°, and ms per query. A target "
+          "that looks the same after a turn about the vertical has as many correct directions; the last two columns "
+          "judge each estimate against the nearest of them (the same as the plain figures for a target with none).\n\n"
+          "| source | target | method | yaw | < 10° | < 20° | ms | symmetry | < 10°, up to it | < 20°, up to it |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : approach) {
+      const auto& sym = r.at("up_to_symmetry");
+      const int order = r.at("symmetry_order").get<int>();
       md += "| " + r.at("source").get<std::string>() + " | " + r.at("target").get<std::string>() + " | " +
             r.at("method").get<std::string>() + " | " + shortest(r.at("yaw_deg").get<double>()) + " | " +
             fixed(100 * r.at("within_10_deg").get<double>(), 1) + " | " + fixed(100 * r.at("within_20_deg").get<double>(), 1) +
-            " | " + fixed(r.at("ms_per_query").get<double>(), 2) + " |\n";
+            " | " + fixed(r.at("ms_per_query").get<double>(), 2) + " | " + (order > 1 ? std::to_string(order) + " turns" : "none") +
+            " | " + fixed(100 * sym.at("within_10_deg").get<double>(), 1) + " | " + fixed(100 * sym.at("within_20_deg").get<double>(), 1) +
+            " |\n";
+    }
   }
   if (!plan.empty()) {
     md += "\n## Planned semantic grasps (the paper's Table 1)\n\nEach grasp: ε / eq. 1 distance (m) / whether the task "

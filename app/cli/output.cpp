@@ -44,10 +44,18 @@ json toJson(const ApproachEvalResult& r, bool withTrials) {
   json j{{"trials", r.trials.size()},      {"within_10_deg", r.within10}, {"within_20_deg", r.within20},
          {"mean_error_deg", r.meanErrorDeg}, {"histogram", r.histogram},   {"histogram_bracket_deg", 10},
          {"ms_per_query", r.msPerQuery},   {"ms_per_render", r.msPerRender}, {"seconds", r.seconds}};
+  j["symmetry_order"] = r.symmetryOrder;
+  j["up_to_symmetry"] = {{"within_10_deg", r.upToSymmetry.within10},
+                         {"within_20_deg", r.upToSymmetry.within20},
+                         {"mean_error_deg", r.upToSymmetry.meanErrorDeg},
+                         {"histogram", r.upToSymmetry.histogram}};
   if (withTrials) {
     json t = json::array();
     for (const auto& tr : r.trials) {
-      t.push_back({{"truth", {tr.truth.latDeg, tr.truth.lonDeg}}, {"estimate", {tr.estimate.latDeg, tr.estimate.lonDeg}}, {"error_deg", tr.errorDeg}});
+      t.push_back({{"truth", {tr.truth.latDeg, tr.truth.lonDeg}},
+                   {"estimate", {tr.estimate.latDeg, tr.estimate.lonDeg}},
+                   {"error_deg", tr.errorDeg},
+                   {"error_up_to_symmetry_deg", tr.errorUpToSymmetryDeg}});
     }
     j["per_trial"] = t;
   }

@@ -1,5 +1,6 @@
 #include "core/map/approach_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -23,8 +24,13 @@ ApproachEstimate estimateApproach(const AffordanceMap& map, const std::vector<Vi
     }
   }
   if (params.gravityPrior) {
+    // A sensor's elevation falls anywhere, and a coarse map's rings may all lie further from it
+    // than the tolerance: the nearest ring is then kept, as the elevation's best reading.
+    double nearestRing = std::numeric_limits<double>::infinity();
+    for (const auto& e : map.entries) nearestRing = std::min(nearestRing, std::abs(e.direction.latDeg - params.knownLatDeg));
+    const double window = std::max(params.latToleranceDeg, nearestRing) + 1e-9;
     for (size_t i = 0; i < map.size(); ++i) {
-      if (std::abs(map.entries[i].direction.latDeg - params.knownLatDeg) > params.latToleranceDeg + 1e-9) {
+      if (std::abs(map.entries[i].direction.latDeg - params.knownLatDeg) > window) {
         total[i] = std::numeric_limits<double>::infinity();
       }
     }

@@ -28,7 +28,7 @@ struct EstimatorParams {
   bool weightedVote = false;
   bool gravityPrior = false;
   double knownLatDeg = 0;          // with gravityPrior: the camera's elevation the arm reports
-  double latToleranceDeg = 4.0;    // with gravityPrior: entries within this of knownLatDeg
+  double latToleranceDeg = 4.0;    // with gravityPrior: entries within this of knownLatDeg (or the nearest ring's, if further)
 };
 
 struct ApproachEstimate {

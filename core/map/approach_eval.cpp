@@ -8,12 +8,40 @@
 
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
+#include "core/mesh/turn_symmetry.h"
 
 namespace semgrasp {
 namespace {
 using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 }  // namespace
+
+ApproachAccuracy accuracyOf(const std::vector<double>& errorsDeg) {
+  ApproachAccuracy a;
+  a.histogram.assign(18, 0);
+  size_t n10 = 0, n20 = 0;
+  double sum = 0;
+  for (const double e : errorsDeg) {
+    a.histogram[static_cast<size_t>(std::clamp(static_cast<int>(e / 10.0), 0, 17))]++;
+    n10 += e < 10.0 ? 1 : 0;
+    n20 += e < 20.0 ? 1 : 0;
+    sum += e;
+  }
+  const double n = static_cast<double>(std::max<size_t>(1, errorsDeg.size()));
+  a.within10 = static_cast<double>(n10) / n;
+  a.within20 = static_cast<double>(n20) / n;
+  a.meanErrorDeg = sum / n;
+  return a;
+}
+
+double angleUpToTurnsDeg(const Eigen::Vector3d& estimate, const Eigen::Vector3d& truth, int order) {
+  if (order < 1) throw InvalidArgument("approach error: a symmetry's order must be at least 1");
+  double best = 180.0;
+  for (int k = 0; k < order; ++k)
+    best = std::min(best, angleBetweenDeg(estimate, Eigen::AngleAxisd(2.0 * kPi * k / order, Eigen::Vector3d::UnitZ()) * truth));
+  return best;
+}
 
 std::vector<ViewDirection> trialSubset(const std::vector<ViewDirection>& dirs, size_t wanted) {
   size_t nLon = 0;
@@ -82,6 +110,7 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
       phase(0));
 
   ApproachEvalResult res;
+  res.symmetryOrder = turnSymmetryOrder(target.mesh);  // in the target's own frame, where the truth is
   res.trials.resize(dirs.size());
   std::vector<double> qms(dirs.size());
   parallelFor(
@@ -103,22 +132,18 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
         t.truth = {dirs[i].latDeg, wrapLongitudeDeg(dirs[i].lonDeg - params.yawDeg)};  // the world view in the target's frame
         t.estimate = est.direction;
         t.errorDeg = angleBetweenDeg(t.truth.unit(), t.estimate.unit());
+        t.errorUpToSymmetryDeg = angleUpToTurnsDeg(t.estimate.unit(), t.truth.unit(), res.symmetryOrder);
       },
       phase(views.size()));
 
-  res.histogram.assign(18, 0);
-  size_t n10 = 0, n20 = 0;
-  double esum = 0;
+  std::vector<double> plain, upToSymmetry;
   for (const auto& t : res.trials) {
-    res.histogram[static_cast<size_t>(std::min(17, static_cast<int>(t.errorDeg / 10.0)))]++;
-    n10 += t.errorDeg < 10.0 ? 1 : 0;
-    n20 += t.errorDeg < 20.0 ? 1 : 0;
-    esum += t.errorDeg;
+    plain.push_back(t.errorDeg);
+    upToSymmetry.push_back(t.errorUpToSymmetryDeg);
   }
+  static_cast<ApproachAccuracy&>(res) = accuracyOf(plain);
+  res.upToSymmetry = accuracyOf(upToSymmetry);
   const double n = static_cast<double>(std::max<size_t>(1, res.trials.size()));
-  res.within10 = static_cast<double>(n10) / n;
-  res.within20 = static_cast<double>(n20) / n;
-  res.meanErrorDeg = esum / n;
   double qsum = 0, rsum = 0;
   for (const double q : qms) qsum += q;
   for (const double r : renderMs) rsum += r;

@@ -20,18 +20,33 @@ struct ApproachTrial {
   ViewDirection truth;     // in the target's canonical frame
   ViewDirection estimate;  // map entry chosen
   double errorDeg = 0;
+  double errorUpToSymmetryDeg = 0;  // the smallest error to the truth turned by any of the target's symmetries
 };
 
-struct ApproachEvalResult {
-  std::vector<ApproachTrial> trials;
+// How close a set of errors came: their histogram and the shares under 10 and 20 degrees.
+struct ApproachAccuracy {
   std::vector<int> histogram;  // counts per 10-degree bracket [0,10), [10,20), ... [170,180]
   double within10 = 0;         // fractions 0..1 of trials with error < 10 (< 20) degrees
   double within20 = 0;
   double meanErrorDeg = 0;
+};
+ApproachAccuracy accuracyOf(const std::vector<double>& errorsDeg);
+
+// The plain figures are the base; `upToSymmetry` judges each estimate against the truth turned by
+// each symmetry of the target (core/mesh/turn_symmetry.h), where an object that looks the same
+// after a half turn has two correct directions. For a target with none they are the same.
+struct ApproachEvalResult : ApproachAccuracy {
+  std::vector<ApproachTrial> trials;
+  int symmetryOrder = 1;  // the target's turns about the vertical that map it onto itself
+  ApproachAccuracy upToSymmetry;
   double msPerQuery = 0;   // feature + map search + vote, per trial (rendering excluded)
   double msPerRender = 0;  // depth rendering, per view
   double seconds = 0;
 };
+
+// The angle in degrees between an estimated direction and the truth, up to the turns of an
+// order-n symmetry about +z: the smallest over the truth turned by 360 k / n, k = 0 .. n - 1.
+double angleUpToTurnsDeg(const Eigen::Vector3d& estimate, const Eigen::Vector3d& truth, int order);
 
 // About `wanted` of the sampled directions, spread evenly: whole latitude rings when `wanted` is at
 // least one ring (so trials share their orbit views), else every n-th direction.

@@ -5,7 +5,7 @@
 namespace semgrasp {
 
 std::vector<std::string> approachMethodNames() {
-  return {"paper", "weighted", "multiview", "gravity", "multiview+gravity", "orbit"};
+  return {"paper", "weighted", "multiview", "gravity", "multiview+gravity", "three-views", "orbit"};
 }
 
 ApproachMethod approachMethod(const std::string& name, double mapStepDeg) {
@@ -22,8 +22,8 @@ ApproachMethod approachMethod(const std::string& name, double mapStepDeg) {
     p.estimator.gravityPrior = gravity;
     return p;
   }
-  if (name == "orbit") {
-    p.extraViews = parseExtraViews(kOrbitMotions, mapStepDeg);
+  if (name == "orbit" || name == "three-views") {
+    p.extraViews = parseExtraViews(name == "orbit" ? kOrbitMotions : kThreeViewMotions, mapStepDeg);
     p.estimator.gravityPrior = true;
     p.estimator.latToleranceDeg = 8.0;
     return p;

@@ -14,10 +14,13 @@ namespace semgrasp {
 //               four after orbiting the hand by -60, -30, +30, +60 degrees about the vertical axis
 //   "gravity"   one view, candidates restricted to the camera's known elevation (+-4 deg)
 //   "multiview+gravity" both
+//   "three-views" the current view and two after orbiting the hand by 120 and 240 degrees about
+//               the vertical (the fewest views that see every side), gravity prior at +-8 deg
 //   "orbit"     a full circle: twelve views 30 degrees apart about the vertical, with the gravity
 //               prior at +-8 deg (the most views and the widest prior: the hand explores)
 // Unknown names throw InvalidArgument listing the known ones.
 constexpr const char* kMultiViewMotions = "lon:-60,-30,30,60";
+constexpr const char* kThreeViewMotions = "lon:120,240";
 constexpr const char* kOrbitMotions = "lon:-150,-120,-90,-60,-30,30,60,90,120,150,180";
 ApproachMethod approachMethod(const std::string& name, double mapStepDeg);
 std::vector<std::string> approachMethodNames();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/mesh/internal/triangle_samples.h"
+
 namespace semgrasp {
 
 namespace {
@@ -40,11 +42,7 @@ double mirrorAgreement(const TriangleMesh& mesh, const Eigen::Isometry3d& frame,
   };
   // Each projected triangle is sampled at under half a cell, so its whole shadow is marked.
   for (const Eigen::Vector3i& t : mesh.triangles) {
-    const Eigen::Vector2d a = pts[t[0]], b = pts[t[1]], c = pts[t[2]];
-    const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
-    const int n = std::max(1, static_cast<int>(std::ceil(2.0 * longest / cell)));
-    for (int i = 0; i <= n; ++i)
-      for (int j = 0; i + j <= n; ++j) mark(a + (b - a) * (static_cast<double>(i) / n) + (c - a) * (static_cast<double>(j) / n));
+    forEachTriangleSample(pts[t[0]], pts[t[1]], pts[t[2]], cell, mark);
   }
   long on = 0, agree = 0;
   for (int v = 0; v < g.nv; ++v)

@@ -17,6 +17,9 @@ namespace semgrasp {
 // the gravity prior. Its extra renders cost about 30 ms; with it the heading is within 7 degrees on
 // every bundled target (multiview+gravity is off by 45-179 degrees on some).
 inline constexpr const char* kDefaultPlanMethod = "orbit";
+// ... and from one sensor's frame, which has no hand motions for extra views: one view with the
+// gravity prior, the sensor's elevation being known from its pose (docs/method.md, One view).
+inline constexpr const char* kFramePlanMethod = "gravity";
 
 struct PlanReport {
   PlanResult result;

@@ -58,8 +58,12 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   }
   // Step 2: estimate the approach from the initial view, which fixes the heading; the part prior
   // is placed with that heading.
-  auto renderer = makeDepthRenderer(p.estimator.renderer, posedTarget);
-  r.estimate = estimateFromView(map, *renderer, posedTarget, p.initial, p.estimator);
+  if (p.givenEstimate) {
+    r.estimate = *p.givenEstimate;
+  } else {
+    auto renderer = makeDepthRenderer(p.estimator.renderer, posedTarget);
+    r.estimate = estimateFromView(map, *renderer, posedTarget, p.initial, p.estimator);
+  }
   r.headingDeg = wrapLongitudeDeg(p.initial.lonDeg - r.estimate.direction.lonDeg);
   if (!prior.empty()) r.parts = placeParts(prior, posedTarget, r.headingDeg);
   r.partsOnTarget = prior.onTarget && !prior.empty();

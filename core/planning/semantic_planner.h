@@ -28,6 +28,7 @@
 // The planner's coordinate frames: everything in the posed target's world frame (z up, table
 // z = 0); the palm's approach axis is its +z (see hand_model.h).
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ namespace semgrasp {
 struct PlannerParams {
   ViewDirection initial{30.0, 45.0};  // the arbitrary initial hand direction (world, degrees)
   ApproachMethod estimator;           // method for step 2 (default: the paper's)
+  // Step 2 already taken, from a sensor's frame (core/map/frame_estimate.h): used as it is, with
+  // `initial` the frame's view direction (world), instead of rendering the target from `initial`.
+  std::optional<ApproachEstimate> givenEstimate;
   uint64_t seed = 1;
   int chains = 2;                     // annealing chains (independent of the thread count)
   int threads = 0;                    // worker threads; 0: all cores

@@ -91,6 +91,33 @@ std::vector<float> readDepthPng16(const std::string& path, double metresPerUnit,
   return depth;
 }
 
+std::vector<uint8_t> readMaskPng(const std::string& path, int width, int height) {
+  const std::string bytes = readFileBytes(path);
+  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
+    throw FileError(path, "is not a PNG file");
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
+    throw FileError(path, std::string("cannot be read as a PNG: ") + img.message);
+  if (static_cast<int>(img.width) != width || static_cast<int>(img.height) != height) {
+    const std::string size = std::to_string(img.width) + " x " + std::to_string(img.height);
+    png_image_free(&img);
+    throw FileError(path, "is " + size + " pixels; a mask must be the frame's size, " + std::to_string(width) + " x " +
+                              std::to_string(height));
+  }
+  // 16-bit masks are read as stored: conversion to 8 bits would turn a small non-zero value into 0.
+  const bool sixteen = (img.format & PNG_FORMAT_FLAG_LINEAR) != 0;
+  img.format = sixteen ? PNG_FORMAT_LINEAR_Y : PNG_FORMAT_GRAY;
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  std::vector<uint16_t> wide(sixteen ? n : 0);
+  std::vector<uint8_t> mask(n);
+  const png_color black{0, 0, 0};  // a transparent pixel is composed onto black: not the object
+  if (!png_image_finish_read(&img, &black, sixteen ? static_cast<void*>(wide.data()) : static_cast<void*>(mask.data()), 0, nullptr))
+    throw FileError(path, std::string("is damaged or truncated: ") + img.message);
+  for (size_t i = 0; i < wide.size(); ++i) mask[i] = wide[i] != 0 ? 1 : 0;
+  return mask;
+}
+
 void writeDepthPng16(const std::string& path, int width, int height, const std::vector<float>& depthM, double metresPerUnit) {
   if (!(metresPerUnit > 0.0) || !std::isfinite(metresPerUnit)) throw InvalidArgument("the depth scale must be a positive number of metres per unit");
   if (width < 1 || height < 1 || depthM.size() != static_cast<size_t>(width) * static_cast<size_t>(height))

@@ -4,6 +4,7 @@
 // no reading) beside a camera file holding the pinhole intrinsics and the camera's pose in the
 // table frame (z up). The camera frame is Camera's (camera.h): x right, y down, z the depth axis.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ constexpr double kMillimetre = 0.001;  // metres per depth unit of a Kinect, Rea
 // naming the file for what is not one: not a PNG, truncated, 8-bit, colour, or with a gamma chunk
 // other than linear (libpng would rescale its values).
 std::vector<float> readDepthPng16(const std::string& path, double metresPerUnit, int* width, int* height);
+
+// A mask of the frame's object: a PNG of `width` x `height` pixels (grey or colour, 8 or 16 bits),
+// a non-zero value (after conversion to grey, transparent pixels as black) marking the object.
+// Returns one byte per pixel, row-major, non-zero for the object. Throws FileError naming the file
+// for what is not a PNG, a damaged one, or one of another size than the frame.
+std::vector<uint8_t> readMaskPng(const std::string& path, int width, int height);
 
 // Writes depth (metres) as a 16-bit grey PNG of `metresPerUnit` units, atomically. Throws
 // InvalidArgument for a negative or non-finite depth, or one beyond 65535 units.

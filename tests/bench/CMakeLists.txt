@@ -27,3 +27,9 @@ if(SEMGRASP_BUILD_GUI)
   target_link_libraries(semgrasp_gui_bench PRIVATE semgrasp_gui benchmark::benchmark Qt6::Test)
   semgrasp_warnings(semgrasp_gui_bench)
 endif()
+
+# One view with surface normals beside the shape context, as the paper's Discussion suggests
+# (semgrasp_normals_experiment MAP TARGET; docs/method.md, Error up to symmetry, and fewer views).
+add_executable(semgrasp_normals_experiment normals_experiment.cpp)
+target_link_libraries(semgrasp_normals_experiment PRIVATE semgrasp_core)
+semgrasp_warnings(semgrasp_normals_experiment)

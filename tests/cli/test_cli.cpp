@@ -81,6 +81,29 @@ TEST_F(Cli, EvalApproachWritesTheKeysScriptsUse) {
   EXPECT_EQ(sum, 9 * 36);
   const std::string png = readFileBytes(plot);
   EXPECT_EQ(png.substr(1, 3), "PNG");
+  // A mug has no turn symmetry (its handle): the figures up to it are the plain ones.
+  EXPECT_EQ(j.at("symmetry_order").get<int>(), 1);
+  EXPECT_DOUBLE_EQ(j.at("up_to_symmetry").at("within_10_deg").get<double>(), w10);
+  EXPECT_DOUBLE_EQ(j.at("up_to_symmetry").at("within_20_deg").get<double>(), w20);
+}
+
+TEST_F(Cli, EvalApproachJudgesASymmetricTargetUpToItsHalfTurn) {
+  // A bar on two posts seen from lon and lon + 180 looks the same: on its own map, with one
+  // neighbour, every estimate is an exact view of it, but half of them are the turned twin.
+  const std::string map = dir_ + "/bar.sgmap", out = dir_ + "/bar_eval.json";
+  ASSERT_EQ(runSemgrasp(with({"build-map", "handle_bar", "-o", map}, kCoarse)), 0);
+  ASSERT_EQ(runSemgrasp({"eval-approach", "--map", map, "--target", "handle_bar", "--k", "1", "--json", out, "--per-trial", "yes"}), 0);
+  const json j = readJson(out);
+  EXPECT_EQ(j.at("symmetry_order").get<int>(), 2);
+  EXPECT_DOUBLE_EQ(j.at("up_to_symmetry").at("within_10_deg").get<double>(), 1.0);
+  EXPECT_LT(j.at("within_10_deg").get<double>(), 0.9);
+  int twins = 0;
+  for (const auto& t : j.at("per_trial")) {
+    const double plain = t.at("error_deg").get<double>(), sym = t.at("error_up_to_symmetry_deg").get<double>();
+    EXPECT_LE(sym, plain + 1e-9);
+    twins += plain > 150.0 && sym < 1e-6;
+  }
+  EXPECT_GT(twins, 0);
 }
 
 TEST_F(Cli, BadInputFailsWithAClearMessageAndNonZeroExit) {

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <set>
 
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/image_png.h"
 #include "core/features/shape_context.h"
 #include "core/map/frame_estimate.h"
 #include "core/map/map_io.h"
@@ -109,6 +111,85 @@ TEST_F(DepthFrameCli, TheTableInTheFrameIsCutAway) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("keeps no point"), std::string::npos) << e.what();
   }
+}
+
+// A cluttered table: a box stands beside the mug in the frame. Its points change the feature; a
+// mask of the mug's pixels (an 8-bit picture, as a segmenter writes one) cuts it away again.
+TEST_F(DepthFrameCli, AMaskCutsTheObjectOutOfAClutteredFrame) {
+  const AffordanceMap map = loadMap(*map_);
+  const ObjectModel mug = loadObject("mujoco_mug", test::modelsDir());
+  auto renderer = makeEmbreeRenderer(mug.mesh);
+  const DepthFrame bare = frameOfView(renderView(*renderer, mug.mesh, {30.0, 200.0}, map.meta.camera));
+  const SensorCamera& c = bare.camera;
+  DepthFrame cluttered = bare;
+  RgbImage maskImage(c.width, c.height);
+  float nearest = 1e9f;
+  for (const float z : bare.depthM)
+    if (z > 0.0f) nearest = std::min(nearest, z);
+  size_t clutter = 0;
+  for (int v = 0; v < c.height; ++v)
+    for (int u = 0; u < c.width; ++u) {
+      float& z = cluttered.depthM[static_cast<size_t>(v) * c.width + u];
+      if (z > 0.0f) {
+        maskImage.set(u, v, 255, 255, 255);
+      } else if (u < c.width / 5 && v > c.height / 3) {  // the box: a face at the mug's nearest depth, off to one side
+        z = nearest;
+        ++clutter;
+      }
+    }
+  ASSERT_GT(clutter, 200u);
+  const std::string png = *dir_ + "/cl.png", cam = *dir_ + "/cl.json", mask = *dir_ + "/mask.png", clean = *dir_ + "/clean.png";
+  writeDepthPng16(png, c.width, c.height, cluttered.depthM, kMillimetre);
+  writeDepthPng16(clean, c.width, c.height, bare.depthM, kMillimetre);
+  writeSensorCamera(cam, c);
+  maskImage.savePng(mask);
+  const std::string a = *dir_ + "/ma.json", b = *dir_ + "/mb.json", d = *dir_ + "/md.json";
+  ASSERT_EQ(cli::runSemgrasp({"estimate", "--map", *map_, "--depth", clean, "--camera", cam, "--json", a}), 0);
+  ASSERT_EQ(cli::runSemgrasp({"estimate", "--map", *map_, "--depth", png, "--camera", cam, "--mask", mask, "--json", b}), 0);
+  ASSERT_EQ(cli::runSemgrasp({"estimate", "--map", *map_, "--depth", png, "--camera", cam, "--json", d}), 0);
+  const json alone = json::parse(readFileBytes(a)), masked = json::parse(readFileBytes(b)), spoiled = json::parse(readFileBytes(d));
+  EXPECT_EQ(masked.at("kept"), alone.at("kept"));
+  EXPECT_EQ(masked.at("estimate"), alone.at("estimate"));
+  EXPECT_EQ(neighbourSet(masked), neighbourSet(alone));
+  EXPECT_GT(spoiled.at("kept").get<size_t>(), alone.at("kept").get<size_t>() + 200) << "without the mask the box is kept";
+  // A mask of another size, one that marks nothing, and a file that is not a PNG are refused.
+  RgbImage(c.width / 2, c.height).savePng(*dir_ + "/half.png");
+  RgbImage(c.width, c.height).savePng(*dir_ + "/black.png");
+  EXPECT_TRUE(test::refused({"estimate", "--map", *map_, "--depth", png, "--camera", cam, "--mask", *dir_ + "/half.png"}, cli::kExitInput,
+                            *dir_ + "/half.png: is " + std::to_string(c.width / 2) + " x "));
+  EXPECT_TRUE(test::refused({"estimate", "--map", *map_, "--depth", png, "--camera", cam, "--mask", *dir_ + "/black.png"}, cli::kExitInput,
+                            "inside the mask"));
+  EXPECT_TRUE(test::refused({"estimate", "--map", *map_, "--depth", png, "--camera", cam, "--mask", cam}, cli::kExitInput,
+                            cam + ": is not a PNG file"));
+}
+
+// A sensor four times further away than the map's camera sees a flatter perspective; its points
+// are moved along the view axis to the map's distance. At the map's own distance they stay.
+TEST_F(DepthFrameCli, AFarSensorsPointsAreSeenFromTheMapsDistance) {
+  const AffordanceMap map = loadMap(*map_);
+  const ObjectModel mug = loadObject("mujoco_mug", test::modelsDir());
+  auto renderer = makeEmbreeRenderer(mug.mesh);
+  const ViewDirection dir{30.0, 120.0};
+  const FrameView near = cutOutObject(frameOfView(renderView(*renderer, mug.mesh, dir, map.meta.camera)), {});
+  EXPECT_EQ(atMapDistance(near, map.meta.camera), near.points);
+  const Eigen::AlignedBox3d box = mug.mesh.bounds();
+  const Eigen::AlignedBox3d wide(box.center() - 2.0 * box.sizes(), box.center() + 2.0 * box.sizes());
+  CameraParams fine = map.meta.camera;
+  fine.width = fine.height = 512;  // as many pixels on the mug as the map's view has
+  const FrameView far = cutOutObject(frameOfView(renderer->render(viewCamera(wide, dir, fine))), {});
+  auto meanDepth = [](const std::vector<Eigen::Vector3d>& pts) {
+    double z = 0;
+    for (const auto& p : pts) z += p.z();
+    return z / static_cast<double>(pts.size());
+  };
+  const std::vector<Eigen::Vector3d> moved = atMapDistance(far, map.meta.camera);
+  EXPECT_GT(meanDepth(far.points), 2.5 * meanDepth(near.points));
+  EXPECT_NEAR(meanDepth(moved), meanDepth(near.points), 0.1 * meanDepth(near.points));
+  // Moved, the far view's feature is nearer the map's own view than as seen.
+  const Feature own = shapeContextOfPoints(near.points, map.meta.feature), seen = shapeContextOfPoints(far.points, map.meta.feature),
+                fixed = shapeContextOfPoints(moved, map.meta.feature);
+  EXPECT_LT(chi2Distance(fixed.data(), own.data(), static_cast<int>(own.size())),
+            chi2Distance(seen.data(), own.data(), static_cast<int>(own.size())));
 }
 
 TEST_F(DepthFrameCli, RefusesWhatIsNotAFrameOrAUsableCut) {

@@ -98,6 +98,31 @@ TEST_F(PlanCli, StepTwoRecoversTheHeadingOfATurnedTarget) {
   EXPECT_GT(j.at("grasps")[0].at("epsilon").get<double>(), 0.0);
 }
 
+// Step 2 from a sensor's frame: a frame of the turned target, written as a camera would, gives
+// the heading and the grasps; the hand starts from the frame's own direction.
+TEST_F(PlanCli, StepTwoFromADepthFrame) {
+  const std::string png = dir_ + "/frame_depth.png", cam = dir_ + "/frame_camera.json";
+  ASSERT_EQ(runSemgrasp({"render", "--object", "ycb_025_mug", "--view", "30,60", "--yaw", "90", "--resolution", "64", "-o",
+                         dir_ + "/frame_view.png", "--depth-raw", png, "--camera-out", cam}),
+            0);
+  const json j = plan("frame", {"--yaw", "90", "--depth", png, "--camera", cam});
+  const json& est = j.at("estimate");
+  EXPECT_LT(std::abs(std::remainder(est.at("heading_deg").get<double>() - 90.0, 360.0)), 15.0) << est.dump();
+  EXPECT_NEAR(est.at("initial").at("lat_deg").get<double>(), 30.0, 5.0);  // the frame's view, not --initial's default
+  EXPECT_NEAR(std::remainder(est.at("initial").at("lon_deg").get<double>() - 60.0, 360.0), 0.0, 5.0);
+  EXPECT_GT(j.at("depth_frame").at("kept").get<int>(), 100);
+  EXPECT_EQ(est.at("method").get<std::string>(), "gravity") << "one frame is one view";
+  ASSERT_GE(j.at("grasps").size(), 1u);
+  EXPECT_GT(j.at("grasps")[0].at("epsilon").get<double>(), 0.0);
+  // A frame has no hand motions for extra views, and no initial direction to render from.
+  EXPECT_TRUE(test::refused({"plan", "--map", map_, "--target", "ycb_025_mug", "--task", "pour-water", "--depth", png, "--camera", cam,
+                             "--method", "orbit"},
+                            cli::kExitInput, "extra views"));
+  EXPECT_TRUE(test::refused({"plan", "--map", map_, "--target", "ycb_025_mug", "--task", "pour-water", "--depth", png, "--camera", cam,
+                             "--initial", "30,45"},
+                            cli::kExitUsage, "--initial"));
+}
+
 // Two `semgrasp plan` processes write one database file at the same time: both plans are kept
 // whole (each is one transaction; the second writer waits for the first).
 TEST_F(PlanCli, TwoPlanProcessesShareOneDatabase) {

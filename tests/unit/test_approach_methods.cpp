@@ -28,6 +28,13 @@ TEST(ApproachMethods, PresetsAreWhatTheREADMESays) {
   EXPECT_TRUE(both.estimator.gravityPrior);
   EXPECT_DOUBLE_EQ(both.estimator.latToleranceDeg, 4.0);
 
+  const ApproachMethod three = approachMethod("three-views", 2.0);
+  ASSERT_EQ(three.extraViews.size(), 2u);  // the first view and two more, a third of a turn apart
+  EXPECT_EQ(three.extraViews[0], std::make_pair(0, 60));
+  EXPECT_EQ(three.extraViews[1], std::make_pair(0, 120));
+  EXPECT_TRUE(three.estimator.gravityPrior);
+  EXPECT_DOUBLE_EQ(three.estimator.latToleranceDeg, 8.0);
+
   const ApproachMethod orbit = approachMethod("orbit", 2.0);
   EXPECT_EQ(orbit.extraViews.size(), 11u);  // twelve views, 30 deg apart, around the object
   EXPECT_TRUE(orbit.estimator.gravityPrior);

@@ -83,6 +83,24 @@ TEST(ApproachEval, TheSourceItselfIsRecognisedFromEveryView) {
   EXPECT_EQ(total, static_cast<int>(r.trials.size()));
 }
 
+TEST(ApproachEstimator, TheGravityPriorKeepsTheNearestRingWhenNoneIsWithinItsTolerance) {
+  // A sensor's elevation of 35 deg on a map with rings every 10 deg: no ring within +-4 deg, so
+  // the nearest (lat 30 or 40) is kept rather than refusing; the estimate lies on one of them.
+  const ObjectModel o = lShape();
+  const AffordanceMap m = buildMap(o, coarse());
+  auto renderer = makeEmbreeRenderer(o.mesh);
+  const DepthImage view = renderView(*renderer, o.mesh, {35.0, 50.0}, m.meta.camera);
+  EstimatorParams ep;
+  ep.gravityPrior = true;
+  ep.knownLatDeg = 34.0;
+  const ApproachEstimate est = estimateApproach(m, {{shapeContext(view, m.meta.feature)}}, ep);
+  EXPECT_DOUBLE_EQ(est.direction.latDeg, 30.0);  // 34 is nearer 30 than 40
+  for (const auto& n : est.neighbours) EXPECT_DOUBLE_EQ(m.entries[n.entry].direction.latDeg, 30.0);
+  ep.knownLatDeg = 60.0;  // on a ring, the tolerance is as before: nothing beyond +-4 deg
+  for (const auto& n : estimateApproach(m, {{shapeContext(view, m.meta.feature)}}, ep).neighbours)
+    EXPECT_DOUBLE_EQ(m.entries[n.entry].direction.latDeg, 60.0);
+}
+
 TEST(ApproachEval, YawedTargetIsMeasuredInItsOwnFrame) {
   // Turning the target by a multiple of the step keeps every view on the grid: the estimate of
   // world view (lat, lon) must be the entry (lat, lon - yaw) of the unturned map.

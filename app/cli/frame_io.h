@@ -1,0 +1,19 @@
+#pragma once
+// A sensor's depth frame on the command line, as estimate --depth and plan --depth read it: the
+// frame, its camera file and the cut that keeps the object (core/map/frame_estimate.h).
+#include "app/cli/args.h"
+#include "app/cli/options.h"
+#include "core/map/frame_estimate.h"
+
+namespace semgrasp::cli {
+
+// --depth --camera --depth-scale --depth-range --box --mask; --depth and --camera are required.
+Options frameOptions();
+
+// The frame of --depth and --camera at --depth-scale.
+DepthFrame frameFrom(const Args& args);
+
+// The cut of --depth-range, --box and --mask (a mask of the frame's size).
+FrameCut frameCutFrom(const Args& args, const DepthFrame& frame);
+
+}  // namespace semgrasp::cli

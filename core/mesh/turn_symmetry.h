@@ -1,0 +1,29 @@
+#pragma once
+// Whether an object looks the same after a turn about the vertical: a bar on two posts after a
+// half turn, a can after any turn. Such an object has several correct approach directions (the
+// truth turned by each symmetry), so an approach estimate is also judged up to them.
+// The axis is the vertical through the surface's centroid; the table (z = 0) allows no other.
+#include <Eigen/Geometry>
+
+#include "core/mesh/triangle_mesh.h"
+
+namespace semgrasp {
+
+// The share of the surface's grid cells whose image under a turn by `angleRad` about the vertical
+// through the surface's centroid is also surface, within two cells; 1 for an object
+// that turn maps onto itself. Each vertex is taken as `frame * v`. The grid has 48 cells along the
+// box's longest side.
+double turnAgreement(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, double angleRad);
+
+// An agreement at or above this is a symmetry. A mug's handle is a few per cent of its surface
+// and its body turns onto itself, so the bar is high: the bundled mugs' turns leave 0.84-0.95
+// (tests/unit/test_turn_symmetry.cpp), while a symmetric shape's slanted faces reach 1.
+constexpr double kTurnSymmetric = 0.98;
+
+// The largest n in 2..maxOrder whose turn by 360 / n degrees is a symmetry, or 1 (none). An object
+// that every tried turn maps onto itself (a can) gets maxOrder: a ring of maxOrder directions then
+// stands for its circle of them.
+int turnSymmetryOrder(const TriangleMesh& mesh, const Eigen::Isometry3d& frame = Eigen::Isometry3d::Identity(),
+                      int maxOrder = 8);
+
+}  // namespace semgrasp
