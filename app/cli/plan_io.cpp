@@ -37,7 +37,7 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
   std::printf("%s on %s (yaw %g): %zu exemplar(s); the best grasp's is at entry %zu (lat %g, lon %g), epsilon %.4f\n",
               task.c_str(), target.info.name.c_str(), yaw, r.exemplars.size(), r.exemplarEntry, r.exemplar.direction.latDeg,
               r.exemplar.direction.lonDeg, r.exemplar.epsilon);
-  std::printf("  from lat %g lon %g the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %g\n",
+  std::printf("  from lat %.1f lon %.1f the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %.1f\n",
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);
   std::printf("  %ld sampled pre-grasps, %ld annealing states (%ld collided, %ld backed off free); %ld closed, %ld with contacts, "

@@ -1,10 +1,10 @@
 // The paper's Discussion suggests surface normals for the shapes its feature confused (a thin
 // concave mug, a fat handset). This experiment, run by hand, adds to each view's shape context a
 // histogram of its surface normals and measures one-view accuracy with the two combined:
-//   semgrasp_normals_experiment MAP TARGET [--trials N] [--kinect] [--gravity] [--models DIR]
+//   semgrasp_normals_experiment MAP TARGET [--trials N] [--kinect] [--gravity] [--baseline PX] [--models DIR]
 // Normals come from the depth image: the cross product of a pixel's horizontal and vertical
-// neighbour differences (back-projected), where all four neighbours are on the surface within
-// 1 cm of it; binned by the normal's azimuth about the viewing axis (8) and its tilt from the
+// differences (back-projected) to the pixels --baseline away (default 1), where all four are on
+// the surface within 1 cm per pixel of it; binned by the normal's azimuth about the viewing axis (8) and its tilt from the
 // axis (4), as fractions of the pixels. The distance is chi2(shape context) + w chi2(normals).
 // Prints, for each w, the share of trials under 10 and 20 degrees up to the target's symmetry.
 #include <cmath>
@@ -27,20 +27,22 @@ using namespace semgrasp;
 namespace {
 
 constexpr int kAzimuth = 8, kTilt = 4;
+int gBaseline = 1;  // pixels to each side the normal's differences span (--baseline)
 
 Feature normalHistogram(const DepthImage& img) {
   Feature h(kAzimuth * kTilt, 0.0f);
   double count = 0;
   const int w = img.camera.width, ht = img.camera.height;
-  for (int v = 1; v + 1 < ht; ++v)
-    for (int u = 1; u + 1 < w; ++u) {
+  const int b = gBaseline;
+  for (int v = b; v + b < ht; ++v)
+    for (int u = b; u + b < w; ++u) {
       if (!img.hit(u, v)) continue;
       const float z = img.at(u, v);
       bool ok = true;
-      for (const auto& [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
-        ok = ok && img.hit(u + du, v + dv) && std::abs(img.at(u + du, v + dv) - z) < 0.01f;
+      for (const auto& [du, dv] : {std::pair{b, 0}, {-b, 0}, {0, b}, {0, -b}})
+        ok = ok && img.hit(u + du, v + dv) && std::abs(img.at(u + du, v + dv) - z) < 0.01f * static_cast<float>(b);
       if (!ok) continue;
-      Eigen::Vector3d n = (img.point(u + 1, v) - img.point(u - 1, v)).cross(img.point(u, v + 1) - img.point(u, v - 1));
+      Eigen::Vector3d n = (img.point(u + b, v) - img.point(u - b, v)).cross(img.point(u, v + b) - img.point(u, v - b));
       if (n.norm() < 1e-12) continue;
       n.normalize();
       if (n.z() > 0) n = -n;  // toward the camera
@@ -59,7 +61,7 @@ Feature normalHistogram(const DepthImage& img) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s MAP TARGET [--trials N] [--kinect] [--gravity] [--models DIR]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MAP TARGET [--trials N] [--kinect] [--gravity] [--baseline PX] [--models DIR]\n", argv[0]);
     return 2;
   }
   size_t trials = 2025;
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--kinect")) kinect = true;
     else if (!std::strcmp(argv[i], "--gravity")) gravity = true;
     else if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = argv[++i];
+    else if (!std::strcmp(argv[i], "--baseline") && i + 1 < argc) gBaseline = std::stoi(argv[++i]);
   }
   const AffordanceMap map = loadMap(argv[1]);
   const ObjectModel source = loadObject(map.meta.objectName, models), target = loadObject(argv[2], models);

@@ -1,6 +1,6 @@
 # libFuzzer targets, one per reader of outside data (preset "fuzz", Debian's clang; see
 # scripts/fuzz.sh). The whole tree is built with -fsanitize=fuzzer-no-link,address,undefined.
-set(SEMGRASP_FUZZ_TARGETS map object_json hand contacts grasp_json recipes mesh database depth_png camera_json)
+set(SEMGRASP_FUZZ_TARGETS map object_json hand contacts grasp_json recipes mesh database depth_png camera_json mask_png)
 add_library(semgrasp_fuzz_support STATIC fuzz_support.cpp)
 target_include_directories(semgrasp_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 foreach(t ${SEMGRASP_FUZZ_TARGETS})

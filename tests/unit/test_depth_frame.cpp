@@ -3,6 +3,8 @@
 // points is the rendered view's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 
@@ -126,6 +128,24 @@ TEST(DepthFrame, WhatIsNotADepthFrameIsRefusedNamingTheFile) {
   // Depths a 16-bit millimetre frame cannot hold are refused, not wrapped.
   EXPECT_THROW(writeDepthPng16(dir + "/far.png", 1, 1, {70.0f}, kMillimetre), InvalidArgument);
   EXPECT_THROW(writeDepthPng16(dir + "/nan.png", 1, 1, {std::nanf("")}, kMillimetre), InvalidArgument);
+}
+
+// Masks as segmenters write them: 8-bit grey, 16-bit grey with small values, colour with an alpha
+// channel (a transparent pixel is not the object); one of another size than the frame is refused.
+TEST(DepthFrame, AMaskIsReadAsWrittenAndMustBeTheFramesSize) {
+  const std::string seeds = test::dataDir() + "/../fuzz/corpus/mask_png/";
+  auto count = [](const std::vector<uint8_t>& m) { return std::count_if(m.begin(), m.end(), [](uint8_t b) { return b != 0; }); };
+  const auto grey = readMaskPng(seeds + "grey8.png", 16, 16);
+  EXPECT_EQ(count(grey), 64);  // the 8 x 8 patch
+  EXPECT_NE(grey[static_cast<size_t>(4 * 16 + 4)], 0);
+  EXPECT_EQ(grey[0], 0);
+  EXPECT_EQ(count(readMaskPng(seeds + "grey16.png", 16, 16)), 4 * 16) << "a 16-bit value of 1 marks the object";
+  const auto rgba = readMaskPng(seeds + "rgba8.png", 16, 16);
+  EXPECT_EQ(count(rgba), 8 * 16) << "the opaque red half only";
+  EXPECT_NE(rgba[0], 0);
+  EXPECT_EQ(rgba[15], 0);
+  EXPECT_NE(fileError([&] { readMaskPng(seeds + "small.png", 16, 16); }).find("is 8 x 8 pixels; a mask must be the frame's size, 16 x 16"),
+            std::string::npos);
 }
 
 TEST(DepthFrame, ABadCameraFileIsRefusedNamingTheField) {
