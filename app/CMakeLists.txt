@@ -19,7 +19,8 @@ if(SEMGRASP_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Core Gui)  # Gui for QUndoStack only: no window in the session
   add_library(semgrasp_session STATIC session/grasp_session.cpp session/grasp_session.h session/worker_job.h
               session/map_document.cpp session/map_document.h session/map_commands.cpp session/map_commands.h
-              session/plan_session.cpp session/plan_session.h)
+              session/plan_session.cpp session/plan_session.h session/plan_counterpart.cpp session/plan_counterpart.h
+              session/object_loading.cpp session/object_loading.h)
   set_target_properties(semgrasp_session PROPERTIES AUTOMOC ON)
   target_include_directories(semgrasp_session PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(semgrasp_session PUBLIC semgrasp_core Qt6::Core Qt6::Gui)

@@ -15,12 +15,10 @@
 #include <QMessageBox>
 #include <QStatusBar>
 #include <algorithm>
+#include <cmath>
 
-#include "core/planning/search_report.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
-#include "core/contact/grasp_placement.h"
-#include "app/session/worker_job.h"
 #include "widgets/database_panel.h"
 #include "widgets/hand_panel.h"
 #include "widgets/planning_panel.h"
@@ -33,7 +31,6 @@ namespace semgrasp::app {
 MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) : QMainWindow(parent), hand_(std::move(hand)) {
   setWindowTitle("SemGrasp");
   session_ = new GraspSession(hand_, this);
-  searchParams_ = tableCeilingSweep();
   // The session's view, and beside it the plan's counterpart (main_window_compare.cpp).
   views_ = new QSplitter(Qt::Horizontal, this);
   auto captioned = [this](QLabel*& label, const char* name) {
@@ -62,6 +59,11 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   plans_ = new PlanSession(hand_, this);
   connect(plans_, &PlanSession::progressed, planning_, &widgets::PlanningPanel::setProgress);
   connect(plans_, &PlanSession::finished, this, &MainWindow::planFinished);
+  doc_ = new MapDocument(this);
+  connect(doc_, &MapDocument::modifiedChanged, this, [this] { updateTitle(); });
+  connect(doc_, &MapDocument::changed, this, &MainWindow::mapChanged);
+  connect(doc_, &MapDocument::autosaveFailed, this,
+          [this](const QString& why) { statusBar()->showMessage("autosave failed: " + why); });
   mapProgress_ = new QProgressBar(this);
   mapProgress_->setObjectName("mapProgress");
   mapProgress_->setRange(0, 1000);
@@ -73,16 +75,18 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   statusBar()->addPermanentWidget(mapCancel_);
   mapProgress_->hide();
   mapCancel_->hide();
-  connect(mapCancel_, &QPushButton::clicked, this, &MainWindow::cancelMapBuild);
+  connect(mapCancel_, &QPushButton::clicked, this, [this] {
+    doc_->cancelBuild();
+    mapCancel_->setEnabled(false);  // the worker stops at its next view
+  });
+  connect(doc_, &MapDocument::buildProgressed, this,
+          [this](double fraction) { mapProgress_->setValue(static_cast<int>(std::lround(1000.0 * fraction))); });
+  connect(doc_, &MapDocument::buildEnded, this, &MainWindow::mapBuilt);
   setDatabasePath(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/grasps.db");
-  doc_ = new MapDocument(this);
-  connect(doc_, &MapDocument::modifiedChanged, this, [this] { updateTitle(); });
-  connect(doc_, &MapDocument::changed, this, &MainWindow::mapChanged);
-  connect(doc_, &MapDocument::autosaveFailed, this,
-          [this](const QString& why) { statusBar()->showMessage("autosave failed: " + why); });
   connectDocks();  // after the undo stack: grasp edits go through it
   buildMenus();
   connect(session_, &GraspSession::changed, this, &MainWindow::showOutcome);
+  connect(session_, &GraspSession::objectChanged, this, &MainWindow::showObject);
   connect(session_, &GraspSession::volumeReady, this, [this] {
     const GraspQuality& q = session_->outcome().quality;
     handPanel_->setQuality(q.epsilon, q.volume, QString::fromStdString(q.reason));
@@ -96,25 +100,11 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
 }
 
 MainWindow::~MainWindow() {
-  plans_->disconnect(this);  // its job is cancelled and joined as the session (a child) goes
-  doc_->disconnect(this);  // the document (a child) outlives our members and signals as it goes
+  // The sessions (children) outlive our members: their jobs are cancelled and joined as they go.
+  plans_->disconnect(this);
+  doc_->disconnect(this);
+  session_->disconnect(this);
 }
-
-bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
-  try {
-    adoptObject(loadAnyObject(nameOrPath.toStdString()));
-  } catch (const std::exception& e) {
-    if (openMeshInOtherUnits(nameOrPath)) return true;
-    lastError_ = QString::fromStdString(e.what());
-    if (!quiet) QMessageBox::warning(this, "Cannot open the object", lastError_);
-    return false;
-  }
-  return true;
-}
-
-void MainWindow::placeHandOn(const ViewDirection& dir) { session_->placeOn(dir); }
-
-void MainWindow::setHandState(const HandState& state) { session_->setState(state); }
 
 void MainWindow::showOutcome() {
   const GraspSession& s = *session_;
@@ -135,8 +125,6 @@ void MainWindow::closeHand() {
                                .arg(session_->outcome().grasp.contacts.size())
                                .arg(session_->outcome().quality.epsilon, 0, 'f', 4));
 }
-
-void MainWindow::openHand() { session_->open(); }
 
 bool MainWindow::saveScreenshot(const QString& path) { return savePng(grab().toImage(), path); }
 
@@ -183,7 +171,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::setDatabasePath(const QString& path) {
-  databasePath_ = path;
+  plans_->setDatabasePath(path);
   database_->setDatabase(path);
 }
 

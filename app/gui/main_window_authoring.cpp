@@ -1,19 +1,14 @@
-// The main window's map and its semantic grasps: opening a map (with autosave recovery and a
-// check that it was built on this mesh), authoring the closed grasp into it through the undo
-// stack, saving it atomically, the autosave, and the views that follow the map (grasp list, view
-// sphere, entry detail, planning choices).
-#include <QFile>
+// The main window's map and its semantic grasps, a view over the MapDocument: opening a map (the
+// person asked about an autosave; the document checks it was built on this mesh and owns its
+// source), authoring the closed grasp into it through the undo stack, saving, the autosave, and
+// the views that follow the map (grasp list, view sphere, entry detail, planning choices).
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QMessageBox>
 #include <QStatusBar>
-#include <QUndoStack>
 
 #include "app/gui/main_window.h"
-#include "app/session/map_commands.h"
+#include "app/session/object_loading.h"
 #include "core/common/error.h"
-#include "core/map/map_io.h"
-#include "core/semantic/grasp_authoring.h"
 #include "core/semantic/semantic_grasp.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/planning_panel.h"
@@ -28,27 +23,16 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
   if (mapModified() && !quiet) {
     if (QMessageBox::question(this, "Open map", "The current map has unsaved changes. Discard them?") != QMessageBox::Yes) return false;
   }
-  try {
-    QString source = path;
-    if (MapDocument::hasNewerAutosave(path)) {
-      const bool use = quiet ? recover
-                             : QMessageBox::question(this, "Recover", QString("%1 has an autosave newer than the map. Recover the "
-                                                                              "unsaved changes?").arg(path)) == QMessageBox::Yes;
-      if (use) source = autosavePath(path);
-    }
-    AffordanceMap map = loadMap(source.toStdString());
-    const ObjectModel object = loadAnyObject(map.meta.objectName);
-    if (object.mesh.contentHash() != map.meta.objectHash)
-      throw FileError(path.toStdString(), "was built on another mesh of " + map.meta.objectName + " (hash " + map.meta.objectHash +
-                                              ", the bundled one is " + object.mesh.contentHash() + ")");
-    if (!openObject(QString::fromStdString(map.meta.objectName), quiet)) return false;
-    // The document owns the source as opened, and the session's world of it.
-    doc_->open(std::move(map), path, source != path, {std::make_shared<const ObjectModel>(*session_->object()), session_->world()});
-  } catch (const std::exception& e) {
-    lastError_ = QString::fromStdString(e.what());
+  bool useAutosave = false;
+  if (MapDocument::hasNewerAutosave(path))
+    useAutosave = quiet ? recover
+                        : QMessageBox::question(this, "Recover", QString("%1 has an autosave newer than the map. Recover the "
+                                                                         "unsaved changes?").arg(path)) == QMessageBox::Yes;
+  if (!doc_->openFile(path, useAutosave, hand_, &lastError_)) {
     if (!quiet) QMessageBox::warning(this, "Cannot open the map", lastError_);
     return false;
   }
+  session_->setObject(doc_->source(), doc_->sourceWorld());  // the document's source itself, and its world
   detail_->setSource(doc_->map(), doc_->source());
   updateCompare();  // the session object is now the source
   if (!grasps_->grasps().empty()) showAuthoredGrasp(0);  // the first grasp, on the hand and the view sphere
@@ -59,28 +43,13 @@ void MainWindow::refreshMapViews() {
   sphere_->setMap(doc_->map());
   if (sphere3d_->selected() != sphere_->selected() || !doc_->map()) sphere3d_->setSelected(sphere_->selected());
   sphere3d_->setMap(doc_->map(), doc_->source());
-  QStringList tasks;
-  if (doc_->map() && planTargetsClass_ != doc_->map()->meta.objectClass) {  // loading every object: once per class
-    classTargets_.clear();
-    planTargetsClass_ = doc_->map()->meta.objectClass;
-    // Bundled targets of the class, then the person's own objects of the class (any role).
-    for (const std::string& dir : {defaultModelsDir(), userModelsDir().toStdString()}) {
-      for (const auto& name : listObjects(dir)) {
-        try {
-          const ObjectModel o = loadObject(name, dir);
-          const bool mine = dir != defaultModelsDir();
-          if ((mine || o.info.role == "target") && o.info.objectClass == doc_->map()->meta.objectClass && !classTargets_.contains(QString::fromStdString(name)))
-            classTargets_ << QString::fromStdString(name);
-        } catch (const Error&) {
-          continue;  // a broken object is not a target
-        }
-      }
-    }
-  }
-  if (doc_->map())
+  QStringList targets, tasks;
+  if (doc_->map()) {
+    targets = plans_->targetsOfClass(doc_->map()->meta.objectClass);
     for (const std::string& label : doc_->map()->labels())
       if (!tasks.contains(QString::fromStdString(label))) tasks << QString::fromStdString(label);
-  planning_->setChoices(classTargets_, tasks);
+  }
+  planning_->setChoices(targets, tasks);
 }
 
 void MainWindow::selectEntry(long entry) {
@@ -91,10 +60,8 @@ void MainWindow::selectEntry(long entry) {
 
 void MainWindow::snapHandToEntry(long entry) {
   if (!doc_->map() || !session_->world() || entry < 0 || entry >= static_cast<long>(doc_->map()->entries.size())) return;
-  placeHandOn(doc_->map()->entries[static_cast<size_t>(entry)].direction);
+  session_->placeOn(doc_->map()->entries[static_cast<size_t>(entry)].direction);
 }
-
-bool MainWindow::mapModified() const { return doc_->modified(); }
 
 bool MainWindow::saveMapFile() {
   if (!doc_->save(&lastError_)) return false;
@@ -103,28 +70,9 @@ bool MainWindow::saveMapFile() {
 }
 
 bool MainWindow::authorCurrentGrasp(const QString& label) {
-  if (!doc_->map()) {
-    lastError_ = "open a map first (File > Open map)";
-    return false;
-  }
-  if (!session_->closed()) {
-    lastError_ = "close the hand first: only a closed grasp can be saved";
-    return false;
-  }
-  try {
-    AffordanceMap trial = *doc_->map();  // authorGrasp adds to a copy; the undo stack makes the real change
-    const AuthoredGrasp a = authorGrasp(trial, *session_->object(), *session_->world(), session_->outcome(), session_->beforeClose(), label.toStdString());
-    if (!a.ok) {
-      lastError_ = QString::fromStdString("not saved: " + a.reason);
-      return false;
-    }
-    doc_->addGrasp(a.entry, trial.entries[a.entry].grasps[a.index]);
-    selectEntry(static_cast<long>(a.entry));  // where it went: its depth view and feature
-  } catch (const std::exception& e) {
-    lastError_ = QString::fromStdString(e.what());
-    return false;
-  }
-  return true;
+  const std::optional<size_t> entry = doc_->authorClosedGrasp(*session_, label.toStdString(), &lastError_);
+  if (entry) selectEntry(static_cast<long>(*entry));  // where it went: its depth view and feature
+  return entry.has_value();
 }
 
 void MainWindow::mapChanged() {
@@ -167,10 +115,8 @@ bool MainWindow::showAuthoredGrasp(int row) {
   if (!doc_->map() || !doc_->source() || row < 0 || row >= static_cast<int>(rows.size())) return false;
   const auto& r = rows[static_cast<size_t>(row)];
   try {
-    const SemanticGrasp g =
-        fromRecord(doc_->map()->entries[static_cast<size_t>(r.entry)].grasps[static_cast<size_t>(r.index)].record, "map");
-    if (!sameObject(session_->object(), doc_->source().get())) adoptObject(*doc_->source());  // the map's source itself
-    const HandState s = hand_->stateFromJoints(g.wrist, g.joints);
+    const HandState s = doc_->graspState(static_cast<size_t>(r.entry), static_cast<size_t>(r.index), *hand_);
+    if (!sameObject(session_->object(), doc_->source().get())) session_->setObject(doc_->source(), doc_->sourceWorld());
     session_->setPregrasp(s);
     scene_->fitView();
   } catch (const std::exception& e) {

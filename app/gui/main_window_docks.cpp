@@ -10,7 +10,6 @@
 #include <QVBoxLayout>
 
 #include "app/gui/main_window.h"
-#include "app/session/map_commands.h"
 #include "core/common/error.h"
 #include "core/semantic/grasp_authoring.h"
 #include "widgets/database_panel.h"
@@ -70,7 +69,7 @@ void MainWindow::buildDocks() {
     if (!setPlanTarget(planning_->target())) planning_->setResults({}, lastError_);
   });
   connect(planning_, &widgets::PlanningPanel::openTargetRequested, this, &MainWindow::chooseTarget);
-  connect(planning_, &widgets::PlanningPanel::cancelRequested, this, &MainWindow::cancelPlanning);
+  connect(planning_, &widgets::PlanningPanel::cancelRequested, this, [this] { plans_->cancel(); });
   connect(planning_, &widgets::PlanningPanel::approachRequested, this, [this] { showApproach(); });
   connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });
   connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {

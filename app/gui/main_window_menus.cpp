@@ -50,10 +50,7 @@ void MainWindow::buildMenus() {
   compareAction_ = view->addAction("Plan counterpart beside the view");
   compareAction_->setCheckable(true);
   compareAction_->setChecked(true);
-  connect(compareAction_, &QAction::toggled, this, [this](bool on) {
-    compareEnabled_ = on;
-    updateCompare();
-  });
+  connect(compareAction_, &QAction::toggled, this, &MainWindow::updateCompare);
   view->addSeparator();
   panelsAction_ = view->addAction("&Panels");
   panelsAction_->setObjectName("panels");

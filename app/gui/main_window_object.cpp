@@ -1,15 +1,14 @@
 // The main window's object: opening one (bundled, the person's own, or a bare mesh), setting a
 // bare mesh's class, scale and upright rotation with the object panel, and saving it as an object
-// so that it can be reopened by name, planned on as a target, and found again by its maps.
+// so that it can be reopened by name, planned on as a target, and found again by its maps. What
+// is loaded and kept is decided in app/session (object_loading.h); here it is asked for and shown.
 #include <QDir>
 #include <QFileDialog>
 #include <QMessageBox>
-#include <QStandardPaths>
 #include <QStatusBar>
-#include <filesystem>
 
 #include "app/gui/main_window.h"
-#include "core/common/error.h"
+#include "app/session/object_loading.h"
 #include "core/grasp/task_constraints.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/object_panel.h"
@@ -18,64 +17,56 @@
 
 namespace semgrasp::app {
 
-// Qt's AppDataLocation is where core looks for a person's objects too, so the CLI finds them by name.
-QString MainWindow::userModelsDir() { return QString::fromStdString(semgrasp::userModelsDir()); }
+bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
+  try {
+    session_->setObject(loadAnyObject(nameOrPath.toStdString()));
+  } catch (const std::exception& e) {
+    if (std::optional<ScaledMesh> scaled = loadInOtherUnits(nameOrPath)) {
+      session_->setObject(std::move(scaled->object));
+      statusBar()->showMessage(QString("%1 is too large to be in metres: opened as %2 (scale %3). Check it in the Object panel.")
+                                   .arg(nameOrPath, scaled->unit)
+                                   .arg(scaled->scale));
+      return true;
+    }
+    lastError_ = QString::fromStdString(e.what());
+    if (!quiet) QMessageBox::warning(this, "Cannot open the object", lastError_);
+    return false;
+  }
+  return true;
+}
 
-ObjectModel MainWindow::loadAnyObject(const std::string& nameOrPath) { return loadObject(nameOrPath, defaultModelsDir()); }
-
-void MainWindow::adoptObject(ObjectModel o) {
-  session_->setObject(std::move(o));  // the hand placed at its start
-  scene_->setObject(*session_->object());
+void MainWindow::showObject() {
+  const ObjectModel& o = *session_->object();
+  scene_->setObject(o);
   // Bundled objects are as their object.json says; the person's own may be set up again.
-  objectPanel_->setObject(*session_->object(), !objectBundled());
-  partsEditor_->setParts(session_->object()->info.parts, !objectBundled());
-  partsEditor_->setNewPartBox(session_->object()->mesh.bounds());
+  objectPanel_->setObject(o, !isBundled(o));
+  partsEditor_->setParts(o.info.parts, !isBundled(o));
+  partsEditor_->setNewPartBox(o.mesh.bounds());
   QStringList tasks;
-  for (const auto& t : tasksOfClass(session_->object()->info.objectClass)) tasks << QString::fromStdString(t);
+  for (const auto& t : tasksOfClass(o.info.objectClass)) tasks << QString::fromStdString(t);
   grasps_->setTasks(tasks);
   updateTitle();
   showOutcome();  // the hand as placed, on the new object
   updateCompare();
   statusBar()->showMessage(QString("%1: %2 triangles, class %3")
-                               .arg(QString::fromStdString(session_->object()->info.name))
-                               .arg(session_->object()->mesh.triangles.size())
-                               .arg(QString::fromStdString(session_->object()->info.objectClass.empty() ? "none" : session_->object()->info.objectClass)));
+                               .arg(QString::fromStdString(o.info.name))
+                               .arg(o.mesh.triangles.size())
+                               .arg(QString::fromStdString(o.info.objectClass.empty() ? "none" : o.info.objectClass)));
 }
 
-bool MainWindow::objectBundled() const { return session_->object() && session_->object()->info.meshPath.rfind(defaultModelsDir(), 0) == 0; }
-
 bool MainWindow::setObjectParts(const std::vector<PartRegion>& parts) {
-  if (!session_->object() || objectBundled()) {
+  if (!session_->object() || isBundled(*session_->object())) {
     lastError_ = "the parts of a bundled object are as its object.json says";
     return false;
   }
+  const bool isSource = sameObject(doc_->source().get(), session_->object());
   session_->setParts(parts);  // not the mesh: the content hash, the world and the maps stay valid
-  if (sameObject(doc_->source().get(), session_->object())) doc_->setSourceParts(parts);
+  if (isSource) doc_->setSourceParts(parts);
   scene_->setParts(parts);
   statusBar()->showMessage(QString("%1 parts on %2: Save (Object panel) keeps them")
                                .arg(parts.size())
                                .arg(QString::fromStdString(session_->object()->info.name)));
   return true;
-}
-
-bool MainWindow::openMeshInOtherUnits(const QString& path) {
-  const std::filesystem::path file = path.toStdString();
-  if (!std::filesystem::is_regular_file(file) || file.extension() == ".json") return false;
-  std::string name = file.stem().string();
-  for (char& c : name)
-    if (!isSafeObjectName(std::string(1, c))) c = '_';
-  for (const auto& [scale, unit] : {std::pair{0.001, "millimetres"}, {0.01, "centimetres"}, {0.0254, "inches"}}) {
-    try {
-      adoptObject(setUpObject(file.string(), ObjectSetup{name, "", scale, Eigen::Vector3d::Zero()}));
-    } catch (const Error&) {
-      continue;
-    }
-    statusBar()->showMessage(QString("%1 is too large to be in metres: opened as %2 (scale %3). Check it in the Object panel.")
-                                 .arg(path, unit)
-                                 .arg(scale));
-    return true;
-  }
-  return false;
 }
 
 bool MainWindow::haveObject() {
@@ -85,17 +76,18 @@ bool MainWindow::haveObject() {
 
 bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
   if (!haveObject()) return false;
-  if (doc_->source() && doc_->map() && session_->object()->info.name == doc_->source()->info.name) {
+  const ObjectModel& o = *session_->object();
+  if (doc_->source() && doc_->map() && o.info.name == doc_->source()->info.name) {
     lastError_ = QString("%1 is the source of the open map: changing its geometry would leave the map behind; "
                          "open the mesh on its own to set it up")
-                     .arg(QString::fromStdString(session_->object()->info.name));
+                     .arg(QString::fromStdString(o.info.name));
     return false;
   }
   try {
-    ObjectModel o = setUpObject(session_->object()->info.meshPath, setup);
-    o.info.parts = session_->object()->info.parts;  // kept in the canonical frame they were drawn in
-    o.info.attribution = session_->object()->info.attribution;
-    adoptObject(std::move(o));
+    ObjectModel set = setUpObject(o.info.meshPath, setup);
+    set.info.parts = o.info.parts;  // kept in the canonical frame they were drawn in
+    set.info.attribution = o.info.attribution;
+    session_->setObject(std::move(set));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     return false;
@@ -109,19 +101,17 @@ bool MainWindow::saveObjectTo(const QString& modelsDir) {
     // The panel may hold edits not applied yet: what is saved is what the person sees set up.
     if (objectPanel_->editable()) {
       const ObjectSetup s = objectPanel_->setup();
-      if (s.name != session_->object()->info.name || s.objectClass != session_->object()->info.objectClass || s.scale != session_->object()->info.scale ||
-          !rotationFromRpyDeg(s.rpyDeg).isApprox(session_->object()->info.rotation, 1e-12))
+      const ObjectInfo& info = session_->object()->info;
+      if (s.name != info.name || s.objectClass != info.objectClass || s.scale != info.scale ||
+          !rotationFromRpyDeg(s.rpyDeg).isApprox(info.rotation, 1e-12))
         if (!applyObjectSetup(s)) return false;
     }
-    const QString dir = modelsDir + "/objects";
-    QDir().mkpath(dir);
-    saveObject(*session_->object(), dir.toStdString());
-    adoptObject(loadObject(session_->object()->info.name, modelsDir.toStdString()));  // from now on, the saved copy
+    session_->setObject(saveAndReload(*session_->object(), modelsDir));  // from now on, the saved copy
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     return false;
   }
-  planTargetsClass_.clear();  // a new object of the map's class is a new planning target
+  plans_->forgetTargets();  // a new object of the map's class is a new planning target
   if (doc_->map()) refreshMapViews();
   statusBar()->showMessage(QString("saved %1 in %2/objects").arg(QString::fromStdString(session_->object()->info.name), modelsDir));
   return true;
@@ -129,8 +119,9 @@ bool MainWindow::saveObjectTo(const QString& modelsDir) {
 
 void MainWindow::chooseSaveObject() {
   // The person's objects folder is where the app looks for objects by name; elsewhere is allowed.
-  QDir().mkpath(userModelsDir());
-  const QString dir = QFileDialog::getExistingDirectory(this, "Save the object in (a models folder: it goes into objects/NAME)", userModelsDir());
+  const QString mine = QString::fromStdString(userModelsDir());
+  QDir().mkpath(mine);
+  const QString dir = QFileDialog::getExistingDirectory(this, "Save the object in (a models folder: it goes into objects/NAME)", mine);
   if (dir.isEmpty()) return;
   if (!saveObjectTo(dir)) QMessageBox::warning(this, "Save the object", lastError_);
 }

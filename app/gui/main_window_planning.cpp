@@ -7,6 +7,7 @@
 #include <QStatusBar>
 
 #include "app/gui/main_window.h"
+#include "app/session/object_loading.h"
 #include "core/grasp/grasp_record.h"
 #include "core/planning/plan_report.h"
 #include "widgets/database_panel.h"
@@ -39,9 +40,6 @@ std::vector<widgets::PlanRow> rowsOf(const PlanReport& report) {
 }
 
 }  // namespace
-
-bool MainWindow::planning() const { return plans_->running(); }
-const PlanReport* MainWindow::planReport() const { return plans_->report(); }
 
 bool MainWindow::setPlanTarget(const QString& nameOrPath) {
   if (nameOrPath.isEmpty()) return false;
@@ -87,17 +85,13 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
 
 void MainWindow::startSearch(const QString& target, const QString& task) {
   if (plans_->running()) return;
-  if (!setPlanTarget(target) || !plans_->startSearch(task, searchParams_, &lastError_)) {
+  if (!setPlanTarget(target) || !plans_->startSearch(task, &lastError_)) {
     planning_->setResults({}, lastError_);
     return;
   }
   planning_->setRunning(true);
   planning_->setResults({}, QString("searching %1 for %2…").arg(QString::fromStdString(plans_->target()->info.name), task));
 }
-
-void MainWindow::cancelPlanning() { plans_->cancel(); }
-
-bool MainWindow::waitForPlanning(int timeoutMs) { return plans_->waitForJob(timeoutMs); }
 
 void MainWindow::planFinished() {
   planning_->setRunning(false);  // the bar empties: the work has ended, however it ended
@@ -126,7 +120,7 @@ bool MainWindow::showResult(int rank) {
   if (!plans_->show(rank)) return false;
   const ObjectModel& target = *plans_->resultTarget();
   // The planned target itself, not reopened by name: a folder or a bare mesh has no name to find it by.
-  if (!sameObject(session_->object(), &target)) adoptObject(target);
+  if (!sameObject(session_->object(), &target)) session_->setObject(plans_->resultTarget());
   const GraspOutcome& g = plans_->report()->result.grasps[static_cast<size_t>(rank)].outcome;
   session_->setPregrasp(g.grasp.state);
   updateCompare();
@@ -140,20 +134,19 @@ bool MainWindow::showResult(int rank) {
 }
 
 bool MainWindow::acceptResult(int rank) {
-  if (!plans_->accept(rank, databasePath_, &lastError_)) return false;
+  if (!plans_->accept(rank, &lastError_)) return false;
   database_->reload();
-  statusBar()->showMessage("accepted into " + databasePath_);
+  statusBar()->showMessage("accepted into " + plans_->databasePath());
   return true;
 }
 
 bool MainWindow::previewGrasp(const DbGrasp& g) {
   try {
-    const std::string context = "grasp " + std::to_string(g.id) + " in " + databasePath_.toStdString();
+    const std::string context = "grasp " + std::to_string(g.id) + " in " + plans_->databasePath().toStdString();
     const HandState s = recordState(readGraspRecord(g.grasp, context), *hand_, context);
     if (!session_->object() || session_->object()->info.name != g.object) {
       // A target opened from a folder or a bare mesh is not found by name: the planning session holds it.
-      const ObjectModel* planned = plans_->resultTarget() ? plans_->resultTarget().get() : plans_->target().get();
-      if (planned && planned->info.name == g.object && planned->contentHash == g.objectHash) adoptObject(*planned);
+      if (std::shared_ptr<const ObjectModel> held = plans_->heldObject(g.object, g.objectHash)) session_->setObject(std::move(held));
       else if (!openObject(QString::fromStdString(g.object), true)) return false;
     }
     session_->setPregrasp(s);
@@ -164,10 +157,6 @@ bool MainWindow::previewGrasp(const DbGrasp& g) {
   }
   statusBar()->showMessage(QString("grasp %1: %2, %3").arg(g.id).arg(QString::fromStdString(g.object), QString::fromStdString(g.label)));
   return true;
-}
-
-bool MainWindow::sameObject(const ObjectModel* a, const ObjectModel* b) const {
-  return a && b && a->info.name == b->info.name && a->contentHash == b->contentHash;
 }
 
 }  // namespace semgrasp::app

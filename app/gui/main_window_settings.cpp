@@ -83,7 +83,7 @@ void MainWindow::saveSettings() const {
   s.setValue("view/parts", partsAction_->isChecked());
   s.setValue("view/compare", compareAction_->isChecked());
   s.setValue("view/wristHandles", wristAction_->isChecked());
-  s.setValue("database/path", databasePath_);
+  s.setValue("database/path", plans_->databasePath());
 }
 
 }  // namespace semgrasp::app

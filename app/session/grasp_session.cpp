@@ -16,15 +16,28 @@ GraspSession::~GraspSession() {
   volumeJob_.reset();  // joins
 }
 
+std::shared_ptr<const GraspWorld> makeSessionWorld(std::shared_ptr<const HandModel> hand, const TriangleMesh& mesh) {
+  return std::make_shared<const GraspWorld>(std::move(hand), mesh, WorldOptions{true, 0.0});
+}
+
 void GraspSession::setObject(ObjectModel object) {
-  auto world = std::make_shared<const GraspWorld>(hand_, object.mesh, WorldOptions{true, 0.0});
-  object_ = std::make_unique<ObjectModel>(std::move(object));
+  auto world = makeSessionWorld(hand_, object.mesh);
+  setObject(std::make_shared<const ObjectModel>(std::move(object)), std::move(world));
+}
+
+void GraspSession::setObject(std::shared_ptr<const ObjectModel> object, std::shared_ptr<const GraspWorld> world) {
+  if (!world) world = makeSessionWorld(hand_, object->mesh);
+  object_ = std::move(object);
   world_ = std::move(world);
   placeOn({20.0, 180.0});  // palm toward the object, fingers open, in contact
+  emit objectChanged();
 }
 
 void GraspSession::setParts(const std::vector<PartRegion>& parts) {
-  if (object_) object_->info.parts = parts;
+  if (!object_) return;
+  auto changed = std::make_shared<ObjectModel>(*object_);  // whoever shares the old one keeps it
+  changed->info.parts = parts;
+  object_ = std::move(changed);
 }
 
 void GraspSession::setState(const HandState& state) {

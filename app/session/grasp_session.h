@@ -12,6 +12,10 @@
 
 namespace semgrasp::app {
 
+// The world the session judges grasps in (self-collision on, no clearance): one definition, so a
+// map document's world of its source and the session's own agree.
+std::shared_ptr<const GraspWorld> makeSessionWorld(std::shared_ptr<const HandModel> hand, const TriangleMesh& mesh);
+
 class GraspSession : public QObject {
   Q_OBJECT
 
@@ -21,6 +25,7 @@ class GraspSession : public QObject {
 
   const std::shared_ptr<const HandModel>& hand() const { return hand_; }
   const ObjectModel* object() const { return object_.get(); }
+  const std::shared_ptr<const ObjectModel>& sharedObject() const { return object_; }  // null without one
   // Shared, so a volume job or a picture may outlive the next setObject.
   const std::shared_ptr<const GraspWorld>& world() const { return world_; }
   const HandState& state() const { return state_; }
@@ -32,6 +37,8 @@ class GraspSession : public QObject {
 
   // The object the hand works on, its hand placed as `semgrasp grasp --approach 20,180 --roll 90`.
   void setObject(ObjectModel object);
+  // The same with an object and its world already built (a map document's source): shared, not copied.
+  void setObject(std::shared_ptr<const ObjectModel> object, std::shared_ptr<const GraspWorld> world = nullptr);
   // The object's part regions (not its mesh: the world and the content hash stay).
   void setParts(const std::vector<PartRegion>& parts);
   void setState(const HandState& state);     // moves the hand and judges it as it stands
@@ -41,6 +48,7 @@ class GraspSession : public QObject {
   void open();                               // back to beforeClose()
 
  signals:
+  void objectChanged();  // another object (setObject), its hand already placed: changed() came first
   void changed();      // state, contacts, tactile and epsilon are new
   void volumeReady();  // outcome().quality.volume is now that of the current contacts
 
@@ -51,7 +59,7 @@ class GraspSession : public QObject {
   void volumeFinished();
 
   std::shared_ptr<const HandModel> hand_;
-  std::unique_ptr<ObjectModel> object_;
+  std::shared_ptr<const ObjectModel> object_;  // shared with a map document when it is its source
   std::shared_ptr<const GraspWorld> world_;
   HandState state_, beforeClose_;
   GraspOutcome outcome_;

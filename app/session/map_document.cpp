@@ -1,12 +1,19 @@
 #include "app/session/map_document.h"
 
+#include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
+#include <QMetaObject>
 #include <QTimer>
 #include <QUndoStack>
 
+#include "app/session/grasp_session.h"
 #include "app/session/map_commands.h"
+#include "app/session/object_loading.h"
+#include "core/common/error.h"
 #include "core/map/map_io.h"
+#include "core/semantic/grasp_authoring.h"
+#include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp::app {
 
@@ -21,9 +28,26 @@ MapDocument::MapDocument(QObject* parent) : QObject(parent), undo_(new QUndoStac
 }
 
 MapDocument::~MapDocument() {
+  buildJob_.reset();  // cancels and joins; its queued wake-ups die with this object
   // The undo stack (a child) dies after our members and signals cleanChanged as it goes.
   undo_->disconnect(this);
   autosave_->stop();
+}
+
+bool MapDocument::openFile(const QString& path, bool useAutosave, const std::shared_ptr<const HandModel>& hand, QString* error) {
+  try {
+    AffordanceMap map = loadMap((useAutosave ? autosavePath(path) : path).toStdString());
+    auto object = std::make_shared<const ObjectModel>(loadAnyObject(map.meta.objectName));
+    if (object->mesh.contentHash() != map.meta.objectHash)
+      throw FileError(path.toStdString(), "was built on another mesh of " + map.meta.objectName + " (hash " + map.meta.objectHash +
+                                              ", the bundled one is " + object->mesh.contentHash() + ")");
+    auto world = makeSessionWorld(hand, object->mesh);
+    open(std::move(map), path, useAutosave, {std::move(object), std::move(world)});
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
 }
 
 bool MapDocument::modified() const { return map_ && (!undo_->isClean() || differsFromFile_); }
@@ -116,6 +140,97 @@ void MapDocument::deleteGrasp(size_t entry, size_t index) {
 
 void MapDocument::renameGrasp(size_t entry, size_t index, const std::string& label) {
   undo_->push(new RenameGraspCommand(map_, entry, index, label, [this] { edited(); }));
+}
+
+std::optional<size_t> MapDocument::authorClosedGrasp(const GraspSession& session, const std::string& label, QString* error) {
+  if (!map_) {
+    *error = "open a map first (File > Open map)";
+    return std::nullopt;
+  }
+  if (!session.closed()) {
+    *error = "close the hand first: only a closed grasp can be saved";
+    return std::nullopt;
+  }
+  try {
+    AffordanceMap trial = *map_;  // authorGrasp adds to a copy; the undo stack makes the real change
+    const AuthoredGrasp a = authorGrasp(trial, *session.object(), *session.world(), session.outcome(), session.beforeClose(), label);
+    if (!a.ok) {
+      *error = QString::fromStdString("not saved: " + a.reason);
+      return std::nullopt;
+    }
+    addGrasp(a.entry, trial.entries[a.entry].grasps[a.index]);
+    return a.entry;
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return std::nullopt;
+  }
+}
+
+HandState MapDocument::graspState(size_t entry, size_t index, const HandModel& hand) const {
+  const SemanticGrasp g = fromRecord(map_->entries.at(entry).grasps.at(index).record, "map");
+  return hand.stateFromJoints(g.wrist, g.joints);
+}
+
+bool MapDocument::startBuild(std::shared_ptr<const ObjectModel> object, const MapBuildParams& params, QString* error) {
+  if (buildJob_) {
+    *error = "a map is being built";
+    return false;
+  }
+  if (!object) {
+    *error = "open an object first";
+    return false;
+  }
+  built_.reset();
+  buildError_.clear();
+  // Wake-ups queued to this object's thread: progress and the result are taken there.
+  buildJob_ = std::make_unique<WorkerJob<AffordanceMap>>(
+      [object, params](const Progress& progress) { return buildMap(*object, params, progress); },
+      [this] { QMetaObject::invokeMethod(this, [this] { buildFinished(); }, Qt::QueuedConnection); },
+      [this] {
+        QMetaObject::invokeMethod(this, [this] {
+          if (buildJob_ && !buildJob_->finished()) emit buildProgressed(buildJob_->fraction());
+        }, Qt::QueuedConnection);
+      });
+  return true;
+}
+
+void MapDocument::cancelBuild() {
+  if (buildJob_) buildJob_->cancel();
+}
+
+bool MapDocument::waitForBuild(int timeoutMs) {
+  if (!buildJob_) return true;
+  QEventLoop loop;
+  connect(this, &MapDocument::buildEnded, &loop, &QEventLoop::quit);
+  QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+  loop.exec();
+  return buildJob_ == nullptr;
+}
+
+void MapDocument::buildFinished() {
+  if (!buildJob_ || !buildJob_->finished()) return;  // a wake-up of a job already taken
+  std::unique_ptr<WorkerJob<AffordanceMap>> job = std::move(buildJob_);
+  if (job->result()) built_ = std::move(*job->result());
+  else buildError_ = job->cancelled() ? QString("map building cancelled") : "map building failed: " + QString::fromStdString(job->error());
+  emit buildEnded();
+}
+
+bool MapDocument::adoptBuilt(MapSource current, QString* error) {
+  if (!built_) {
+    *error = buildError_.isEmpty() ? QString("no map was built") : buildError_;
+    return false;
+  }
+  // The person may have opened another object meanwhile: the map belongs to the one it was built on.
+  if (!current.object || current.object->mesh.contentHash() != built_->meta.objectHash) {
+    *error = QString("the map of %1 was built, but the session moved to another object; it was not kept")
+                 .arg(QString::fromStdString(built_->meta.objectName));
+    built_.reset();
+    return false;
+  }
+  AffordanceMap map = std::move(*built_);
+  built_.reset();
+  adopt(std::move(map), std::move(current));  // nothing on disk yet
+  return true;
 }
 
 void MapDocument::edited() {

@@ -1,20 +1,27 @@
 #pragma once
 // An open affordance map as a document, without a window: the map, its source object and that
 // object's collision world (exemplars are shown and judged on it), its file, the undo stack of
-// its grasp edits, whether it differs from the file, and the autosave beside the file a few
-// seconds after each edit. The main window shows it; tests drive it alone.
+// its grasp edits, whether it differs from the file, the autosave beside the file a few seconds
+// after each edit, and a new map being built in the background. The main window shows it; tests
+// drive it alone.
 #include <QObject>
 #include <QString>
 #include <memory>
+#include <optional>
 
+#include "app/session/worker_job.h"
 #include "core/contact/grasp_world.h"
+#include "core/hand/hand_model.h"
 #include "core/map/affordance_map.h"
+#include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
 
 class QTimer;
 class QUndoStack;
 
 namespace semgrasp::app {
+
+class GraspSession;
 
 struct MapSource {
   std::shared_ptr<const ObjectModel> object;  // the object the map was built on
@@ -38,6 +45,11 @@ class MapDocument : public QObject {
   static QString autosavePath(const QString& mapPath) { return mapPath + ".autosave"; }
   static bool hasNewerAutosave(const QString& mapPath);
 
+  // The map file at `path` (its autosave instead when `useAutosave`) and its source, found by the
+  // map's object name among the bundled and saved objects and refused unless it is the mesh the
+  // map was built on; the source's world is built for `hand`. False with `error` set, and the
+  // document as it was, when any of it fails.
+  bool openFile(const QString& path, bool useAutosave, const std::shared_ptr<const HandModel>& hand, QString* error);
   // `map` as read from `path` (or from its autosave when `recovered`: then it differs from the file).
   void open(AffordanceMap map, const QString& path, bool recovered, MapSource source = {});
   void adopt(AffordanceMap map, MapSource source = {});  // a new map with no file yet
@@ -53,20 +65,42 @@ class MapDocument : public QObject {
   void addGrasp(size_t entry, StoredGrasp grasp);
   void deleteGrasp(size_t entry, size_t index);
   void renameGrasp(size_t entry, size_t index, const std::string& label);
+  // `session`'s closed grasp authored under `label` (an undoable addGrasp): the entry it went to,
+  // or none with `error` saying why (no map, the hand not closed, the grasp failing its checks).
+  std::optional<size_t> authorClosedGrasp(const GraspSession& session, const std::string& label, QString* error);
+  HandState graspState(size_t entry, size_t index, const HandModel& hand) const;  // throws on a corrupt record
+
+  // A new map of `object` built on a worker thread, one at a time (the document is untouched
+  // meanwhile): buildProgressed while it runs, buildEnded once it has ended, however it ended.
+  bool startBuild(std::shared_ptr<const ObjectModel> object, const MapBuildParams& params, QString* error);
+  void cancelBuild();  // the worker stops at its next view
+  bool building() const { return buildJob_ != nullptr; }
+  bool waitForBuild(int timeoutMs);  // runs the event loop until the build has ended; false on timeout
+  // After buildEnded: the built map becomes the document (new, no file yet) with `current` as its
+  // source, if `current` is the mesh it was built on. False, with `error` saying why not
+  // (cancelled, failed, another object open now, or nothing built); the document is then as it was.
+  bool adoptBuilt(MapSource current, QString* error);
 
  signals:
   void changed();               // another map, or its grasps changed (an edit, undo or redo)
   void modifiedChanged();       // modified() may have changed
   void autosaveFailed(const QString& why);
+  void buildProgressed(double fraction);
+  void buildEnded();
 
  private:
   void edited();
+  void buildFinished();
+
   std::shared_ptr<AffordanceMap> map_;
   MapSource source_;
   QString path_;
   QUndoStack* undo_ = nullptr;
   QTimer* autosave_ = nullptr;
   bool differsFromFile_ = false;
+  std::unique_ptr<WorkerJob<AffordanceMap>> buildJob_;  // reports through queued wake-ups, never polled
+  std::optional<AffordanceMap> built_;                  // the last build's map until adopted
+  QString buildError_;                                  // why the last build left none
 };
 
 }  // namespace semgrasp::app

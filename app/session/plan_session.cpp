@@ -6,6 +6,7 @@
 #include <QMetaObject>
 #include <QTimer>
 
+#include "app/session/object_loading.h"
 #include "core/database/grasp_database.h"
 #include "core/map/approach_methods.h"
 #include "core/map/view_estimate.h"
@@ -42,7 +43,7 @@ PlanSession::~PlanSession() { job_.reset(); }  // cancels and joins; its queued 
 bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QString* error) {
   if (target_ && key == targetKey_) return true;
   try {
-    ObjectModel o = loadObject(key.toStdString(), defaultModelsDir());
+    ObjectModel o = loadAnyObject(key.toStdString());
     if (map) adoptMapClass(o, *map);
     target_ = std::make_shared<const ObjectModel>(std::move(o));
     targetKey_ = key;
@@ -181,6 +182,20 @@ bool PlanSession::accept(int rank, const QString& dbPath, QString* error) {
     return false;
   }
   return true;
+}
+
+const QStringList& PlanSession::targetsOfClass(const std::string& objectClass) {
+  if (targetsClass_ != objectClass) {  // loading every object: once per class
+    targets_ = listTargetsOfClass(objectClass);
+    targetsClass_ = objectClass;
+  }
+  return targets_;
+}
+
+std::shared_ptr<const ObjectModel> PlanSession::heldObject(const std::string& name, const std::string& contentHash) const {
+  for (const auto& o : {resultTarget_, target_})
+    if (o && o->info.name == name && o->contentHash == contentHash) return o;
+  return nullptr;
 }
 
 QString planSummary(const PlanReport& report) {

@@ -8,6 +8,7 @@
 // by its name: a folder or a bare mesh has no name to be found by.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <optional>
 
@@ -17,6 +18,7 @@
 #include "core/mesh/object_model.h"
 #include "core/planning/grasp_sweep.h"
 #include "core/planning/plan_report.h"
+#include "core/planning/search_report.h"
 #include "core/render/depth_image.h"
 #include "core/semantic/semantic_grasp.h"
 
@@ -40,6 +42,9 @@ class PlanSession : public QObject {
   // map has no such task. A plan works on `map` as it is now (the person may keep editing theirs).
   bool startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error);
   bool startSearch(const QString& task, const SweepParams& params, QString* error);
+  bool startSearch(const QString& task, QString* error) { return startSearch(task, searchParams_, error); }
+  // The search's grid: eval-plan's ceiling on the target's own frame (tableCeilingSweep) by default.
+  void setSearchParams(const SweepParams& p) { searchParams_ = p; }
   // The planner's budget and ranking (defaults: as Table 1 is planned); step 2's estimator is
   // always kDefaultPlanMethod at the map's step.
   void setPlannerParams(const PlannerParams& p) { plannerParams_ = p; }
@@ -82,6 +87,17 @@ class PlanSession : public QObject {
 
   // Stores result `rank` in the grasp database at `dbPath` (created with its folder if need be).
   bool accept(int rank, const QString& dbPath, QString* error);
+  bool accept(int rank, QString* error) { return accept(rank, databasePath_, error); }
+  void setDatabasePath(const QString& path) { databasePath_ = path; }
+  const QString& databasePath() const { return databasePath_; }  // where Accept stores
+
+  // The targets a person is offered for a map of `objectClass` (listTargetsOfClass), listed once
+  // per class; forgetTargets() after an object is saved, so the next call lists it too.
+  const QStringList& targetsOfClass(const std::string& objectClass);
+  void forgetTargets() { targetsClass_.reset(); }
+  // The object a stored grasp names, if this session holds it (the last result's target or the
+  // open target) with that content: a folder or a bare mesh cannot be found again by its name.
+  std::shared_ptr<const ObjectModel> heldObject(const std::string& name, const std::string& contentHash) const;
 
  signals:
   void progressed(double fraction);  // while a job runs
@@ -98,6 +114,10 @@ class PlanSession : public QObject {
 
   std::shared_ptr<const HandModel> hand_;
   PlannerParams plannerParams_;
+  SweepParams searchParams_ = tableCeilingSweep();
+  QString databasePath_;
+  std::optional<std::string> targetsClass_;  // the class targets_ lists
+  QStringList targets_;
   std::shared_ptr<const ObjectModel> target_;
   QString targetKey_;
   std::unique_ptr<WorkerJob<JobResult>> job_;

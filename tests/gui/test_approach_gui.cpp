@@ -88,7 +88,7 @@ TEST(ApproachGui, StepTwoShowsTheLiveFeatureBesideTheChosenEntrysWithTheirChiSqu
   small.grid.rollDeg = {90.0};
   small.grid.spreadRad = {0.0};
   small.grid.flexRad = {0.0};
-  w.setSearchParams(small);
+  w.planSession()->setSearchParams(small);
   QTest::mouseClick(panel->searchButton(), Qt::LeftButton);
   ASSERT_TRUE(w.waitForPlanning(120000));
   EXPECT_FALSE(panel->approachButton()->isEnabled());

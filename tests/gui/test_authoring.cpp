@@ -118,7 +118,7 @@ TEST(Authoring, UnsavedEditsAreRecoveredFromTheAutosave) {
     w.writeAutosave();
     // The window goes away without saving, as in a crash.
   }
-  ASSERT_TRUE(std::filesystem::exists(app::MainWindow::autosavePath(QString::fromStdString(path)).toStdString()));
+  ASSERT_TRUE(std::filesystem::exists(app::MapDocument::autosavePath(QString::fromStdString(path)).toStdString()));
   {
     app::MainWindow w(barrett());
     w.show();
@@ -131,7 +131,7 @@ TEST(Authoring, UnsavedEditsAreRecoveredFromTheAutosave) {
   EXPECT_EQ(w.graspList()->table()->rowCount(), 1) << "the unsaved grasp is back";
   EXPECT_TRUE(w.mapModified()) << "and still to be saved";
   ASSERT_TRUE(w.saveMapFile());
-  EXPECT_FALSE(std::filesystem::exists(app::MainWindow::autosavePath(QString::fromStdString(path)).toStdString()));
+  EXPECT_FALSE(std::filesystem::exists(app::MapDocument::autosavePath(QString::fromStdString(path)).toStdString()));
 }
 
 TEST(Authoring, AMapOfAnotherMeshIsRefused) {

@@ -116,7 +116,7 @@ TEST(KeysAndMenus, ClosingWithUnsavedChangesAsks) {
     answerNextQuestion(QMessageBox::Save);
     EXPECT_TRUE(e.w->close());
     EXPECT_EQ(graspsIn(e.path), 2u) << "Save writes the map before closing";
-    EXPECT_FALSE(std::filesystem::exists(app::MainWindow::autosavePath(QString::fromStdString(e.path)).toStdString()));
+    EXPECT_FALSE(std::filesystem::exists(app::MapDocument::autosavePath(QString::fromStdString(e.path)).toStdString()));
   }
 }
 

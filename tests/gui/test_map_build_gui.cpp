@@ -34,15 +34,15 @@ TEST(MapBuildGui, BuildsInTheBackgroundAndSavesAs) {
   ASSERT_TRUE(w.openObject("ycb_025_mug", true)) << w.lastError().toStdString();
   w.startMapBuild(coarse(6.0));
   ASSERT_TRUE(w.buildingMap());
-  EXPECT_TRUE(w.mapProgress()->isVisible());
-  EXPECT_TRUE(w.mapCancelButton()->isEnabled());
+  EXPECT_TRUE(w.findChild<QProgressBar*>("mapProgress")->isVisible());
+  EXPECT_TRUE(w.findChild<QPushButton*>("cancelMapBuild")->isEnabled());
   // The session stays live: moving the hand re-evaluates it while the map builds.
   HandState s = w.handState();
   s.wrist.translation().z() += 0.01;
   w.setHandState(s);
   EXPECT_NEAR(w.handState().wrist.translation().z(), s.wrist.translation().z(), 1e-12);
   ASSERT_TRUE(w.waitForMapBuild(120000));
-  EXPECT_FALSE(w.mapProgress()->isVisible());
+  EXPECT_FALSE(w.findChild<QProgressBar*>("mapProgress")->isVisible());
   ASSERT_NE(w.map(), nullptr) << w.lastError().toStdString();
   ViewSphereParams sp;
   sp.stepDeg = 6.0;
@@ -74,7 +74,7 @@ TEST(MapBuildGui, CancelKeepsTheMapThatWasThere) {
   w.startMapBuild(coarse(1.0));  // about 32000 views: long enough to be cancelled part way
   ASSERT_TRUE(w.buildingMap());
   QTest::qWait(200);
-  QTest::mouseClick(w.mapCancelButton(), Qt::LeftButton);
+  QTest::mouseClick(w.findChild<QPushButton*>("cancelMapBuild"), Qt::LeftButton);
   ASSERT_TRUE(w.waitForMapBuild(60000));
   ASSERT_NE(w.map(), nullptr);
   EXPECT_EQ(w.map()->entries.size(), before);

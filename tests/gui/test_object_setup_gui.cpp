@@ -66,8 +66,8 @@ TEST(ObjectSetupGui, SetUpAMeshSaveItAndPlanOnIt) {
   ASSERT_EQ(w.object()->info.parts.size(), 1u);
   EXPECT_EQ(w.object()->info.parts[0].name, "opening");
   // Saved among the person's objects: reopened by name, offered as a target of the mug map.
-  ASSERT_TRUE(w.saveObjectTo(app::MainWindow::userModelsDir())) << w.lastError().toStdString();
-  EXPECT_TRUE(QFile::exists(app::MainWindow::userModelsDir() + "/objects/my_box_mug/object.json"));
+  ASSERT_TRUE(w.saveObjectTo(QString::fromStdString(userModelsDir()))) << w.lastError().toStdString();
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(userModelsDir()) + "/objects/my_box_mug/object.json"));
   const std::string hash = w.object()->contentHash;
   ASSERT_TRUE(w.openObject("ycb_025_mug", true));
   EXPECT_FALSE(w.objectPanel()->editable()) << "bundled objects are as their object.json says";

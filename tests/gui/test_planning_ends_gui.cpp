@@ -54,7 +54,7 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   small.grid.rollDeg = {90.0, 270.0};
   small.grid.spreadRad = {0.0};
   small.grid.flexRad = {0.0, 0.6};
-  w.setSearchParams(small);
+  w.planSession()->setSearchParams(small);
   QTest::mouseClick(panel->searchInsteadButton(), Qt::LeftButton);
   ASSERT_TRUE(w.planning());
   ASSERT_TRUE(w.waitForPlanning(120000));

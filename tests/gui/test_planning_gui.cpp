@@ -142,7 +142,7 @@ TEST(PlanningGui, SearchFindsFittingGraspsThatAreReviewedAndAcceptedLikePlannedO
   small.grid.rollDeg = {90.0, 270.0};
   small.grid.spreadRad = {0.0};
   small.grid.flexRad = {0.0, 0.6};
-  w.setSearchParams(small);
+  w.planSession()->setSearchParams(small);
   panel->targetBox()->setCurrentText("mug_wide");
   ASSERT_TRUE(panel->searchButton()->isEnabled());
   // Cancel stops it and leaves no result.

@@ -80,7 +80,7 @@ TEST(SettingsGui, LayoutTogglesAndDatabaseComeBack) {
   EXPECT_EQ(again.size(), QSize(1240, 900));
   ASSERT_NE(findAction(again, "Part regions"), nullptr);
   EXPECT_FALSE(findAction(again, "Part regions")->isChecked());
-  EXPECT_EQ(again.databasePath(), db);
+  EXPECT_EQ(again.planSession()->databasePath(), db);
 }
 
 }  // namespace
