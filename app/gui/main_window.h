@@ -32,7 +32,7 @@ class QUndoStack;
 
 namespace semgrasp::widgets {
 class DatabasePanel;
-class FeatureCharts;
+class FeaturePages;
 class ObjectPanel;
 class PartsEditor;
 class GraspListPanel;
@@ -152,7 +152,7 @@ class MainWindow : public QMainWindow {
   widgets::DatabasePanel* databasePanel() const { return database_; }
   widgets::ObjectPanel* objectPanel() const { return objectPanel_; }
   widgets::PartsEditor* partsEditor() const { return partsEditor_; }
-  widgets::FeatureCharts* approachWindow() const { return approach_; }  // null until first shown
+  widgets::FeaturePages* approachWindow() const { return approach_; }  // null until first shown
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -214,7 +214,7 @@ class MainWindow : public QMainWindow {
   widgets::DatabasePanel* database_ = nullptr;
   widgets::ObjectPanel* objectPanel_ = nullptr;
   widgets::PartsEditor* partsEditor_ = nullptr;
-  widgets::FeatureCharts* approach_ = nullptr;  // a child window: step 2 of the last plan
+  widgets::FeaturePages* approach_ = nullptr;  // a child window: step 2 of the last plan, view by view
   QProgressBar* mapProgress_ = nullptr;
   QPushButton* mapCancel_ = nullptr;
   // The menus' state.

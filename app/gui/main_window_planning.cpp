@@ -11,7 +11,7 @@
 #include "core/grasp/grasp_record.h"
 #include "core/planning/plan_report.h"
 #include "widgets/database_panel.h"
-#include "widgets/feature_charts.h"
+#include "widgets/feature_pages.h"
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
 

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QMetaObject>
 #include <QTimer>
+#include <tuple>
 
 #include "app/session/object_loading.h"
 #include "core/database/grasp_database.h"
@@ -15,23 +16,32 @@
 namespace semgrasp::app {
 namespace {
 
-// Step 2's first view again, as the planner takes it (planAndReport poses the target at yaw 0
-// and estimateFromView renders it from the initial direction with the map's camera): the same
-// renderer and camera give the same feature, bit for bit.
+// Step 2's views again, as the planner takes them (planAndReport poses the target at yaw 0 and
+// estimateFromView renders it from the initial direction and each orbit motion with the map's
+// camera, each view's sensor noise drawing stream v): the same renderer, camera and noise give the
+// same features, bit for bit.
 std::optional<PlanSession::ApproachView> approachViewOf(const AffordanceMap& map, const ObjectModel& target, const PlannerParams& p,
                                                         const ApproachEstimate& estimate) {
   if (estimate.chosen >= estimate.neighbours.size() || estimate.entry >= map.size()) return std::nullopt;
-  PlanSession::ApproachView v;
-  v.from = p.initial;
+  PlanSession::ApproachView a;
+  a.entry = estimate.entry;
+  a.estimateDistance = estimate.neighbours[estimate.chosen].distance;
   const TriangleMesh posed = yawedMesh(target.mesh, 0.0);
   auto renderer = makeDepthRenderer(p.estimator.renderer, posed);
-  v.live = renderView(*renderer, posed, p.initial, map.meta.camera);
-  v.liveFeature = shapeContext(v.live, map.meta.feature);
-  v.entry = estimate.entry;
-  v.chi2 = chi2Distance(v.liveFeature.data(), map.feature(estimate.entry), map.featureSize());
-  v.estimateDistance = estimate.neighbours[estimate.chosen].distance;
-  v.views = 1 + p.estimator.extraViews.size();
-  return v;
+  const std::vector<ViewDirection> dirs = viewsOfTrial(p.initial, p.estimator.extraViews, map.meta.sphere.stepDeg);
+  for (size_t v = 0; v < dirs.size(); ++v) {
+    PlanSession::EstimateView view;
+    view.from = dirs[v];
+    if (v > 0) std::tie(view.dLatSteps, view.dLonSteps) = p.estimator.extraViews[v - 1];
+    view.live = withSensorNoise(renderView(*renderer, posed, dirs[v], map.meta.camera), p.estimator.noise, v);
+    view.liveFeature = shapeContext(view.live, map.meta.feature);
+    const long j = map.shiftedIndex(estimate.entry, view.dLatSteps, view.dLonSteps);
+    if (j < 0) return std::nullopt;  // the estimator never chooses an entry whose motions leave the grid
+    view.entry = static_cast<size_t>(j);
+    view.chi2 = chi2Distance(view.liveFeature.data(), map.feature(view.entry), map.featureSize());
+    a.views.push_back(std::move(view));
+  }
+  return a;
 }
 
 }  // namespace

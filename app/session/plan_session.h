@@ -70,18 +70,24 @@ class PlanSession : public QObject {
   };
   std::optional<Exemplar> exemplarOf(int rank) const;  // throws on a corrupt record
 
-  // Step 2 of the last plan as a person checks it: the view of the target the hand's camera took
-  // from the initial pose (the first of the estimator's views), its feature, and the map entry
-  // the estimate chose, with the chi-square between that feature and the entry's stored one.
-  // Rendered on the worker, by the estimator's renderer, after the plan. None after a search.
-  struct ApproachView {
-    ViewDirection from;        // the initial hand direction (world)
-    DepthImage live;           // what the camera saw from there
+  // Step 2 of the last plan as a person checks it: each view the estimator took of the target (the
+  // hand's camera from the initial pose, then from each of the method's orbit motions) and its
+  // feature, beside the map entry that view is matched to when the estimate is the chosen entry
+  // (that entry moved on the map's grid as the hand was), with the chi-square between the two.
+  // Their sum is the estimator's score of the chosen entry. Rendered on the worker, by the
+  // estimator's renderer, after the plan. None after a search.
+  struct EstimateView {
+    ViewDirection from;                // where the camera looked from (world)
+    int dLatSteps = 0, dLonSteps = 0;  // the hand motion that took it, in map steps (0, 0: the initial pose)
+    DepthImage live;                   // what the camera saw from there
     Feature liveFeature;
-    size_t entry = 0;          // the chosen entry of resultMap()
-    double chi2 = 0.0;         // chi2Distance(liveFeature, the entry's feature)
-    double estimateDistance = 0.0;  // the estimator's own score of the entry (summed over all its views)
-    size_t views = 1;          // how many views that score sums
+    size_t entry = 0;                  // the entry of resultMap() it is matched to
+    double chi2 = 0.0;                 // chi2Distance(liveFeature, that entry's feature)
+  };
+  struct ApproachView {
+    std::vector<EstimateView> views;  // in the estimator's order: the initial pose's first
+    size_t entry = 0;                 // the chosen entry (views[0].entry)
+    double estimateDistance = 0.0;    // the estimator's own score of it
   };
   const std::optional<ApproachView>& approachView() const { return approach_; }
 

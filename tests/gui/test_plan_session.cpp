@@ -10,6 +10,8 @@
 #include "core/features/shape_context.h"
 #include "core/geometry/view_sphere.h"
 #include "core/planning/search_report.h"
+#include "core/map/approach_methods.h"
+#include "core/map/view_estimate.h"
 #include "core/render/depth_renderer.h"
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"
@@ -140,9 +142,11 @@ TEST(PlanSession, CancelLeavesNoReportAndAnEmptyPlanSaysWhy) {
   EXPECT_TRUE(s.approachView().has_value()) << "step 2 ran even though step 3 found nothing";
 }
 
-// Step 2 as the session shows it: the target's view from the initial hand direction, its
-// feature, and the chi-square to the chosen entry, recomputed here from the core's own pieces.
-TEST(PlanSession, KeepsStepTwosLiveViewAndItsChiSquareToTheChosenEntry) {
+// Step 2 as the session shows it: every view the estimate took of the target (the initial hand
+// direction, then each orbit motion), its feature, the entry that view is matched to and their
+// chi-square, recomputed here from the core's own pieces; the chi-squares add up to the
+// estimator's score of the chosen entry.
+TEST(PlanSession, KeepsEachOfStepTwosViewsAndItsChiSquareToItsEntry) {
   app::PlanSession s(test::barrett());
   PlannerParams none = test::quickPlan();  // step 3 does nothing: this is about step 2
   none.samples = 0;
@@ -156,25 +160,44 @@ TEST(PlanSession, KeepsStepTwosLiveViewAndItsChiSquareToTheChosenEntry) {
   ASSERT_TRUE(s.waitForJob(120000));
   ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
   ASSERT_TRUE(s.approachView().has_value());
-  const app::PlanSession::ApproachView& v = *s.approachView();
+  const app::PlanSession::ApproachView& a = *s.approachView();
   const ApproachEstimate& est = s.report()->result.estimate;
-  EXPECT_EQ(v.entry, est.entry) << "the entry the planner chose";
-  EXPECT_EQ(v.from.latDeg, none.initial.latDeg);
-  EXPECT_EQ(v.from.lonDeg, none.initial.lonDeg);
-  // The view again: the target as planned (yaw 0) from the initial direction with the map's camera.
+  EXPECT_EQ(a.entry, est.entry) << "the entry the planner chose";
+  EXPECT_EQ(a.estimateDistance, est.neighbours[est.chosen].distance);
+  // The default method's views: the initial direction and its orbit motions, one each.
+  const ApproachMethod method = approachMethod(kDefaultPlanMethod, map->meta.sphere.stepDeg);
+  ASSERT_EQ(a.views.size(), 1 + method.extraViews.size());
+  EXPECT_GT(a.views.size(), 1u) << "the default estimator orbits";
+  const std::vector<ViewDirection> dirs = viewsOfTrial(none.initial, method.extraViews, map->meta.sphere.stepDeg);
   const ObjectModel& target = *s.resultTarget();
-  const DepthImage live = makeEmbreeRenderer(target.mesh)->render(viewCamera(target.mesh.bounds(), none.initial, map->meta.camera));
-  EXPECT_EQ(v.live.hitCount(), live.hitCount());
-  const Feature f = shapeContext(live, map->meta.feature);
-  ASSERT_EQ(v.liveFeature.size(), f.size());
-  for (size_t i = 0; i < f.size(); ++i) ASSERT_EQ(v.liveFeature[i], f[i]) << "bin " << i << ": the same render gives the same floats";
-  const double chi2 = chi2Distance(f.data(), map->feature(est.entry), map->featureSize());
-  EXPECT_EQ(v.chi2, chi2);
-  EXPECT_GT(chi2, 0.0) << "a different mug from another direction is not the entry exactly";
-  // The orbit estimator scores an entry by the chi-square summed over all its views; the first is ours.
-  EXPECT_GT(v.views, 1u);
-  EXPECT_EQ(v.estimateDistance, est.neighbours[est.chosen].distance);
-  EXPECT_LE(v.chi2, v.estimateDistance + 1e-9);
+  const auto renderer = makeEmbreeRenderer(target.mesh);
+  double sum = 0.0;
+  for (size_t v = 0; v < a.views.size(); ++v) {
+    const app::PlanSession::EstimateView& view = a.views[v];
+    EXPECT_EQ(view.from.latDeg, dirs[v].latDeg) << v;
+    EXPECT_EQ(view.from.lonDeg, dirs[v].lonDeg) << v;
+    const auto motion = v == 0 ? std::pair{0, 0} : method.extraViews[v - 1];
+    EXPECT_EQ(view.dLatSteps, motion.first) << v;
+    EXPECT_EQ(view.dLonSteps, motion.second) << v;
+    // The view again: the target as planned (yaw 0) from that direction with the map's camera.
+    const DepthImage live = renderer->render(viewCamera(target.mesh.bounds(), dirs[v], map->meta.camera));
+    EXPECT_EQ(view.live.hitCount(), live.hitCount()) << v;
+    const Feature f = shapeContext(live, map->meta.feature);
+    ASSERT_EQ(view.liveFeature.size(), f.size());
+    for (size_t i = 0; i < f.size(); ++i) ASSERT_EQ(view.liveFeature[i], f[i]) << "view " << v << " bin " << i << ": the same render gives the same floats";
+    // Its entry: the chosen one moved on the map's grid as the hand was.
+    ASSERT_EQ(static_cast<long>(view.entry), map->shiftedIndex(est.entry, motion.first, motion.second)) << v;
+    const double chi2 = chi2Distance(f.data(), map->feature(view.entry), map->featureSize());
+    EXPECT_EQ(view.chi2, chi2) << v;
+    sum += chi2;
+  }
+  EXPECT_EQ(a.views[0].entry, est.entry) << "the first view is matched to the chosen entry itself";
+  EXPECT_GT(a.views[0].chi2, 0.0) << "a different mug from another direction is not the entry exactly";
+  // The estimator's score is the views' chi-squares summed. It computes each one by the map's
+  // bin-major form (map_query.cpp: a + b - 4ab/(a+b), accumulated in float), so it parts from the
+  // plain double chi2Distance by float rounding on features of unit mass: 1e-5 per view is
+  // a hundred floats' epsilon, far below the 0.01s that separate entries.
+  EXPECT_NEAR(sum, a.estimateDistance, 1e-5 * static_cast<double>(a.views.size())) << "differs by " << sum - a.estimateDistance;
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "tests/support/test_support.h"
 #include "widgets/database_panel.h"
 #include "widgets/feature_charts.h"
+#include "widgets/feature_pages.h"
 #include "widgets/object_panel.h"
 #include "widgets/parts_editor.h"
 #include "widgets/planning_panel.h"
