@@ -2,6 +2,7 @@
 // worker thread over a copy of the map (the person may keep editing) and wakes the window when
 // there is progress or a result; Cancel stops it at its next progress report. Results are checked
 // against the task from the target's part regions, as eval-plan does.
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QStatusBar>
@@ -44,6 +45,7 @@ std::vector<widgets::PlanRow> rowsOf(const PlanReport& report) {
 bool MainWindow::setPlanTarget(const QString& nameOrPath) {
   if (nameOrPath.isEmpty()) return false;
   QString error;
+  const ObjectModel* before = plans_->target().get();
   if (!plans_->openTarget(nameOrPath, doc_->map().get(), &error)) {
     lastError_ = error;
     updateCompare();
@@ -52,6 +54,7 @@ bool MainWindow::setPlanTarget(const QString& nameOrPath) {
   // Offered under its object's name; the panel hands back the key it was opened by.
   planning_->addTarget(QString::fromStdString(plans_->target()->info.name), nameOrPath);
   updateCompare();
+  if (plans_->target().get() != before && !plans_->targetNote().isEmpty()) statusBar()->showMessage(plans_->targetNote() + ". Check it in the target view.");
   return true;
 }
 
@@ -81,6 +84,7 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   }
   planning_->setRunning(true);
   planning_->setResults({}, QString("planning %1 on %2…").arg(task, QString::fromStdString(plans_->target()->info.name)));
+  findChild<QDockWidget*>("planning")->raise();  // its tab in front (--plan starts there), so the results are in sight
 }
 
 void MainWindow::startSearch(const QString& target, const QString& task) {
@@ -91,6 +95,7 @@ void MainWindow::startSearch(const QString& target, const QString& task) {
   }
   planning_->setRunning(true);
   planning_->setResults({}, QString("searching %1 for %2…").arg(QString::fromStdString(plans_->target()->info.name), task));
+  findChild<QDockWidget*>("planning")->raise();
 }
 
 void MainWindow::planFinished() {

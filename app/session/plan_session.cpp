@@ -52,15 +52,24 @@ PlanSession::~PlanSession() { job_.reset(); }  // cancels and joins; its queued 
 
 bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QString* error) {
   if (target_ && key == targetKey_) return true;
+  QString note;
+  std::optional<ObjectModel> o;
   try {
-    ObjectModel o = loadAnyObject(key.toStdString());
-    if (map) adoptMapClass(o, *map);
-    target_ = std::make_shared<const ObjectModel>(std::move(o));
-    targetKey_ = key;
+    o = loadAnyObject(key.toStdString());
   } catch (const std::exception& e) {
-    *error = QString::fromStdString(e.what());
-    return false;
+    // A scan is often in millimetres: opened in the first unit that fits, as File > Open does.
+    std::optional<ScaledMesh> scaled = loadInOtherUnits(key);
+    if (!scaled) {
+      *error = QString::fromStdString(e.what());
+      return false;
+    }
+    o = std::move(scaled->object);
+    note = QString("%1 is too large to be in metres: opened as %2 (scale %3)").arg(key, scaled->unit).arg(scaled->scale);
   }
+  if (map) adoptMapClass(*o, *map);
+  target_ = std::make_shared<const ObjectModel>(std::move(*o));
+  targetKey_ = key;
+  targetNote_ = note;
   return true;
 }
 
@@ -150,7 +159,7 @@ void PlanSession::jobFinished() {
     approach_ = std::move(job->result()->approach);
     resultTarget_ = std::move(jobTarget_);
     resultMap_ = std::move(jobMap_);
-    status_ = planSummary(*report_);
+    status_ = planSummary(*report_, approach_ ? approach_->views.size() : 1);
   } else {
     report_.reset();
     approach_.reset();
@@ -208,7 +217,7 @@ std::shared_ptr<const ObjectModel> PlanSession::heldObject(const std::string& na
   return nullptr;
 }
 
-QString planSummary(const PlanReport& report) {
+QString planSummary(const PlanReport& report, size_t estimateViews) {
   const PlanResult& r = report.result;
   if (r.grasps.empty()) return QString::fromStdString(r.reason);
   if (report.search)
@@ -218,11 +227,13 @@ QString planSummary(const PlanReport& report) {
         .arg(report.fitting)
         .arg(r.seconds, 0, 'f', 1)
         .arg(r.grasps.size());
-  return QString("%1 grasps in %2 s; heading %3° from one view; %4 samples and %5 annealing states, "
-                 "%6 closed, %7 stable, %8 predicted to fit by the source's parts")
+  return QString("%1 grasps in %2 s; heading %3° estimated from %4 view%5; %6 samples and %7 annealing states, "
+                 "%8 closed, %9 stable, %10 predicted to fit by the source's parts")
       .arg(r.grasps.size())
       .arg(r.seconds, 0, 'f', 1)
       .arg(r.headingDeg, 0, 'f', 0)
+      .arg(estimateViews)
+      .arg(estimateViews == 1 ? "" : "s")
       .arg(r.stats.samples)
       .arg(r.stats.states)
       .arg(r.stats.closed)

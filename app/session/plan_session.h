@@ -34,7 +34,10 @@ class PlanSession : public QObject {
   // The target. `key` is what the person gave (name or path); the object is loaded once and kept.
   // A target without a class takes `map`'s (a bare scan). False with `error` set when it cannot
   // be loaded; the target is then as it was.
+  // A bare mesh too large to be in metres is opened in the first unit that fits (loadInOtherUnits),
+  // and targetNote() says which.
   bool openTarget(const QString& key, const AffordanceMap* map, QString* error);
+  const QString& targetNote() const { return targetNote_; }  // empty unless the target was rescaled
   const std::shared_ptr<const ObjectModel>& target() const { return target_; }
   const QString& targetKey() const { return targetKey_; }
 
@@ -126,6 +129,7 @@ class PlanSession : public QObject {
   QStringList targets_;
   std::shared_ptr<const ObjectModel> target_;
   QString targetKey_;
+  QString targetNote_;
   std::unique_ptr<WorkerJob<JobResult>> job_;
   std::shared_ptr<const ObjectModel> jobTarget_;
   std::shared_ptr<const AffordanceMap> jobMap_;
@@ -138,6 +142,6 @@ class PlanSession : public QObject {
 };
 
 // The panel's summary line of a finished report.
-QString planSummary(const PlanReport& report);
+QString planSummary(const PlanReport& report, size_t estimateViews);  // views: how many step 2 took
 
 }  // namespace semgrasp::app

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "app/gui/main_window.h"
 #include "app/session/grasp_session.h"
@@ -49,6 +50,23 @@ std::string folderMugTarget(const std::string& dir) {
 std::string bareMugScan(const std::string& dir) {
   const std::string path = dir + "/my_scan.obj";
   std::filesystem::copy_file(modelsDir() + "/objects/mug_wide/mug_wide.obj", path);
+  return path;
+}
+
+std::string bareMugScanInMillimetres(const std::string& dir) {
+  const std::string path = dir + "/my_scan_mm.obj";
+  std::ifstream in(modelsDir() + "/objects/mug_wide/mug_wide.obj");
+  std::ofstream out(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("v ", 0) == 0) {
+      std::istringstream v(line.substr(2));
+      double x = 0, y = 0, z = 0;
+      v >> x >> y >> z;
+      out << "v " << 1000.0 * x << ' ' << 1000.0 * y << ' ' << 1000.0 * z << '\n';
+    } else {
+      out << line << '\n';
+    }
+  }
   return path;
 }
 

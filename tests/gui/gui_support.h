@@ -40,6 +40,8 @@ AffordanceMap coarseMugMapWithExemplar(double stepDeg = 10.0, int pixels = 64);
 // class, no parts). Each returns its path.
 std::string folderMugTarget(const std::string& dir);
 std::string bareMugScan(const std::string& dir);
+// The same scan in millimetres, as scanners often write it: dir/my_scan_mm.obj.
+std::string bareMugScanInMillimetres(const std::string& dir);
 
 // Writes dir/lying_box.obj: a 120 x 40 x 40 mm box along x, a "mug" drawn on its side in mm.
 std::string lyingBoxObj(const std::string& dir);

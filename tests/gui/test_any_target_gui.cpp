@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QProgressBar>
+#include <QStatusBar>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTest>
@@ -119,6 +120,23 @@ TEST(AnyTargetGui, ABareMeshOpenedFromThePanelIsPlannedAndAccepted) {
   QTest::mouseClick(w.planningPanel()->openTargetButton(), Qt::LeftButton);
   EXPECT_TRUE(w.planningPanel()->summary()->text().contains("junk.obj")) << w.planningPanel()->summary()->text().toStdString();
   EXPECT_EQ(w.planSession()->target()->info.name, "my_scan");
+}
+
+// A scan in millimetres (as scanners write them) is opened as a target in millimetres, said so
+// in the status bar, and planned and accepted like any other.
+TEST(AnyTargetGui, ABareMeshInMillimetresOpenedFromThePanelIsPlannedAndAccepted) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(barrett());
+  w.show();
+  test::mugMapWithExemplar(w, "mm-target");
+  w.planSession()->setPlannerParams(test::quickPlan());
+  const std::string dir = test::tempDir("gui-mm-target");
+  answerFileDialog(QString::fromStdString(test::bareMugScanInMillimetres(dir)));
+  QTest::mouseClick(w.planningPanel()->openTargetButton(), Qt::LeftButton);
+  ASSERT_NE(w.planSession()->target(), nullptr) << w.planningPanel()->summary()->text().toStdString();
+  EXPECT_EQ(w.planSession()->target()->info.scale, 0.001);
+  EXPECT_TRUE(w.statusBar()->currentMessage().contains("opened as millimetres")) << w.statusBar()->currentMessage().toStdString();
+  planShowAndAccept(w, "my_scan_mm", dir + "/grasps.db");
 }
 
 // semgrasp-app MAP --target PATH --plan TASK --screenshot: result #1 is shown on the folder or

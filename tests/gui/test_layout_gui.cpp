@@ -110,7 +110,10 @@ TEST(LayoutGui, APlanResultAndFitViewKeepTheWholeHandInThePicture) {
   test::mugMapWithExemplar(w, "fit");
   w.planSession()->setPlannerParams(test::quickPlan());
   w.planningPanel()->targetBox()->setCurrentText("mujoco_mug");
-  w.startPlanning("mujoco_mug", "pour-water");
+  w.findChild<QDockWidget*>("hand")->raise();
+  EXPECT_TRUE(w.planningPanel()->visibleRegion().isEmpty()) << "a tab behind the hand's panel";
+  w.startPlanning("mujoco_mug", "pour-water");  // as --plan does, without the panel's button
+  EXPECT_FALSE(w.planningPanel()->visibleRegion().isEmpty()) << "a plan brings its panel forward: its results are in sight";
   ASSERT_TRUE(w.waitForPlanning(300000));
   ASSERT_NE(w.planReport(), nullptr);
   ASSERT_FALSE(w.planReport()->result.grasps.empty());

@@ -47,6 +47,24 @@ TEST(PlanSession, OpensAFolderAndABareMeshAndKeepsEachObject) {
   EXPECT_EQ(s.target()->info.name, "my_scan");
 }
 
+// A scan written in millimetres is opened as one (its scale named in the note), the same mug as
+// the scan in metres to the file's 6 significant digits (0.1 mm of 25 mm: 1e-6 m covers it).
+TEST(PlanSession, OpensAScanInMillimetresInMillimetres) {
+  app::PlanSession s(test::barrett());
+  QString error;
+  const std::string dir = test::tempDir("plan-session-mm");
+  ASSERT_TRUE(s.openTarget(QString::fromStdString(test::bareMugScan(dir)), &mugMap(), &error)) << error.toStdString();
+  EXPECT_TRUE(s.targetNote().isEmpty()) << "in metres already";
+  const Eigen::AlignedBox3d metres = s.target()->mesh.bounds();
+  ASSERT_TRUE(s.openTarget(QString::fromStdString(test::bareMugScanInMillimetres(dir)), &mugMap(), &error)) << error.toStdString();
+  EXPECT_EQ(s.target()->info.name, "my_scan_mm");
+  EXPECT_EQ(s.target()->info.scale, 0.001);
+  EXPECT_EQ(s.target()->info.objectClass, "mug") << "a bare scan takes the map's class";
+  EXPECT_TRUE(s.targetNote().contains("millimetres")) << s.targetNote().toStdString();
+  EXPECT_LT((s.target()->mesh.bounds().min() - metres.min()).norm(), 1e-6);
+  EXPECT_LT((s.target()->mesh.bounds().max() - metres.max()).norm(), 1e-6);
+}
+
 TEST(PlanSession, PlansShowsAndAcceptsOnAFolderTargetWithoutAWindow) {
   app::PlanSession s(test::barrett());
   s.setPlannerParams(test::quickPlan());
@@ -69,6 +87,9 @@ TEST(PlanSession, PlansShowsAndAcceptsOnAFolderTargetWithoutAWindow) {
   EXPECT_EQ(s.resultTarget()->contentHash, s.target()->contentHash) << "the result is on the object planned on";
   EXPECT_EQ(s.resultMap(), map);
   EXPECT_TRUE(s.status().contains("grasps in")) << s.status().toStdString();
+  ASSERT_TRUE(s.approachView().has_value());
+  EXPECT_TRUE(s.status().contains(QString("estimated from %1 views").arg(s.approachView()->views.size())))
+      << "the summary names all of step 2's views, not one: " << s.status().toStdString();
   EXPECT_EQ(s.shown(), -1);
   EXPECT_FALSE(s.show(s.resultCount()));
   ASSERT_TRUE(s.show(0));
