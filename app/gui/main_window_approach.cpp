@@ -4,9 +4,7 @@
 // two, one view at a time in a window of its own at a readable size.
 #include "app/gui/main_window.h"
 #include "core/features/feature_chart.h"
-#include "core/map/view_estimate.h"
 #include "core/render/depth_image.h"
-#include "core/render/depth_renderer.h"
 #include "widgets/feature_pages.h"
 #include "widgets/planning_panel.h"
 
@@ -33,18 +31,15 @@ bool MainWindow::showApproach() {
     lastError_ = "no step 2 to show: plan on a target first";
     return false;
   }
-  // The entries' own depth views, rendered as the map was built, when its source is the open one.
-  const std::shared_ptr<const ObjectModel>& source = doc_->source();
-  const bool haveSource = source && source->mesh.contentHash() == map->meta.objectHash;
-  const auto renderer = haveSource ? makeEmbreeRenderer(source->mesh) : nullptr;
   const QString target = QString::fromStdString(plans_->resultTarget()->info.name);
   std::vector<widgets::FeaturePages::Page> pages;
   for (size_t i = 0; i < a->views.size(); ++i) {
     const PlanSession::EstimateView& v = a->views[i];
     const MapEntry& entry = map->entries.at(v.entry);
     const Feature stored(map->feature(v.entry), map->feature(v.entry) + map->featureSize());
-    const QImage entryDepth =
-        renderer ? widgets::toQImage(depthFalseColour(renderView(*renderer, source->mesh, entry.direction, map->meta.camera))) : QImage();
+    // The entry's own depth view, when the open map's source is the one the plan's map was built on.
+    const std::optional<DepthImage> entryView = doc_->entryView(*map, v.entry);
+    const QImage entryDepth = entryView ? widgets::toQImage(depthFalseColour(*entryView)) : QImage();
     const std::string entryName = "ENTRY " + std::to_string(v.entry);
     widgets::FeaturePages::Page page;
     page.name = QString("from %1 (%2)").arg(direction(v.from), motion(v));

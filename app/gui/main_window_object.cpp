@@ -84,10 +84,7 @@ bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
     return false;
   }
   try {
-    ObjectModel set = setUpObject(o.info.meshPath, setup);
-    set.info.parts = o.info.parts;  // kept in the canonical frame they were drawn in
-    set.info.attribution = o.info.attribution;
-    session_->setObject(std::move(set));
+    session_->setObject(setUpAgain(o, setup));
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());
     return false;

@@ -12,6 +12,8 @@
 #include "app/session/object_loading.h"
 #include "core/common/error.h"
 #include "core/map/map_io.h"
+#include "core/map/view_estimate.h"
+#include "core/render/depth_renderer.h"
 #include "core/semantic/grasp_authoring.h"
 #include "core/semantic/semantic_grasp.h"
 
@@ -169,6 +171,12 @@ std::optional<size_t> MapDocument::authorClosedGrasp(const GraspSession& session
 HandState MapDocument::graspState(size_t entry, size_t index, const HandModel& hand) const {
   const SemanticGrasp g = fromRecord(map_->entries.at(entry).grasps.at(index).record, "map");
   return hand.stateFromJoints(g.wrist, g.joints);
+}
+
+std::optional<DepthImage> MapDocument::entryView(const AffordanceMap& map, size_t entry) const {
+  if (!source_.object || source_.object->mesh.contentHash() != map.meta.objectHash) return std::nullopt;
+  const auto renderer = makeEmbreeRenderer(source_.object->mesh);  // as buildMap renders
+  return renderView(*renderer, source_.object->mesh, map.entries.at(entry).direction, map.meta.camera);
 }
 
 bool MapDocument::startBuild(std::shared_ptr<const ObjectModel> object, const MapBuildParams& params, QString* error) {

@@ -15,6 +15,7 @@
 #include "core/map/affordance_map.h"
 #include "core/map/map_builder.h"
 #include "core/mesh/object_model.h"
+#include "core/render/depth_image.h"
 
 class QTimer;
 class QUndoStack;
@@ -69,6 +70,9 @@ class MapDocument : public QObject {
   // or none with `error` saying why (no map, the hand not closed, the grasp failing its checks).
   std::optional<size_t> authorClosedGrasp(const GraspSession& session, const std::string& label, QString* error);
   HandState graspState(size_t entry, size_t index, const HandModel& hand) const;  // throws on a corrupt record
+  // Entry `entry` of `map` (this document's or a copy, as a plan keeps) as the map's camera saw
+  // the source when the map was built; none when `map` is not of this document's source mesh.
+  std::optional<DepthImage> entryView(const AffordanceMap& map, size_t entry) const;
 
   // A new map of `object` built on a worker thread, one at a time (the document is untouched
   // meanwhile): buildProgressed while it runs, buildEnded once it has ended, however it ended.

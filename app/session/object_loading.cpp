@@ -28,6 +28,13 @@ std::optional<ScaledMesh> loadInOtherUnits(const QString& path) {
 
 bool isBundled(const ObjectModel& object) { return object.info.meshPath.rfind(defaultModelsDir(), 0) == 0; }
 
+ObjectModel setUpAgain(const ObjectModel& object, const ObjectSetup& setup) {
+  ObjectModel set = setUpObject(object.info.meshPath, setup);
+  set.info.parts = object.info.parts;
+  set.info.attribution = object.info.attribution;
+  return set;
+}
+
 bool sameObject(const ObjectModel* a, const ObjectModel* b) {
   return a && b && a->info.name == b->info.name && a->contentHash == b->contentHash;
 }

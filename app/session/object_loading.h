@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/mesh/object_model.h"
+#include "core/mesh/object_setup.h"
 
 namespace semgrasp::app {
 
@@ -26,6 +27,9 @@ std::optional<ScaledMesh> loadInOtherUnits(const QString& path);
 
 // Bundled objects are as their object.json says; the person's own may be set up again.
 bool isBundled(const ObjectModel& object);
+// `object`'s mesh file set up again with `setup` (class, scale, upright rotation), keeping its part
+// regions (drawn in the canonical frame) and its attribution. Throws as setUpObject.
+ObjectModel setUpAgain(const ObjectModel& object, const ObjectSetup& setup);
 
 // The same object, by name and content (not by address: a copy or a reload is the same object).
 bool sameObject(const ObjectModel* a, const ObjectModel* b);

@@ -8,6 +8,7 @@
 #include "app/session/grasp_session.h"
 #include "app/session/map_document.h"
 #include "core/contact/grasp_placement.h"
+#include "core/features/shape_context.h"
 #include "core/map/map_io.h"
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"
@@ -48,6 +49,25 @@ TEST(MapDocumentJobs, OpensAFileWithItsOwnSourceAndRefusesAnotherMesh) {
   EXPECT_EQ(doc.source(), source);
   EXPECT_FALSE(doc.openFile(QString::fromStdString(dir + "/missing.sgmap"), false, test::barrett(), &error));
   EXPECT_TRUE(error.contains("missing.sgmap")) << error.toStdString();
+}
+
+// An entry's depth view, as buildMap rendered it (the same renderer and camera give the same
+// feature bit for bit), and none for a map of another mesh.
+TEST(MapDocumentJobs, RendersAnEntrysViewOfItsSourceAsTheMapWasBuilt) {
+  app::MapDocument doc;
+  auto mug = std::make_shared<const ObjectModel>(loadObject("ycb_025_mug", test::modelsDir()));
+  const AffordanceMap map = buildMap(*mug, coarse(30.0));
+  EXPECT_FALSE(doc.entryView(map, 0).has_value()) << "no source open";
+  doc.adopt(AffordanceMap(map), {mug, nullptr});
+  const size_t entry = map.size() / 2;
+  const std::optional<DepthImage> view = doc.entryView(map, entry);
+  ASSERT_TRUE(view.has_value());
+  EXPECT_GT(view->hitCount(), 0u);
+  const Feature f = shapeContext(*view, map.meta.feature);
+  for (int i = 0; i < map.featureSize(); ++i) ASSERT_EQ(f[static_cast<size_t>(i)], map.feature(entry)[i]) << "bin " << i;
+  AffordanceMap other = map;
+  other.meta.objectHash = "0000";
+  EXPECT_FALSE(doc.entryView(other, entry).has_value()) << "a map of another mesh";
 }
 
 TEST(MapDocumentJobs, BuildsInTheBackgroundAndAdoptsOnlyOnTheObjectItWasBuiltOn) {

@@ -31,6 +31,24 @@ TEST(ObjectLoading, ABareMeshInMillimetresOpensInMillimetres) {
       << "an object.json is no bare mesh";
 }
 
+// Set up again (stood upright), a person's own object keeps the part regions drawn on it and its
+// attribution, and its mesh turns.
+TEST(ObjectLoading, SettingUpAgainKeepsThePartsAndTurnsTheMesh) {
+  std::optional<app::ScaledMesh> box = app::loadInOtherUnits(QString::fromStdString(test::lyingBoxObj(test::tempDir("object-loading-setup"))));
+  ASSERT_TRUE(box.has_value());
+  box->object.info.parts = {PartRegion{"opening", Eigen::AlignedBox3d(Eigen::Vector3d(-0.02, -0.02, 0.1), Eigen::Vector3d(0.02, 0.02, 0.12))}};
+  box->object.info.attribution = "drawn by a person";
+  const ObjectModel upright = app::setUpAgain(
+      box->object, ObjectSetup{.name = "lying_box", .objectClass = "mug", .scale = 0.001, .rpyDeg = Eigen::Vector3d(0.0, -90.0, 0.0)});
+  ASSERT_EQ(upright.info.parts.size(), 1u);
+  EXPECT_EQ(upright.info.parts[0].name, "opening");
+  EXPECT_EQ(upright.info.attribution, "drawn by a person");
+  EXPECT_EQ(upright.info.objectClass, "mug");
+  // 120 mm along x lying; stood up, its 120 mm is its height (to a micrometre, as above).
+  EXPECT_NEAR(box->object.mesh.bounds().sizes().x(), 0.120, 1e-6);
+  EXPECT_NEAR(upright.mesh.bounds().sizes().z(), 0.120, 1e-6);
+}
+
 TEST(ObjectLoading, TargetsOfAClassAreTheBundledTargetsThenTheOwnObjects) {
   const QStringList mugs = app::listTargetsOfClass("mug");
   EXPECT_TRUE(mugs.contains("mug_wide"));
