@@ -66,7 +66,12 @@ bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QStri
     o = std::move(scaled->object);
     note = QString("%1 is too large to be in metres: opened as %2 (scale %3)").arg(key, scaled->unit).arg(scaled->scale);
   }
-  if (map) adoptMapClass(*o, *map);
+  try {
+    if (map) adoptMapClass(*o, *map);  // refuses a target of another class than the map's
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
   target_ = std::make_shared<const ObjectModel>(std::move(*o));
   targetKey_ = key;
   targetNote_ = note;

@@ -41,6 +41,10 @@ TEST(PlanSession, OpensAFolderAndABareMeshAndKeepsEachObject) {
   EXPECT_EQ(s.target()->info.name, "my_scan");
   EXPECT_EQ(s.target()->info.objectClass, "mug") << "a bare scan takes the map's class";
   EXPECT_EQ(s.targetKey(), scan);
+  // A target of another class than the map's is refused, naming both; the target stays.
+  EXPECT_FALSE(s.openTarget("phone_handset", &mugMap(), &error));
+  EXPECT_TRUE(error.contains("phone") && error.contains("mug")) << error.toStdString();
+  EXPECT_EQ(s.target()->info.name, "my_scan");
   // A path that is not there names itself, and the target stays.
   EXPECT_FALSE(s.openTarget(QString::fromStdString(dir + "/nothing.obj"), &mugMap(), &error));
   EXPECT_TRUE(error.contains("nothing.obj")) << error.toStdString();
