@@ -32,7 +32,13 @@ bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
     if (!quiet) QMessageBox::warning(this, "Cannot open the map", lastError_);
     return false;
   }
-  session_->setObject(doc_->source(), doc_->sourceWorld());  // the document's source itself, and its world
+  try {
+    session_->setObject(doc_->source(), doc_->sourceWorld());  // the document's source itself, and its world
+  } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());
+    if (!quiet) QMessageBox::warning(this, "Cannot open the map", lastError_);
+    return false;
+  }
   detail_->setSource(doc_->map(), doc_->source());
   updateCompare();  // the session object is now the source
   if (!grasps_->grasps().empty()) showAuthoredGrasp(0);  // the first grasp, on the hand and the view sphere

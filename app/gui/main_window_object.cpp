@@ -20,19 +20,24 @@ namespace semgrasp::app {
 bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
   try {
     session_->setObject(loadAnyObject(nameOrPath.toStdString()));
+    return true;
   } catch (const std::exception& e) {
+    lastError_ = QString::fromStdString(e.what());  // what is wrong with it, if no other unit fits either
+  }
+  try {
     if (std::optional<ScaledMesh> scaled = loadInOtherUnits(nameOrPath)) {
+      const QString note = QString("%1 is too large to be in metres: opened as %2 (scale %3). Check it in the Object panel.")
+                               .arg(nameOrPath, scaled->unit)
+                               .arg(scaled->scale);
       session_->setObject(std::move(scaled->object));
-      statusBar()->showMessage(QString("%1 is too large to be in metres: opened as %2 (scale %3). Check it in the Object panel.")
-                                   .arg(nameOrPath, scaled->unit)
-                                   .arg(scaled->scale));
+      statusBar()->showMessage(note);
       return true;
     }
-    lastError_ = QString::fromStdString(e.what());
-    if (!quiet) QMessageBox::warning(this, "Cannot open the object", lastError_);
-    return false;
+  } catch (const std::exception&) {
+    // the first error stands
   }
-  return true;
+  if (!quiet) QMessageBox::warning(this, "Cannot open the object", lastError_);
+  return false;
 }
 
 void MainWindow::showObject() {
