@@ -5,7 +5,9 @@
 #include <QFileInfo>
 #include <QMetaObject>
 #include <QTimer>
+#include <tuple>
 
+#include "app/session/object_loading.h"
 #include "core/database/grasp_database.h"
 #include "core/map/approach_methods.h"
 #include "core/map/view_estimate.h"
@@ -14,23 +16,32 @@
 namespace semgrasp::app {
 namespace {
 
-// Step 2's first view again, as the planner takes it (planAndReport poses the target at yaw 0
-// and estimateFromView renders it from the initial direction with the map's camera): the same
-// renderer and camera give the same feature, bit for bit.
+// Step 2's views again, as the planner takes them (planAndReport poses the target at yaw 0 and
+// estimateFromView renders it from the initial direction and each orbit motion with the map's
+// camera, each view's sensor noise drawing stream v): the same renderer, camera and noise give the
+// same features, bit for bit.
 std::optional<PlanSession::ApproachView> approachViewOf(const AffordanceMap& map, const ObjectModel& target, const PlannerParams& p,
                                                         const ApproachEstimate& estimate) {
   if (estimate.chosen >= estimate.neighbours.size() || estimate.entry >= map.size()) return std::nullopt;
-  PlanSession::ApproachView v;
-  v.from = p.initial;
+  PlanSession::ApproachView a;
+  a.entry = estimate.entry;
+  a.estimateDistance = estimate.neighbours[estimate.chosen].distance;
   const TriangleMesh posed = yawedMesh(target.mesh, 0.0);
   auto renderer = makeDepthRenderer(p.estimator.renderer, posed);
-  v.live = renderView(*renderer, posed, p.initial, map.meta.camera);
-  v.liveFeature = shapeContext(v.live, map.meta.feature);
-  v.entry = estimate.entry;
-  v.chi2 = chi2Distance(v.liveFeature.data(), map.feature(estimate.entry), map.featureSize());
-  v.estimateDistance = estimate.neighbours[estimate.chosen].distance;
-  v.views = 1 + p.estimator.extraViews.size();
-  return v;
+  const std::vector<ViewDirection> dirs = viewsOfTrial(p.initial, p.estimator.extraViews, map.meta.sphere.stepDeg);
+  for (size_t v = 0; v < dirs.size(); ++v) {
+    PlanSession::EstimateView view;
+    view.from = dirs[v];
+    if (v > 0) std::tie(view.dLatSteps, view.dLonSteps) = p.estimator.extraViews[v - 1];
+    view.live = withSensorNoise(renderView(*renderer, posed, dirs[v], map.meta.camera), p.estimator.noise, v);
+    view.liveFeature = shapeContext(view.live, map.meta.feature);
+    const long j = map.shiftedIndex(estimate.entry, view.dLatSteps, view.dLonSteps);
+    if (j < 0) return std::nullopt;  // the estimator never chooses an entry whose motions leave the grid
+    view.entry = static_cast<size_t>(j);
+    view.chi2 = chi2Distance(view.liveFeature.data(), map.feature(view.entry), map.featureSize());
+    a.views.push_back(std::move(view));
+  }
+  return a;
 }
 
 }  // namespace
@@ -41,15 +52,29 @@ PlanSession::~PlanSession() { job_.reset(); }  // cancels and joins; its queued 
 
 bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QString* error) {
   if (target_ && key == targetKey_) return true;
+  QString note;
+  std::optional<ObjectModel> o;
   try {
-    ObjectModel o = loadObject(key.toStdString(), defaultModelsDir());
-    if (map) adoptMapClass(o, *map);
-    target_ = std::make_shared<const ObjectModel>(std::move(o));
-    targetKey_ = key;
+    o = loadAnyObject(key.toStdString());
+  } catch (const std::exception& e) {
+    // A scan is often in millimetres: opened in the first unit that fits, as File > Open does.
+    std::optional<ScaledMesh> scaled = loadInOtherUnits(key);
+    if (!scaled) {
+      *error = QString::fromStdString(e.what());
+      return false;
+    }
+    o = std::move(scaled->object);
+    note = QString("%1 is too large to be in metres: opened as %2 (scale %3)").arg(key, scaled->unit).arg(scaled->scale);
+  }
+  try {
+    if (map) adoptMapClass(*o, *map);  // refuses a target of another class than the map's
   } catch (const std::exception& e) {
     *error = QString::fromStdString(e.what());
     return false;
   }
+  target_ = std::make_shared<const ObjectModel>(std::move(*o));
+  targetKey_ = key;
+  targetNote_ = note;
   return true;
 }
 
@@ -139,7 +164,7 @@ void PlanSession::jobFinished() {
     approach_ = std::move(job->result()->approach);
     resultTarget_ = std::move(jobTarget_);
     resultMap_ = std::move(jobMap_);
-    status_ = planSummary(*report_);
+    status_ = planSummary(*report_, approach_ ? approach_->views.size() : 1);
   } else {
     report_.reset();
     approach_.reset();
@@ -183,7 +208,21 @@ bool PlanSession::accept(int rank, const QString& dbPath, QString* error) {
   return true;
 }
 
-QString planSummary(const PlanReport& report) {
+const QStringList& PlanSession::targetsOfClass(const std::string& objectClass) {
+  if (targetsClass_ != objectClass) {  // loading every object: once per class
+    targets_ = listTargetsOfClass(objectClass);
+    targetsClass_ = objectClass;
+  }
+  return targets_;
+}
+
+std::shared_ptr<const ObjectModel> PlanSession::heldObject(const std::string& name, const std::string& contentHash) const {
+  for (const auto& o : {resultTarget_, target_})
+    if (o && o->info.name == name && o->contentHash == contentHash) return o;
+  return nullptr;
+}
+
+QString planSummary(const PlanReport& report, size_t estimateViews) {
   const PlanResult& r = report.result;
   if (r.grasps.empty()) return QString::fromStdString(r.reason);
   if (report.search)
@@ -193,11 +232,13 @@ QString planSummary(const PlanReport& report) {
         .arg(report.fitting)
         .arg(r.seconds, 0, 'f', 1)
         .arg(r.grasps.size());
-  return QString("%1 grasps in %2 s; heading %3° from one view; %4 samples and %5 annealing states, "
-                 "%6 closed, %7 stable, %8 predicted to fit by the source's parts")
+  return QString("%1 grasps in %2 s; heading %3° estimated from %4 view%5; %6 samples and %7 annealing states, "
+                 "%8 closed, %9 stable, %10 predicted to fit by the source's parts")
       .arg(r.grasps.size())
       .arg(r.seconds, 0, 'f', 1)
       .arg(r.headingDeg, 0, 'f', 0)
+      .arg(estimateViews)
+      .arg(estimateViews == 1 ? "" : "s")
       .arg(r.stats.samples)
       .arg(r.stats.states)
       .arg(r.stats.closed)

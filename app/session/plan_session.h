@@ -8,6 +8,7 @@
 // by its name: a folder or a bare mesh has no name to be found by.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <optional>
 
@@ -17,6 +18,7 @@
 #include "core/mesh/object_model.h"
 #include "core/planning/grasp_sweep.h"
 #include "core/planning/plan_report.h"
+#include "core/planning/search_report.h"
 #include "core/render/depth_image.h"
 #include "core/semantic/semantic_grasp.h"
 
@@ -32,7 +34,10 @@ class PlanSession : public QObject {
   // The target. `key` is what the person gave (name or path); the object is loaded once and kept.
   // A target without a class takes `map`'s (a bare scan). False with `error` set when it cannot
   // be loaded; the target is then as it was.
+  // A bare mesh too large to be in metres is opened in the first unit that fits (loadInOtherUnits),
+  // and targetNote() says which.
   bool openTarget(const QString& key, const AffordanceMap* map, QString* error);
+  const QString& targetNote() const { return targetNote_; }  // empty unless the target was rescaled
   const std::shared_ptr<const ObjectModel>& target() const { return target_; }
   const QString& targetKey() const { return targetKey_; }
 
@@ -40,6 +45,9 @@ class PlanSession : public QObject {
   // map has no such task. A plan works on `map` as it is now (the person may keep editing theirs).
   bool startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error);
   bool startSearch(const QString& task, const SweepParams& params, QString* error);
+  bool startSearch(const QString& task, QString* error) { return startSearch(task, searchParams_, error); }
+  // The search's grid: eval-plan's ceiling on the target's own frame (tableCeilingSweep) by default.
+  void setSearchParams(const SweepParams& p) { searchParams_ = p; }
   // The planner's budget and ranking (defaults: as Table 1 is planned); step 2's estimator is
   // always kDefaultPlanMethod at the map's step.
   void setPlannerParams(const PlannerParams& p) { plannerParams_ = p; }
@@ -65,23 +73,40 @@ class PlanSession : public QObject {
   };
   std::optional<Exemplar> exemplarOf(int rank) const;  // throws on a corrupt record
 
-  // Step 2 of the last plan as a person checks it: the view of the target the hand's camera took
-  // from the initial pose (the first of the estimator's views), its feature, and the map entry
-  // the estimate chose, with the chi-square between that feature and the entry's stored one.
-  // Rendered on the worker, by the estimator's renderer, after the plan. None after a search.
-  struct ApproachView {
-    ViewDirection from;        // the initial hand direction (world)
-    DepthImage live;           // what the camera saw from there
+  // Step 2 of the last plan as a person checks it: each view the estimator took of the target (the
+  // hand's camera from the initial pose, then from each of the method's orbit motions) and its
+  // feature, beside the map entry that view is matched to when the estimate is the chosen entry
+  // (that entry moved on the map's grid as the hand was), with the chi-square between the two.
+  // Their sum is the estimator's score of the chosen entry. Rendered on the worker, by the
+  // estimator's renderer, after the plan. None after a search.
+  struct EstimateView {
+    ViewDirection from;                // where the camera looked from (world)
+    int dLatSteps = 0, dLonSteps = 0;  // the hand motion that took it, in map steps (0, 0: the initial pose)
+    DepthImage live;                   // what the camera saw from there
     Feature liveFeature;
-    size_t entry = 0;          // the chosen entry of resultMap()
-    double chi2 = 0.0;         // chi2Distance(liveFeature, the entry's feature)
-    double estimateDistance = 0.0;  // the estimator's own score of the entry (summed over all its views)
-    size_t views = 1;          // how many views that score sums
+    size_t entry = 0;                  // the entry of resultMap() it is matched to
+    double chi2 = 0.0;                 // chi2Distance(liveFeature, that entry's feature)
+  };
+  struct ApproachView {
+    std::vector<EstimateView> views;  // in the estimator's order: the initial pose's first
+    size_t entry = 0;                 // the chosen entry (views[0].entry)
+    double estimateDistance = 0.0;    // the estimator's own score of it
   };
   const std::optional<ApproachView>& approachView() const { return approach_; }
 
   // Stores result `rank` in the grasp database at `dbPath` (created with its folder if need be).
   bool accept(int rank, const QString& dbPath, QString* error);
+  bool accept(int rank, QString* error) { return accept(rank, databasePath_, error); }
+  void setDatabasePath(const QString& path) { databasePath_ = path; }
+  const QString& databasePath() const { return databasePath_; }  // where Accept stores
+
+  // The targets a person is offered for a map of `objectClass` (listTargetsOfClass), listed once
+  // per class; forgetTargets() after an object is saved, so the next call lists it too.
+  const QStringList& targetsOfClass(const std::string& objectClass);
+  void forgetTargets() { targetsClass_.reset(); }
+  // The object a stored grasp names, if this session holds it (the last result's target or the
+  // open target) with that content: a folder or a bare mesh cannot be found again by its name.
+  std::shared_ptr<const ObjectModel> heldObject(const std::string& name, const std::string& contentHash) const;
 
  signals:
   void progressed(double fraction);  // while a job runs
@@ -98,8 +123,13 @@ class PlanSession : public QObject {
 
   std::shared_ptr<const HandModel> hand_;
   PlannerParams plannerParams_;
+  SweepParams searchParams_ = tableCeilingSweep();
+  QString databasePath_;
+  std::optional<std::string> targetsClass_;  // the class targets_ lists
+  QStringList targets_;
   std::shared_ptr<const ObjectModel> target_;
   QString targetKey_;
+  QString targetNote_;
   std::unique_ptr<WorkerJob<JobResult>> job_;
   std::shared_ptr<const ObjectModel> jobTarget_;
   std::shared_ptr<const AffordanceMap> jobMap_;
@@ -112,6 +142,6 @@ class PlanSession : public QObject {
 };
 
 // The panel's summary line of a finished report.
-QString planSummary(const PlanReport& report);
+QString planSummary(const PlanReport& report, size_t estimateViews);  // views: how many step 2 took
 
 }  // namespace semgrasp::app
