@@ -56,17 +56,23 @@ std::vector<double> finiteArray(const nlohmann::json& j, const char* key, size_t
   return out;
 }
 
-}  // namespace
-
-std::vector<float> readDepthPng16(const std::string& path, double metresPerUnit, int* width, int* height) {
-  if (!(metresPerUnit > 0.0) || !std::isfinite(metresPerUnit)) throw InvalidArgument("the depth scale must be a positive number of metres per unit");
-  const std::string bytes = readFileBytes(path);
+// Reads a PNG's header from its bytes (kept alive by the caller), naming `path` if it is none.
+png_image beginPngRead(const std::string& bytes, const std::string& path) {
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
     throw FileError(path, "is not a PNG file");
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
     throw FileError(path, std::string("cannot be read as a PNG: ") + img.message);
+  return img;
+}
+
+}  // namespace
+
+std::vector<float> readDepthPng16(const std::string& path, double metresPerUnit, int* width, int* height) {
+  if (!(metresPerUnit > 0.0) || !std::isfinite(metresPerUnit)) throw InvalidArgument("the depth scale must be a positive number of metres per unit");
+  const std::string bytes = readFileBytes(path);
+  png_image img = beginPngRead(bytes, path);
   const bool grey = (img.format & PNG_FORMAT_FLAG_COLOR) == 0 && (img.format & PNG_FORMAT_FLAG_ALPHA) == 0;
   const bool sixteen = (img.format & PNG_FORMAT_FLAG_LINEAR) != 0;
   if (!grey || !sixteen) {
@@ -93,12 +99,7 @@ std::vector<float> readDepthPng16(const std::string& path, double metresPerUnit,
 
 std::vector<uint8_t> readMaskPng(const std::string& path, int width, int height) {
   const std::string bytes = readFileBytes(path);
-  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
-    throw FileError(path, "is not a PNG file");
-  png_image img{};
-  img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
-    throw FileError(path, std::string("cannot be read as a PNG: ") + img.message);
+  png_image img = beginPngRead(bytes, path);
   if (static_cast<int>(img.width) != width || static_cast<int>(img.height) != height) {
     const std::string size = std::to_string(img.width) + " x " + std::to_string(img.height);
     png_image_free(&img);

@@ -17,12 +17,16 @@
 
 namespace semgrasp::test {
 
-AffordanceMap coarseMugMapWithExemplar(double stepDeg, int pixels) {
+MapBuildParams coarseMapParams(double stepDeg, int pixels) {
   MapBuildParams p;
   p.sphere.stepDeg = stepDeg;
   p.camera.width = p.camera.height = pixels;
+  return p;
+}
+
+AffordanceMap coarseMugMapWithExemplar(double stepDeg, int pixels) {
   const ObjectModel mug = loadObject("ycb_025_mug", modelsDir());
-  AffordanceMap map = buildMap(mug, p);
+  AffordanceMap map = buildMap(mug, coarseMapParams(stepDeg, pixels));
   app::GraspSession s(barrett());
   s.setObject(mug);
   HandState h = barrett()->stateFromDofs(wristOnViewSphere(*barrett(), mug.mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2),

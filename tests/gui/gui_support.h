@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/map/affordance_map.h"
+#include "core/map/map_builder.h"
 #include "core/planning/semantic_planner.h"
 
 namespace semgrasp::app {
@@ -30,6 +31,9 @@ double changedFraction(const QImage& a, const QImage& b, int tol = 24);
 // A map of the source mug (coarse by default, fast to build) holding the bundled pour-water
 // exemplar (approach 5, 270, roll 90), authored in the window and saved; returns its path.
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg = 10.0, int pixels = 64);
+
+// Map-building parameters for a coarse, fast map: a sphere at `stepDeg`, views of `pixels` square.
+MapBuildParams coarseMapParams(double stepDeg, int pixels);
 
 // The same source map built without a window: the pour-water exemplar closed by a GraspSession
 // and authored into it (for the windowless sessions' tests).

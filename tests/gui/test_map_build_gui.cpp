@@ -20,12 +20,7 @@ namespace {
 
 using test::barrett;
 
-MapBuildParams coarse(double stepDeg) {
-  MapBuildParams p;
-  p.sphere.stepDeg = stepDeg;
-  p.camera.width = p.camera.height = 64;
-  return p;
-}
+MapBuildParams coarse(double stepDeg) { return test::coarseMapParams(stepDeg, 64); }
 
 TEST(MapBuildGui, BuildsInTheBackgroundAndSavesAs) {
   SEMGRASP_NEED_GL_PLATFORM();

@@ -16,12 +16,7 @@
 namespace semgrasp {
 namespace {
 
-MapBuildParams coarse(double stepDeg) {
-  MapBuildParams p;
-  p.sphere.stepDeg = stepDeg;
-  p.camera.width = p.camera.height = 32;
-  return p;
-}
+MapBuildParams coarse(double stepDeg) { return test::coarseMapParams(stepDeg, 32); }
 
 TEST(MapDocumentJobs, OpensAFileWithItsOwnSourceAndRefusesAnotherMesh) {
   const std::string dir = test::tempDir("map-document-open");
