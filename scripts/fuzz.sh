@@ -29,7 +29,7 @@ done
 [ ${#limit[@]} -gt 0 ] || { limit=(-max_total_time=5); what="5 s"; }
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: --jobs needs a whole number above 0, not '$jobs'" >&2; exit 2; }
 targets=("$@")
-all_targets=(map object_json hand contacts grasp_json recipes mesh database depth_png camera_json)
+mapfile -t all_targets < <(grep -E '^[a-z0-9_]+$' tests/fuzz/targets.txt)  # the one list, also read by CMake
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 for target in "${targets[@]}"; do
   [[ " ${all_targets[*]} " == *" $target "* ]] ||

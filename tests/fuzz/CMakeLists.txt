@@ -1,6 +1,7 @@
 # libFuzzer targets, one per reader of outside data (preset "fuzz", Debian's clang; see
 # scripts/fuzz.sh). The whole tree is built with -fsanitize=fuzzer-no-link,address,undefined.
-set(SEMGRASP_FUZZ_TARGETS map object_json hand contacts grasp_json recipes mesh database depth_png camera_json mask_png)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/targets.txt SEMGRASP_FUZZ_TARGETS REGEX "^[a-z0-9_]+$")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/targets.txt)
 add_library(semgrasp_fuzz_support STATIC fuzz_support.cpp)
 target_include_directories(semgrasp_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 foreach(t ${SEMGRASP_FUZZ_TARGETS})
