@@ -31,30 +31,27 @@ void printNeighbours(const AffordanceMap& map, const ApproachEstimate& est) {
 
 // --depth: step 2 from a sensor's frame, with no target to render and no truth to compare with.
 int runFrame(const Args& args, const AffordanceMap& map) {
-  const std::string png = args.required("depth"), camera = args.required("camera");
-  const DepthFrame frame = frameFrom(args);
-  const FrameView view = cutOutObject(frame, frameCutFrom(args, frame));
+  SensorCamera camera;
+  const FrameView view = frameViewFrom(args, &camera);
   const ApproachEvalParams params = approachParams(args, map);
   const ApproachEstimate est = estimateFromFrame(map, view, params);
   const double headingDeg = wrapLongitudeDeg(view.direction.lonDeg - est.direction.lonDeg);
   std::printf("%s (%d x %d, %zu pixels with a depth, %zu kept) seen from lat %.1f lon %.1f (table frame); map of %s; %s\n",
-              png.c_str(), frame.camera.width, frame.camera.height, view.readings, view.points.size(), view.direction.latDeg,
+              args.str("depth").c_str(), camera.width, camera.height, view.readings, view.points.size(), view.direction.latDeg,
               view.direction.lonDeg, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());
   std::printf("  estimate  lat %6.1f lon %6.1f (the map's object frame): the object is turned %.1f deg about +z\n",
               est.direction.latDeg, est.direction.lonDeg, headingDeg);
   printNeighbours(map, est);
-  if (args.has("json"))
-    writeJson(args.str("json"), {{"depth", png},
-                                 {"camera", camera},
-                                 {"map", args.str("map")},
-                                 {"readings", view.readings},
-                                 {"kept", view.points.size()},
-                                 {"view", {{"lat_deg", view.direction.latDeg}, {"lon_deg", view.direction.lonDeg}}},
-                                 {"centre", {view.centre.x(), view.centre.y(), view.centre.z()}},
-                                 {"estimate", {{"lat_deg", est.direction.latDeg}, {"lon_deg", est.direction.lonDeg}}},
-                                 {"heading_deg", headingDeg},
-                                 {"neighbours", neighboursJson(map, est)},
-                                 {"chosen", est.chosen}});
+  if (args.has("json")) {
+    nlohmann::json j = frameViewJson(args, view);
+    j["map"] = args.str("map");
+    j["centre"] = {view.centre.x(), view.centre.y(), view.centre.z()};
+    j["estimate"] = {{"lat_deg", est.direction.latDeg}, {"lon_deg", est.direction.lonDeg}};
+    j["heading_deg"] = headingDeg;
+    j["neighbours"] = neighboursJson(map, est);
+    j["chosen"] = est.chosen;
+    writeJson(args.str("json"), j);
+  }
   return 0;
 }
 

@@ -49,12 +49,10 @@ int run(const Args& args) {
   }
   nlohmann::json frameDoc;
   if (fromFrame) {  // step 2 from the sensor's frame: its view direction is where the hand starts
-    const DepthFrame frame = frameFrom(args);
-    const FrameView view = cutOutObject(frame, frameCutFrom(args, frame));
+    const FrameView view = frameViewFrom(args);
     p.initial = view.direction;
     p.givenEstimate = estimateFromFrame(map, view, p.estimator);
-    frameDoc = {{"depth", args.str("depth")}, {"camera", args.str("camera")}, {"readings", view.readings}, {"kept", view.points.size()},
-                {"view", {{"lat_deg", view.direction.latDeg}, {"lon_deg", view.direction.lonDeg}}}};
+    frameDoc = frameViewJson(args, view);
     std::printf("step 2 from %s: %zu of %zu pixels with a depth kept, seen from lat %.1f lon %.1f (table frame)\n",
                 args.str("depth").c_str(), view.points.size(), view.readings, view.direction.latDeg, view.direction.lonDeg);
   }

@@ -36,4 +36,18 @@ FrameCut frameCutFrom(const Args& args, const DepthFrame& frame) {
   return cut;
 }
 
+FrameView frameViewFrom(const Args& args, SensorCamera* camera) {
+  const DepthFrame frame = frameFrom(args);
+  if (camera) *camera = frame.camera;
+  return cutOutObject(frame, frameCutFrom(args, frame));
+}
+
+nlohmann::json frameViewJson(const Args& args, const FrameView& view) {
+  return {{"depth", args.str("depth")},
+          {"camera", args.str("camera")},
+          {"readings", view.readings},
+          {"kept", view.points.size()},
+          {"view", {{"lat_deg", view.direction.latDeg}, {"lon_deg", view.direction.lonDeg}}}};
+}
+
 }  // namespace semgrasp::cli

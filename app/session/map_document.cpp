@@ -1,6 +1,5 @@
 #include "app/session/map_document.h"
 
-#include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
 #include <QMetaObject>
@@ -10,6 +9,7 @@
 #include "app/session/grasp_session.h"
 #include "app/session/map_commands.h"
 #include "app/session/object_loading.h"
+#include "app/session/wait_for_signal.h"
 #include "core/common/error.h"
 #include "core/map/map_io.h"
 #include "core/map/view_estimate.h"
@@ -208,10 +208,7 @@ void MapDocument::cancelBuild() {
 
 bool MapDocument::waitForBuild(int timeoutMs) {
   if (!buildJob_) return true;
-  QEventLoop loop;
-  connect(this, &MapDocument::buildEnded, &loop, &QEventLoop::quit);
-  QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-  loop.exec();
+  waitForSignal(this, &MapDocument::buildEnded, timeoutMs);
   return buildJob_ == nullptr;
 }
 

@@ -1,13 +1,12 @@
 #include "app/session/plan_session.h"
 
 #include <QDir>
-#include <QEventLoop>
 #include <QFileInfo>
 #include <QMetaObject>
-#include <QTimer>
 #include <tuple>
 
 #include "app/session/object_loading.h"
+#include "app/session/wait_for_signal.h"
 #include "core/database/grasp_database.h"
 #include "core/map/approach_methods.h"
 #include "core/map/view_estimate.h"
@@ -145,10 +144,7 @@ double PlanSession::progress() const { return job_ ? job_->fraction() : 0.0; }
 
 bool PlanSession::waitForJob(int timeoutMs) {
   if (!job_) return true;
-  QEventLoop loop;
-  connect(this, &PlanSession::finished, &loop, &QEventLoop::quit);
-  QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-  loop.exec();
+  waitForSignal(this, &PlanSession::finished, timeoutMs);
   return job_ == nullptr;
 }
 

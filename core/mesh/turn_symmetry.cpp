@@ -19,6 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct Grid {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // of the surface cells: every symmetry's axis passes through it
   double cell = 1.0;
   Eigen::Vector3i n = Eigen::Vector3i::Ones();
   std::vector<char> on;
@@ -41,24 +42,6 @@ struct Grid {
   }
 };
 
-Grid surfaceGrid(const TriangleMesh& mesh, const Eigen::Isometry3d& frame) {
-  std::vector<Eigen::Vector3d> pts(mesh.vertices.size());
-  Eigen::AlignedBox3d box;
-  for (size_t i = 0; i < pts.size(); ++i) box.extend(pts[i] = frame * mesh.vertices[i]);
-  Grid g;
-  if (box.isEmpty()) return g;
-  g.cell = std::max(box.sizes().maxCoeff(), 1e-9) / kCells;
-  for (int a = 0; a < 3; ++a) g.n[a] = std::max(1, static_cast<int>(std::ceil(box.sizes()[a] / g.cell)));
-  g.origin = box.center() - 0.5 * g.cell * g.n.cast<double>();
-  g.on.assign(static_cast<size_t>(g.n.x()) * g.n.y() * g.n.z(), 0);
-  auto mark = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3i c = g.cellOf(p).cwiseMax(0).cwiseMin(g.n - Eigen::Vector3i::Ones());
-    g.on[g.index(c)] = 1;
-  };
-  for (const Eigen::Vector3i& t : mesh.triangles) forEachTriangleSample(pts[t[0]], pts[t[1]], pts[t[2]], g.cell, mark);
-  return g;
-}
-
 // The axis passes through the surface's centroid (the mean of its cells), which every turn that
 // maps the surface onto itself leaves in place; the box's centre would miss a three-fold axis.
 Eigen::Vector3d surfaceCentroid(const Grid& g) {
@@ -74,8 +57,27 @@ Eigen::Vector3d surfaceCentroid(const Grid& g) {
   return on > 0 ? Eigen::Vector3d(sum / static_cast<double>(on)) : g.origin;
 }
 
+Grid surfaceGrid(const TriangleMesh& mesh, const Eigen::Isometry3d& frame) {
+  std::vector<Eigen::Vector3d> pts(mesh.vertices.size());
+  Eigen::AlignedBox3d box;
+  for (size_t i = 0; i < pts.size(); ++i) box.extend(pts[i] = frame * mesh.vertices[i]);
+  Grid g;
+  if (box.isEmpty()) return g;
+  g.cell = std::max(box.sizes().maxCoeff(), 1e-9) / kCells;
+  for (int a = 0; a < 3; ++a) g.n[a] = std::max(1, static_cast<int>(std::ceil(box.sizes()[a] / g.cell)));
+  g.origin = box.center() - 0.5 * g.cell * g.n.cast<double>();
+  g.on.assign(static_cast<size_t>(g.n.x()) * g.n.y() * g.n.z(), 0);
+  auto mark = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3i c = g.cellOf(p).cwiseMax(0).cwiseMin(g.n - Eigen::Vector3i::Ones());
+    g.on[g.index(c)] = 1;
+  };
+  for (const Eigen::Vector3i& t : mesh.triangles) forEachTriangleSample(pts[t[0]], pts[t[1]], pts[t[2]], g.cell, mark);
+  g.centroid = surfaceCentroid(g);
+  return g;
+}
+
 double agreement(const Grid& g, double angleRad) {
-  const Eigen::Vector3d axis = surfaceCentroid(g);
+  const Eigen::Vector3d& axis = g.centroid;
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(angleRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   long on = 0, agree = 0;
   for (int z = 0; z < g.n.z(); ++z)
