@@ -35,7 +35,7 @@ int runFrame(const Args& args, const AffordanceMap& map) {
   const FrameView view = frameViewFrom(args, &camera);
   const ApproachEvalParams params = approachParams(args, map);
   const ApproachEstimate est = estimateFromFrame(map, view, params);
-  const double headingDeg = wrapLongitudeDeg(view.direction.lonDeg - est.direction.lonDeg);
+  const double headingDeg = frameHeadingDeg(view, est);
   std::printf("%s (%d x %d, %zu pixels with a depth, %zu kept) seen from lat %.1f lon %.1f (table frame); map of %s; %s\n",
               args.str("depth").c_str(), camera.width, camera.height, view.readings, view.points.size(), view.direction.latDeg,
               view.direction.lonDeg, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());

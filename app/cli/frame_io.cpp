@@ -14,32 +14,28 @@ Options frameOptions() {
           {"mask", "MASK.png", "", "keep only pixels this image marks (non-zero; the frame's size)"}};
 }
 
-DepthFrame frameFrom(const Args& args) {
-  return loadDepthFrame(args.required("depth"), args.required("camera"), args.number("depth-scale", kMillimetre));
-}
-
-FrameCut frameCutFrom(const Args& args, const DepthFrame& frame) {
-  FrameCut cut;
+FrameSource frameSourceFrom(const Args& args) {
+  FrameSource s{.depthPng = args.required("depth"), .cameraJson = args.required("camera"),
+                .metresPerUnit = args.number("depth-scale", kMillimetre)};
   if (args.has("depth-range")) {
-    const auto [nearM, farM] = args.pair("depth-range");
-    if (!(nearM >= 0.0) || !(farM > nearM)) throw InvalidArgument("--depth-range takes NEAR,FAR in metres with 0 <= NEAR < FAR");
-    cut.nearM = nearM;
-    cut.farM = farM;
+    s.depthRangeM = args.pair("depth-range");
+    if (!(s.depthRangeM->first >= 0.0) || !(s.depthRangeM->second > s.depthRangeM->first))
+      throw InvalidArgument("--depth-range takes NEAR,FAR in metres with 0 <= NEAR < FAR");
   }
   if (args.has("box")) {
     const std::vector<double> b = parseNumberList(args.str("box"), "--box");
     if (b.size() != 6 || !(b[0] < b[3] && b[1] < b[4] && b[2] < b[5]))
       throw InvalidArgument("--box takes X0,Y0,Z0,X1,Y1,Z1 in metres (table frame), each minimum below its maximum");
-    cut.box = Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
+    s.box = Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
   }
-  if (args.has("mask")) cut.mask = readMaskPng(args.str("mask"), frame.camera.width, frame.camera.height);
-  return cut;
+  s.maskPng = args.str("mask", "");
+  return s;
 }
 
 FrameView frameViewFrom(const Args& args, SensorCamera* camera) {
-  const DepthFrame frame = frameFrom(args);
-  if (camera) *camera = frame.camera;
-  return cutOutObject(frame, frameCutFrom(args, frame));
+  SourcedFrame f = loadFrameView(frameSourceFrom(args));
+  if (camera) *camera = f.frame.camera;
+  return std::move(f.view);
 }
 
 nlohmann::json frameViewJson(const Args& args, const FrameView& view) {

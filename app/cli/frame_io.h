@@ -5,18 +5,15 @@
 
 #include "app/cli/args.h"
 #include "app/cli/options.h"
-#include "core/map/frame_estimate.h"
+#include "core/map/frame_source.h"
 
 namespace semgrasp::cli {
 
 // --depth --camera --depth-scale --depth-range --box --mask; --depth and --camera are required.
 Options frameOptions();
 
-// The frame of --depth and --camera at --depth-scale.
-DepthFrame frameFrom(const Args& args);
-
-// The cut of --depth-range, --box and --mask (a mask of the frame's size).
-FrameCut frameCutFrom(const Args& args, const DepthFrame& frame);
+// The frame of --depth and --camera at --depth-scale, cut by --depth-range, --box and --mask.
+FrameSource frameSourceFrom(const Args& args);
 
 // The object's view in the frame of --depth and --camera, cut as the options say; `camera`, when
 // given, receives the frame's camera.

@@ -20,6 +20,7 @@ FrameView cutOutObject(const DepthFrame& frame, const FrameCut& cut) {
   if (!cut.mask.empty() && cut.mask.size() != frame.depthM.size())
     throw InvalidArgument("the mask must have one value per pixel of the frame");
   FrameView v;
+  v.kept.assign(frame.depthM.size(), 0);
   std::vector<Eigen::Vector3d> world;
   Eigen::AlignedBox3d bounds;
   for (int y = 0; y < cam.height; ++y)
@@ -34,6 +35,7 @@ FrameView cutOutObject(const DepthFrame& frame, const FrameCut& cut) {
       if (cut.box && !cut.box->contains(p)) continue;
       world.push_back(p);
       bounds.extend(p);
+      v.kept[static_cast<size_t>(y) * static_cast<size_t>(cam.width) + static_cast<size_t>(x)] = 1;
     }
   if (world.empty())
     throw InvalidArgument("the cut keeps no point of the frame (" + std::to_string(v.readings) + " pixels with a depth; depth range " +
@@ -76,6 +78,10 @@ ApproachEstimate estimateFromFrame(const AffordanceMap& map, const FrameView& vi
   EstimatorParams ep = method.estimator;
   ep.knownLatDeg = view.direction.latDeg;  // the sensor's elevation above the table, from its pose
   return estimateApproach(map, views, ep);
+}
+
+double frameHeadingDeg(const FrameView& view, const ApproachEstimate& estimate) {
+  return wrapLongitudeDeg(view.direction.lonDeg - estimate.direction.lonDeg);
 }
 
 }  // namespace semgrasp

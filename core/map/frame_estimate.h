@@ -31,6 +31,7 @@ struct FrameView {
   Eigen::AlignedBox3d bounds;                         // world: the points' bounding box
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();      // world: the sensor's optical centre
   size_t readings = 0;                  // pixels with a depth
+  std::vector<uint8_t> kept;            // one per pixel of the frame (row-major): 1 where its point is one of `points`
 };
 
 // Throws InvalidArgument naming the cut when it keeps no point.
@@ -48,5 +49,9 @@ std::vector<Eigen::Vector3d> atMapDistance(const FrameView& view, const CameraPa
 // the view's elevation. A method's extra views need hand motions a single frame does not have:
 // they are refused.
 ApproachEstimate estimateFromFrame(const AffordanceMap& map, const FrameView& view, const ApproachMethod& method);
+
+// How far the object is turned about +z (degrees): the longitude the sensor saw it from (table
+// frame) less the estimate's (the map's object frame).
+double frameHeadingDeg(const FrameView& view, const ApproachEstimate& estimate);
 
 }  // namespace semgrasp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_file.h"
@@ -211,6 +212,13 @@ DepthFrame frameOfView(const DepthImage& view) {
   f.camera.worldFromCamera = c.pose;
   f.depthM = view.depth;
   return f;
+}
+
+std::string cameraFileBeside(const std::string& pngPath) {
+  std::filesystem::path camera(pngPath);
+  camera.replace_extension(".json");
+  std::error_code ec;
+  return camera != std::filesystem::path(pngPath) && std::filesystem::is_regular_file(camera, ec) ? camera.string() : std::string();
 }
 
 DepthFrame loadDepthFrame(const std::string& pngPath, const std::string& cameraPath, double metresPerUnit) {

@@ -58,6 +58,10 @@ void writeSensorCamera(const std::string& path, const SensorCamera& camera);  //
 // object's frame is the table frame), its depths as they are.
 DepthFrame frameOfView(const DepthImage& view);
 
+// The camera file a frame's writer puts beside it (render --camera-out, resources/frames): the same
+// folder and name, ending .json. Empty when there is no such file.
+std::string cameraFileBeside(const std::string& pngPath);
+
 // A frame and its camera file; the PNG's size must be the camera's.
 DepthFrame loadDepthFrame(const std::string& pngPath, const std::string& cameraPath, double metresPerUnit = kMillimetre);
 
