@@ -20,14 +20,15 @@ if(SEMGRASP_BUILD_GUI)
   add_library(semgrasp_session STATIC session/grasp_session.cpp session/grasp_session.h session/worker_job.h
               session/map_document.cpp session/map_document.h session/map_commands.cpp session/map_commands.h
               session/plan_session.cpp session/plan_session.h session/plan_counterpart.cpp session/plan_counterpart.h
-              session/object_loading.cpp session/object_loading.h)
+              session/object_loading.cpp session/object_loading.h session/frame_session.cpp session/frame_session.h)
   set_target_properties(semgrasp_session PROPERTIES AUTOMOC ON)
   target_include_directories(semgrasp_session PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(semgrasp_session PUBLIC semgrasp_core Qt6::Core Qt6::Gui)
   semgrasp_warnings(semgrasp_session)
   add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/main_window_planning.cpp
               gui/main_window_maps.cpp gui/main_window_compare.cpp gui/main_window_settings.cpp gui/main_window_object.cpp
-              gui/main_window_authoring.cpp gui/main_window_approach.cpp gui/main_window_docks.cpp gui/main_window_menus.cpp)
+              gui/main_window_authoring.cpp gui/main_window_approach.cpp gui/main_window_docks.cpp gui/main_window_menus.cpp
+              gui/main_window_frame.cpp)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)
   # Planning reports, grasp records and the database are core's: the app does not contain the CLI.
   target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets semgrasp_session)

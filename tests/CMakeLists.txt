@@ -50,6 +50,7 @@ if(SEMGRASP_BUILD_GUI)
     target_compile_definitions(semgrasp_gui_tests PRIVATE
       SEMGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       SEMGRASP_TEST_OUTPUT_DIR="${SEMGRASP_TEST_OUTPUT_DIR}"
+      SEMGRASP_FRAMES_DIR="${PROJECT_SOURCE_DIR}/resources/frames"
       SEMGRASP_APP_BIN="$<TARGET_FILE:semgrasp-app>")
     if(SEMGRASP_SANITIZE)
       # tests/gui/keep_dri_driver.cpp: Mesa's DRI driver stays loaded until LeakSanitizer runs.

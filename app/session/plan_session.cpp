@@ -77,7 +77,8 @@ bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QStri
   return true;
 }
 
-bool PlanSession::startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error) {
+bool PlanSession::startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error,
+                            const std::optional<FrameStep>& frame) {
   if (!map) {
     *error = "open a map first (File > Open map)";
     return false;
@@ -87,27 +88,32 @@ bool PlanSession::startPlan(std::shared_ptr<const AffordanceMap> map, const QStr
     return false;
   }
   std::shared_ptr<const ObjectModel> object;
+  PlannerParams p = plannerParams_;
+  const std::string method = frame ? frame->method : kDefaultPlanMethod;
   try {
     findExemplars(*map, task.toStdString());  // a task the map has no exemplar of is refused here, not on the worker
     ObjectModel o = *target_;
     adoptMapClass(o, *map);  // the map may have changed since the target was opened
     object = std::make_shared<const ObjectModel>(std::move(o));
+    p.estimator = approachMethod(method, map->meta.sphere.stepDeg);
+    if (frame) {  // as plan --depth: the frame's view direction is where the hand starts
+      p.initial = frame->view.direction;
+      p.givenEstimate = estimateFromFrame(*map, frame->view, p.estimator);
+    }
   } catch (const std::exception& e) {
     *error = QString::fromStdString(e.what());
     return false;
   }
-  PlannerParams p = plannerParams_;
-  p.estimator = approachMethod(kDefaultPlanMethod, map->meta.sphere.stepDeg);
   // As Table 1 is measured: the source's part regions carried over to the target.
-  auto work = [map, object, p, hand = hand_, path = mapPath.toStdString(), taskName = task.toStdString()](const Progress& progress) {
+  auto work = [map, object, p, method, hand = hand_, path = mapPath.toStdString(), taskName = task.toStdString()](const Progress& progress) {
     const PriorChoice prior = partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
-    JobResult out{.report = planAndReport(*map, path, hand, *object, taskName, 0.0, p, kDefaultPlanMethod, progress, {}, prior),
-                  .approach = std::nullopt};
-    out.approach = approachViewOf(*map, *object, p, out.report.result.estimate);
+    JobResult out{.report = planAndReport(*map, path, hand, *object, taskName, 0.0, p, method, progress, {}, prior), .approach = std::nullopt};
+    if (!p.givenEstimate) out.approach = approachViewOf(*map, *object, p, out.report.result.estimate);
     return out;
   };
   if (!begin(object, work, error)) return false;
   jobMap_ = std::move(map);
+  jobFrame_ = frame ? frame->frameName : QString();
   return true;
 }
 
@@ -129,6 +135,7 @@ bool PlanSession::begin(std::shared_ptr<const ObjectModel> object, std::function
   }
   jobTarget_ = std::move(object);
   jobMap_ = nullptr;
+  jobFrame_.clear();
   // Both wake-ups are queued to this object's thread, so the results are taken where they are shown.
   job_ = std::make_unique<WorkerJob<JobResult>>(
       std::move(work), [this] { QMetaObject::invokeMethod(this, [this] { jobFinished(); }, Qt::QueuedConnection); },
@@ -160,12 +167,15 @@ void PlanSession::jobFinished() {
     approach_ = std::move(job->result()->approach);
     resultTarget_ = std::move(jobTarget_);
     resultMap_ = std::move(jobMap_);
+    resultFrame_ = std::move(jobFrame_);
     status_ = planSummary(*report_, approach_ ? approach_->views.size() : 1);
+    if (!resultFrame_.isEmpty() && !report_->result.grasps.empty()) status_ += QString("; step 2 from the frame %1").arg(resultFrame_);
   } else {
     report_.reset();
     approach_.reset();
     resultTarget_ = nullptr;
     resultMap_ = nullptr;
+    resultFrame_.clear();
     status_ = job->cancelled() ? QString("cancelled") : "planning failed: " + QString::fromStdString(job->error());
   }
   shown_ = -1;

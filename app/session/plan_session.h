@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/session/frame_session.h"
 #include "app/session/worker_job.h"
 #include "core/hand/hand_model.h"
 #include "core/map/affordance_map.h"
@@ -43,13 +44,16 @@ class PlanSession : public QObject {
 
   // One job at a time, on target(): false with `error` when one runs, there is no target, or the
   // map has no such task. A plan works on `map` as it is now (the person may keep editing theirs).
-  bool startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error);
+  // With `frame`, step 2 is the frame's estimate on `map` (as plan --depth: the hand starts from
+  // the frame's view direction, the frame's one-view method) instead of rendered views.
+  bool startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error,
+                 const std::optional<FrameStep>& frame = std::nullopt);
   bool startSearch(const QString& task, const SweepParams& params, QString* error);
   bool startSearch(const QString& task, QString* error) { return startSearch(task, searchParams_, error); }
   // The search's grid: eval-plan's ceiling on the target's own frame (tableCeilingSweep) by default.
   void setSearchParams(const SweepParams& p) { searchParams_ = p; }
   // The planner's budget and ranking (defaults: as Table 1 is planned); step 2's estimator is
-  // always kDefaultPlanMethod at the map's step.
+  // kDefaultPlanMethod at the map's step, or a frame's own method.
   void setPlannerParams(const PlannerParams& p) { plannerParams_ = p; }
   void cancel();
   bool running() const { return job_ != nullptr; }
@@ -62,6 +66,7 @@ class PlanSession : public QObject {
   const std::shared_ptr<const ObjectModel>& resultTarget() const { return resultTarget_; }
   const std::shared_ptr<const AffordanceMap>& resultMap() const { return resultMap_; }
   const QString& status() const { return status_; }  // "cancelled", "planning failed: …" or the summary
+  const QString& resultFrame() const { return resultFrame_; }  // the frame step 2 came from; empty: rendered views
   int resultCount() const;
 
   // The result being shown (-1: none). A search's grasps have no exemplar.
@@ -78,7 +83,8 @@ class PlanSession : public QObject {
   // feature, beside the map entry that view is matched to when the estimate is the chosen entry
   // (that entry moved on the map's grid as the hand was), with the chi-square between the two.
   // Their sum is the estimator's score of the chosen entry. Rendered on the worker, by the
-  // estimator's renderer, after the plan. None after a search.
+  // estimator's renderer, after the plan. None after a search or a plan from a frame (the frame
+  // is its one view: FrameSession shows it).
   struct EstimateView {
     ViewDirection from;                // where the camera looked from (world)
     int dLatSteps = 0, dLonSteps = 0;  // the hand motion that took it, in map steps (0, 0: the initial pose)
@@ -133,10 +139,12 @@ class PlanSession : public QObject {
   std::unique_ptr<WorkerJob<JobResult>> job_;
   std::shared_ptr<const ObjectModel> jobTarget_;
   std::shared_ptr<const AffordanceMap> jobMap_;
+  QString jobFrame_;
   std::unique_ptr<PlanReport> report_;
   std::optional<ApproachView> approach_;
   std::shared_ptr<const ObjectModel> resultTarget_;
   std::shared_ptr<const AffordanceMap> resultMap_;
+  QString resultFrame_;
   QString status_;
   int shown_ = -1;
 };

@@ -13,6 +13,8 @@
 #include "core/contact/grasp_placement.h"
 #include "core/map/map_builder.h"
 #include "core/map/map_io.h"
+#include "core/map/view_estimate.h"
+#include "core/render/depth_frame.h"
 #include "tests/support/test_support.h"
 
 namespace semgrasp::test {
@@ -122,6 +124,46 @@ double bluishFraction(const QImage& image) {
       blue += qBlue(p) > qRed(p) + 40 && qBlue(p) > qGreen(p) + 15;
     }
   return static_cast<double>(blue) / (static_cast<double>(x.width()) * x.height());
+}
+
+FrameSource shippedMugFrame() {
+  const std::string dir = SEMGRASP_FRAMES_DIR;
+  return {.depthPng = dir + "/mug_on_table.png",
+          .cameraJson = dir + "/mug_on_table.json",
+          .box = Eigen::AlignedBox3d(Eigen::Vector3d(-0.07, -0.08, 0.0), Eigen::Vector3d(0.07, 0.08, 0.15))};
+}
+
+FrameSource renderedMugFrame(const std::string& dir, const ViewDirection& from, const CameraParams& camera) {
+  const ObjectModel mug = loadObject("mujoco_mug", modelsDir());
+  auto renderer = makeDepthRenderer(RendererKind::Embree, mug.mesh);
+  const DepthFrame frame = frameOfView(renderView(*renderer, mug.mesh, from, camera));
+  const FrameSource s{.depthPng = dir + "/frame.png", .cameraJson = dir + "/frame.json"};
+  writeDepthPng16(s.depthPng, frame.camera.width, frame.camera.height, frame.depthM, s.metresPerUnit);
+  writeSensorCamera(s.cameraJson, frame.camera);
+  return s;
+}
+
+std::string eightBitPng(const std::string& dir) {
+  const std::string path = dir + "/eight_bit.png";
+  RgbImage(640, 640, 90, 90, 90).savePng(path);
+  return path;
+}
+
+std::string cameraWithoutFx(const std::string& dir) {
+  std::string json = readFileBytes(shippedMugFrame().cameraJson);
+  const std::string fx = "\"fx\"";
+  json.replace(json.find(fx), fx.size(), "\"focal_x\"");  // the field is still there, under a name the format does not know
+  const std::string path = dir + "/no_fx.json";
+  writeFileAtomically(path, json);
+  return path;
+}
+
+long orangePixels(const QImage& picture) {
+  const QImage x = picture.convertToFormat(QImage::Format_RGB32);
+  long n = 0;
+  for (int r = 0; r < x.height(); ++r)
+    for (int c = 0; c < x.width(); ++c) n += qRed(x.pixel(c, r)) != qBlue(x.pixel(c, r));
+  return n;
 }
 
 PlannerParams quickPlan() {

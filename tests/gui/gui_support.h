@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/map/affordance_map.h"
+#include "core/map/frame_source.h"
 #include "core/map/map_builder.h"
 #include "core/planning/semantic_planner.h"
 
@@ -49,6 +50,19 @@ std::string bareMugScanInMillimetres(const std::string& dir);
 
 // Writes dir/lying_box.obj: a 120 x 40 x 40 mm box along x, a "mug" drawn on its side in mm.
 std::string lyingBoxObj(const std::string& dir);
+
+// The frame shipped with the repo (resources/frames/mug_on_table: the MuJoCo mug turned 90° beside
+// a box on a table, about 1 m away, with a Kinect's noise) cut by the README's box around the mug.
+FrameSource shippedMugFrame();
+// The MuJoCo mug as it stands (yaw 0) rendered at `camera` from `from`, written as a sensor's
+// frame: dir/frame.png and dir/frame.json. Returns the frame with no cut.
+FrameSource renderedMugFrame(const std::string& dir, const ViewDirection& from, const CameraParams& camera);
+// Files that are not what a frame needs: an 8-bit colour PNG (dir/eight_bit.png) and a copy of
+// the shipped camera file without "fx" (dir/no_fx.json). Each returns its path.
+std::string eightBitPng(const std::string& dir);
+std::string cameraWithoutFx(const std::string& dir);
+// Pixels of a framePicture in the kept pixels' orange (red unlike blue; grey and black have them equal).
+long orangePixels(const QImage& picture);
 
 // Fraction of pixels that are the hand's blue (b well above r and g).
 double bluishFraction(const QImage& image);
