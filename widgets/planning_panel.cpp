@@ -60,6 +60,9 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   approach_ = new QPushButton("Step 2…", this);
   approach_->setObjectName("showApproach");
   approach_->setToolTip("The target as the hand's camera saw it and its feature, beside the map entry step 2 chose, with their χ²");
+  frame_ = new QPushButton("Estimate from a depth image…", this);
+  frame_->setObjectName("estimateFromFrame");
+  frame_->setToolTip("Step 2 from a sensor's depth frame: the object cut out of it, its approach direction and heading, then a plan from it");
   progress_ = new QProgressBar(this);
   progress_->setObjectName("planProgress");
   progress_->setRange(0, 1000);
@@ -84,6 +87,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addLayout(buttons);
+  layout->addWidget(frame_);
   layout->addWidget(table_, 1);
   layout->addWidget(summary_);
   layout->addWidget(searchInstead_);
@@ -99,6 +103,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   connect(searchInstead_, &QPushButton::clicked, this, [this] { emit searchRequested(target(), task()); });
   connect(cancel_, &QPushButton::clicked, this, [this] { emit cancelRequested(); });
   connect(approach_, &QPushButton::clicked, this, [this] { emit approachRequested(); });
+  connect(frame_, &QPushButton::clicked, this, [this] { emit frameRequested(); });
   connect(accept_, &QPushButton::clicked, this, [this] {
     if (selectedResult() >= 0) emit acceptRequested(selectedResult());
   });

@@ -4,7 +4,8 @@
 // the progress, cancel. The ranked results (rank, epsilon, robustness when measured, volume,
 // eq. 1 distance, whether the task constraint holds) appear in a table whose columns sort; a plan
 // that found nothing offers Search; a plan's step 2 (the target's live feature beside the chosen
-// map entry's) opens from "Step 2…". The panel only shows and asks; its owner runs the planner
+// map entry's) opens from "Step 2…"; "Estimate from a depth image…" takes step 2 from a sensor's
+// frame instead. The panel only shows and asks; its owner runs the planner
 // off the GUI thread.
 #include <QStringList>
 #include <QWidget>
@@ -63,6 +64,7 @@ class PlanningPanel : public QWidget {
   QAction* openTargetFolderAction() const { return openFolder_; }
   QPushButton* searchInsteadButton() const { return searchInstead_; }
   QPushButton* approachButton() const { return approach_; }
+  QPushButton* frameButton() const { return frame_; }  // "Estimate from a depth image…"
   QProgressBar* progressBar() const { return progress_; }
   QTableWidget* results() const { return table_; }
   QLabel* summary() const { return summary_; }
@@ -75,6 +77,7 @@ class PlanningPanel : public QWidget {
   void acceptRequested(int row);
   void openTargetRequested(bool folder);
   void approachRequested();
+  void frameRequested();  // "Estimate from a depth image…"
 
  private:
   void updateButtons();
@@ -90,6 +93,7 @@ class PlanningPanel : public QWidget {
   QPushButton* accept_ = nullptr;
   QPushButton* searchInstead_ = nullptr;
   QPushButton* approach_ = nullptr;
+  QPushButton* frame_ = nullptr;
   QToolButton* open_ = nullptr;
   QAction* openFolder_ = nullptr;
   QProgressBar* progress_ = nullptr;

@@ -38,7 +38,7 @@ vtkSmartPointer<vtkActor> actorOf(vtkPolyData* poly) {
 }  // namespace
 
 struct ViewSphere3D::Impl {
-  vtkSmartPointer<vtkActor> object, shell, empty, grasped, glyph, hand;
+  vtkSmartPointer<vtkActor> object, shell, empty, grasped, glyph, hand, mark;
 };
 
 ViewSphere3D::ViewSphere3D(QWidget* parent) : VtkGlWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -52,6 +52,10 @@ ViewSphere3D::ViewSphere3D(QWidget* parent) : VtkGlWidget(parent), impl_(std::ma
   impl_->hand->GetProperty()->SetColor(0.42, 0.56, 0.82);  // the hand's blue, as the scene view draws it
   impl_->hand->SetVisibility(0);
   renderer()->AddActor(impl_->hand);
+  impl_->mark = actorOf(ball->GetOutput());
+  impl_->mark->GetProperty()->SetColor(1.0, 0.55, 0.0);  // the frame picture's orange (core/render/frame_picture.cpp)
+  impl_->mark->SetVisibility(0);
+  renderer()->AddActor(impl_->mark);
   // A four-sided cone is a camera's frustum: apex at the eye, opening towards the object.
   vtkNew<vtkConeSource> cone;
   cone->SetResolution(4);
@@ -70,6 +74,7 @@ ViewSphere3D::ViewSphere3D(QWidget* parent) : VtkGlWidget(parent), impl_(std::ma
 ViewSphere3D::~ViewSphere3D() = default;
 
 void ViewSphere3D::setMap(std::shared_ptr<const AffordanceMap> map, std::shared_ptr<const ObjectModel> source) {
+  if (map != map_) marked_.reset();  // a mark is a direction estimated on the map it was set on
   map_ = std::move(map);
   source_ = std::move(source);
   if (!map_ || selected_ < 0 || static_cast<size_t>(selected_) >= map_->size()) selected_ = -1;
@@ -84,6 +89,7 @@ void ViewSphere3D::setMap(std::shared_ptr<const AffordanceMap> map, std::shared_
     renderer()->AddActor(impl_->object);
   }
   rebuild();
+  placeMark();
   resetCamera();
 }
 
@@ -188,6 +194,24 @@ void ViewSphere3D::setHandApproach(const Eigen::Vector3d& approachAxis) {
   impl_->hand->SetPosition(handMarker_.data());
   impl_->hand->SetVisibility(1);
   requestRender();
+}
+
+void ViewSphere3D::setMarkedDirection(std::optional<ViewDirection> direction) {
+  marked_ = direction;
+  placeMark();
+  requestRender();
+}
+
+std::optional<Eigen::Vector3d> ViewSphere3D::markedPoint() const {
+  if (!marked_) return std::nullopt;
+  return centre_ + radius_ * marked_->unit();
+}
+
+void ViewSphere3D::placeMark() {
+  impl_->mark->SetVisibility(marked_ ? 1 : 0);
+  if (!marked_) return;
+  impl_->mark->SetPosition(markedPoint()->data());
+  impl_->mark->SetScale(0.07 * radius_);
 }
 
 void ViewSphere3D::resetCamera() {

@@ -3,10 +3,11 @@
 // direction a point on a sphere centred on the object's bounding-box centre, small and grey when
 // its bag is empty, larger and coloured by label when it holds grasps (the same colours as the 2-D
 // disk). The selected entry carries a camera glyph looking at the object; the hand's approach
-// direction is a blue ball. Drag to orbit, scroll to zoom; a click (press and release without a
+// direction is a blue ball, a direction estimated from a sensor's frame an orange one. Drag to orbit, scroll to zoom; a click (press and release without a
 // drag) on a point selects its entry.
 #include <QPointF>
 #include <memory>
+#include <optional>
 
 #include "core/map/affordance_map.h"
 #include "core/mesh/object_model.h"
@@ -29,6 +30,10 @@ class ViewSphere3D : public VtkGlWidget {
   long selected() const { return selected_; }
   // The palm's approach axis (the wrist's z, object frame): marked where the hand comes from.
   void setHandApproach(const Eigen::Vector3d& approachAxis);
+  // A direction of the map's object frame to mark (the frame's estimate); nullopt: none. Another
+  // map (setMap) takes the mark away.
+  void setMarkedDirection(std::optional<ViewDirection> direction);
+  std::optional<Eigen::Vector3d> markedPoint() const;  // where its ball is (object frame)
 
   // Geometry, for tooltips and tests.
   double radius() const { return radius_; }  // metres, from the object's centre
@@ -53,6 +58,7 @@ class ViewSphere3D : public VtkGlWidget {
   void rebuild();          // the points and their colours from the map
   void rebuildShell();     // the translucent sphere under the points, over the map's latitudes
   void placeGlyph();       // the selected entry's camera
+  void placeMark();        // the marked direction's ball
   void resetCamera();      // the whole sphere from lat 30, lon 240, as the scene view looks
 
   struct Impl;
@@ -63,6 +69,7 @@ class ViewSphere3D : public VtkGlWidget {
   Eigen::Vector3d handMarker_ = Eigen::Vector3d::Zero();
   double radius_ = 0.15;
   long selected_ = -1;
+  std::optional<ViewDirection> marked_;
   QPointF pressAt_;
 };
 

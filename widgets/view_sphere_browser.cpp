@@ -20,6 +20,8 @@ constexpr double kGraspDot = 5.0;   // px radius of an entry holding grasps
 constexpr double kRing = 8.0;       // px radius of the selection ring
 constexpr double kPickRadius = 6.0; // px: a press this close to a dot hits it
 const QColor kSelected(0, 120, 215);
+const QColor kMarked(255, 140, 0);  // the frame picture's orange (core/render/frame_picture.cpp)
+constexpr double kMarkArm = 9.0;    // px: half the mark's cross
 
 QString degrees(double d) { return QString::number(d, 'g', 6); }
 
@@ -33,6 +35,7 @@ ViewSphereBrowser::ViewSphereBrowser(QWidget* parent) : QWidget(parent) {
 }
 
 void ViewSphereBrowser::setMap(std::shared_ptr<const AffordanceMap> map) {
+  if (map != map_) marked_.reset();  // a mark is a direction estimated on the map it was set on
   map_ = std::move(map);
   if (!valid(selected_)) selected_ = -1;
   refresh();
@@ -50,6 +53,13 @@ void ViewSphereBrowser::setSelected(long entry) {
   selected_ = valid(entry) ? entry : -1;
   update();
 }
+
+void ViewSphereBrowser::setMarkedDirection(std::optional<ViewDirection> direction) {
+  marked_ = direction;
+  update();
+}
+
+QPointF ViewSphereBrowser::markedPosition() const { return marked_ ? project(marked_->latDeg, marked_->lonDeg) : QPointF(); }
 
 bool ViewSphereBrowser::valid(long entry) const {
   return map_ && entry >= 0 && static_cast<size_t>(entry) < map_->size();
@@ -196,6 +206,13 @@ void ViewSphereBrowser::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(kSelected, 2));
     painter.setBrush(Qt::NoBrush);
     painter.drawEllipse(entryPosition(selected_), kRing, kRing);
+  }
+  if (marked_) {
+    const QPointF m = markedPosition();
+    painter.setPen(QPen(kMarked, 3, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(m + QPointF(-kMarkArm, -kMarkArm), m + QPointF(kMarkArm, kMarkArm));
+    painter.drawLine(m + QPointF(-kMarkArm, kMarkArm), m + QPointF(kMarkArm, -kMarkArm));
+    painter.drawText(m + QPointF(kMarkArm + 2, -kMarkArm), "frame");
   }
 }
 

@@ -3,12 +3,14 @@
 // projection of the upper hemisphere (lat 90 at the centre, lat 0 on the outer circle, lon 0 to
 // the right, lon 90 up). Each entry is a dot, grey when its bag is empty and a larger dot coloured
 // by its label when it holds grasps (widgets/label_colours.h, as the 3-D sphere); the selected
-// entry wears a ring. Hover names an entry; a click selects it.
+// entry wears a ring; a direction estimated from a sensor's frame, when marked, is an orange cross
+// (the frame picture's orange). Hover names an entry; a click selects it.
 #include <QPointF>
 #include <QRectF>
 #include <QString>
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "core/map/affordance_map.h"
 
@@ -27,6 +29,11 @@ class ViewSphereBrowser : public QWidget {
 
   void setSelected(long entry);  // -1 (or any index outside the map): none. Never emits.
   long selected() const { return selected_; }
+  // A direction of the map's object frame to mark (the frame's estimate); nullopt: none. Another
+  // map (setMap) takes the mark away.
+  void setMarkedDirection(std::optional<ViewDirection> direction);
+  const std::optional<ViewDirection>& markedDirection() const { return marked_; }
+  QPointF markedPosition() const;  // where the mark is drawn; null QPointF when there is none
   int entriesWithGrasps() const { return withGrasps_; }
 
   // Geometry in widget coordinates for the current size.
@@ -57,6 +64,7 @@ class ViewSphereBrowser : public QWidget {
 
   std::shared_ptr<const AffordanceMap> map_;
   long selected_ = -1;
+  std::optional<ViewDirection> marked_;
   int withGrasps_ = 0;
 };
 

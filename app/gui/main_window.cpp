@@ -57,6 +57,7 @@ MainWindow::MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent) :
   setCentralWidget(views_);
   buildDocks();
   plans_ = new PlanSession(hand_, this);
+  frames_ = std::make_unique<FrameSession>();
   connect(plans_, &PlanSession::progressed, planning_, &widgets::PlanningPanel::setProgress);
   connect(plans_, &PlanSession::finished, this, &MainWindow::planFinished);
   doc_ = new MapDocument(this);

@@ -2,7 +2,8 @@
 // The desktop app's main window: a view over three windowless sessions, which hold every decision
 // and are tested without it. GraspSession has the object, the hand and its outcome; MapDocument
 // the map, its source object and world, its file, undo, autosave and a map being built;
-// PlanSession the planning target, plan and search jobs, their results and Accept. The window
+// PlanSession the planning target, plan and search jobs, their results and Accept; FrameSession
+// a sensor's depth frame and the estimate from it. The window
 // draws them (the 3-D scene in the centre, the panels in a dock column on the right, the
 // counterpart of a plan beside the scene as the paper's Fig. 14: sources on the left), asks the
 // person (file choosers, questions) and turns clicks into session calls.
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "app/session/grasp_session.h"
+#include "app/session/frame_session.h"
 #include "app/session/map_document.h"
 #include "app/session/plan_session.h"
 #include "core/database/grasp_database.h"
@@ -33,6 +35,7 @@ class QUndoStack;
 namespace semgrasp::widgets {
 class DatabasePanel;
 class FeaturePages;
+class FrameEstimateWindow;
 class ObjectPanel;
 class PartsEditor;
 class GraspListPanel;
@@ -58,6 +61,7 @@ class MainWindow : public QMainWindow {
   GraspSession* session() const { return session_; }
   MapDocument* document() const { return doc_; }
   PlanSession* planSession() const { return plans_; }
+  FrameSession* frameSession() const { return frames_.get(); }
   QString lastError() const { return lastError_; }  // why the last call that returned false failed
 
   // Objects (main_window_object.cpp): any key loadAnyObject takes; a bare mesh too large to be in
@@ -106,7 +110,8 @@ class MainWindow : public QMainWindow {
   // the grasp database. A target is any key PlanSession::openTarget takes; false (lastError) when
   // it cannot be loaded.
   bool setPlanTarget(const QString& nameOrPath);
-  void startPlanning(const QString& target, const QString& task);
+  // With `frame`, step 2 is that frame's estimate (PlanSession::startPlan).
+  void startPlanning(const QString& target, const QString& task, const std::optional<FrameStep>& frame = std::nullopt);
   // The ceiling on the target (its own frame, PlanSession::setSearchParams' grid): its fitting
   // grasps are reviewed and accepted like planned ones.
   void startSearch(const QString& target, const QString& task);
@@ -119,6 +124,15 @@ class MainWindow : public QMainWindow {
   // False (lastError) when the last job was no plan.
   bool showApproach();
   QString compareCaption() const;  // above the view beside the session's; empty while it is hidden
+  // Step 2 from a sensor's depth frame (main_window_frame.cpp, the panel's "Estimate from a depth
+  // image…"): a window asks for the frame and shows the FrameSession's estimate, which both view
+  // spheres mark (its entry selected). estimateFromFrame reads the window's inputs as its
+  // Estimate button does: false (lastError, said in the window) when the frame cannot be read or
+  // cut or there is no map, the last estimate kept. planFromFrame plans the panel's target and
+  // task from the last estimate, as the window's "Plan from this frame" does.
+  void showFrameWindow();
+  bool estimateFromFrame();
+  bool planFromFrame();
   bool acceptResult(int rank);
   void setDatabasePath(const QString& path);  // where Accept stores, shown in the database panel
   // Shows a stored grasp on its object (as the database holds it: the target's own frame).
@@ -153,6 +167,7 @@ class MainWindow : public QMainWindow {
   widgets::ObjectPanel* objectPanel() const { return objectPanel_; }
   widgets::PartsEditor* partsEditor() const { return partsEditor_; }
   widgets::FeaturePages* approachWindow() const { return approach_; }  // null until first shown
+  widgets::FrameEstimateWindow* frameWindow() const { return frameWindow_; }  // null until first shown
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -165,6 +180,7 @@ class MainWindow : public QMainWindow {
   void refreshMapViews();  // view sphere, detail and planning choices after a map change
   void mapBuilt();         // the document's build ended: the new map, or why there is none
   void planFinished();     // the plan session's report (or why there is none) in the panel
+  void showFramePlanEnabled();  // the frame window's "Plan from this frame": an estimate and no job
   void updateCompare();    // the counterpart beside the session's view (main_window_compare.cpp)
   void updateTitle();
   bool haveObject();  // else false, with lastError saying to open one
@@ -196,6 +212,7 @@ class MainWindow : public QMainWindow {
   GraspSession* session_ = nullptr;
   MapDocument* doc_ = nullptr;
   PlanSession* plans_ = nullptr;
+  std::unique_ptr<FrameSession> frames_;
   // The 3-D views: the session's and its plan counterpart (main_window_compare.cpp).
   QSplitter* views_ = nullptr;
   widgets::SceneView* scene_ = nullptr;
@@ -215,6 +232,7 @@ class MainWindow : public QMainWindow {
   widgets::ObjectPanel* objectPanel_ = nullptr;
   widgets::PartsEditor* partsEditor_ = nullptr;
   widgets::FeaturePages* approach_ = nullptr;  // a child window: step 2 of the last plan, view by view
+  widgets::FrameEstimateWindow* frameWindow_ = nullptr;  // a child window: step 2 from a depth frame
   QProgressBar* mapProgress_ = nullptr;
   QPushButton* mapCancel_ = nullptr;
   // The menus' state.

@@ -63,7 +63,8 @@ void MainWindow::buildDocks() {
   connect(snap, &QPushButton::clicked, this, [this] { snapHandToEntry(sphere_->selected()); });
   planning_ = new widgets::PlanningPanel(this);
   addDock("Planning", "planning", planning_, Qt::RightDockWidgetArea);
-  connect(planning_, &widgets::PlanningPanel::planRequested, this, &MainWindow::startPlanning);
+  connect(planning_, &widgets::PlanningPanel::planRequested, this,
+          [this](const QString& target, const QString& task) { startPlanning(target, task); });
   connect(planning_, &widgets::PlanningPanel::searchRequested, this, &MainWindow::startSearch);
   connect(planning_->targetBox(), &QComboBox::activated, this, [this] {
     if (!setPlanTarget(planning_->target())) planning_->setResults({}, lastError_);
@@ -71,6 +72,7 @@ void MainWindow::buildDocks() {
   connect(planning_, &widgets::PlanningPanel::openTargetRequested, this, &MainWindow::chooseTarget);
   connect(planning_, &widgets::PlanningPanel::cancelRequested, this, [this] { plans_->cancel(); });
   connect(planning_, &widgets::PlanningPanel::approachRequested, this, [this] { showApproach(); });
+  connect(planning_, &widgets::PlanningPanel::frameRequested, this, [this] { showFrameWindow(); });
   connect(planning_, &widgets::PlanningPanel::resultSelected, this, [this](int row) { showResult(row); });
   connect(planning_, &widgets::PlanningPanel::acceptRequested, this, [this](int row) {
     if (!acceptResult(row)) QMessageBox::warning(this, "Accept", lastError_);

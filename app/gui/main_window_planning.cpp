@@ -70,7 +70,7 @@ void MainWindow::chooseTarget(bool folder) {
   }
 }
 
-void MainWindow::startPlanning(const QString& target, const QString& task) {
+void MainWindow::startPlanning(const QString& target, const QString& task, const std::optional<FrameStep>& frame) {
   if (plans_->running()) return;
   if (!setPlanTarget(target)) {
     planning_->setResults({}, lastError_);
@@ -78,12 +78,14 @@ void MainWindow::startPlanning(const QString& target, const QString& task) {
   }
   // A copy: the person may keep editing the map, and the results refer to this one's exemplars.
   auto map = doc_->map() ? std::make_shared<const AffordanceMap>(*doc_->map()) : nullptr;
-  if (!plans_->startPlan(map, doc_->path(), task, &lastError_)) {
+  if (!plans_->startPlan(map, doc_->path(), task, &lastError_, frame)) {
     planning_->setResults({}, lastError_);
     return;
   }
   planning_->setRunning(true);
-  planning_->setResults({}, QString("planning %1 on %2…").arg(task, QString::fromStdString(plans_->target()->info.name)));
+  showFramePlanEnabled();
+  planning_->setResults({}, QString("planning %1 on %2%3…")
+                                .arg(task, QString::fromStdString(plans_->target()->info.name), frame ? " from the frame " + frame->frameName : QString()));
   findChild<QDockWidget*>("planning")->raise();  // its tab in front (--plan starts there), so the results are in sight
 }
 
@@ -94,12 +96,14 @@ void MainWindow::startSearch(const QString& target, const QString& task) {
     return;
   }
   planning_->setRunning(true);
+  showFramePlanEnabled();
   planning_->setResults({}, QString("searching %1 for %2…").arg(QString::fromStdString(plans_->target()->info.name), task));
   findChild<QDockWidget*>("planning")->raise();
 }
 
 void MainWindow::planFinished() {
   planning_->setRunning(false);  // the bar empties: the work has ended, however it ended
+  showFramePlanEnabled();
   planning_->setApproachAvailable(plans_->approachView().has_value());
   if (approach_ && approach_->isVisible()) {
     if (plans_->approachView()) showApproach();  // an open step-2 window follows the new plan
