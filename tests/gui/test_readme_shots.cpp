@@ -1,7 +1,8 @@
 // The pictures of the app in docs/app.md (and on the README's front page), taken as a person
 // would see each main view: authoring on the source (hand closed, tactile cells lit), the view
 // sphere with an entry's depth view and feature, that feature opened at a readable size, a plan's
-// best result beside its exemplar (Fig. 14), its step 2 (the live feature beside the entry's), the grasp database, and a person's own mesh set up as an object with a part region.
+// best result beside its exemplar (Fig. 14), its step 2 (the live feature beside the entry's), the grasp database, a person's own mesh set up as an object with a part region, and step 2 from the
+// sensor frame shipped in resources/frames.
 // They are written to test-output/readme/; scripts/update-readme-shots.sh copies them into
 // resources/readme/, where docs/app.md and the README show them.
 #include <gtest/gtest.h>
@@ -18,6 +19,8 @@
 #include "widgets/database_panel.h"
 #include "widgets/feature_charts.h"
 #include "widgets/feature_pages.h"
+#include "widgets/frame_estimate_window.h"
+#include "widgets/frame_inputs.h"
 #include "widgets/object_panel.h"
 #include "widgets/parts_editor.h"
 #include "widgets/planning_panel.h"
@@ -109,6 +112,18 @@ TEST(ReadmeShots, EachMainView) {
   w.partsEditor()->addPart("opening", Eigen::AlignedBox3d(Eigen::Vector3d(-0.02, -0.02, 0.11), Eigen::Vector3d(0.02, 0.02, 0.14)));
   raiseDock(w, "object");
   shoot(&w, "app_object.png");
+
+  // Step 2 from the shipped sensor frame, cut by the README's box around the mug.
+  w.showFrameWindow();
+  ASSERT_NE(w.frameWindow(), nullptr);
+  const FrameSource frame = test::shippedMugFrame();
+  w.frameWindow()->inputs()->setDepthFile(QString::fromStdString(frame.depthPng));
+  w.frameWindow()->inputs()->setCut(widgets::FrameInputs::Cut::Box);
+  ASSERT_TRUE(w.estimateFromFrame()) << w.lastError().toStdString();
+  w.frameWindow()->resize(w.frameWindow()->sizeHint().expandedTo(QSize(1100, 0)));
+  EXPECT_GE(shoot(w.frameWindow(), "app_frame.png").width(), 1000);
+  EXPECT_GT(test::orangePixels(w.frameWindow()->picture()), 500) << "the cut-out mug is in the picture";
+  w.frameWindow()->close();
   raiseDock(w, "hand");
 }
 
