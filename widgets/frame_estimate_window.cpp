@@ -16,6 +16,7 @@ namespace semgrasp::widgets {
 namespace {
 
 constexpr int kPicturePx = 420;  // the frame shown this large: a 640 px frame's object still reads
+constexpr int kSpherePx = 300;   // the disk under the frame, a little smaller than its own size hint (360)
 enum Column { kRank, kLat, kLon, kChi2, kChosen };
 
 }  // namespace
@@ -48,30 +49,30 @@ FrameEstimateWindow::FrameEstimateWindow(QWidget* parent) : QWidget(parent) {
   neighbours_->horizontalHeader()->setStretchLastSection(true);
   sphere_ = new ViewSphereBrowser(this);
   sphere_->setObjectName("frameSphere");
-  sphere_->setMinimumSize(260, 260);
+  sphere_->setMinimumSize(kSpherePx, kSpherePx);
 
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(estimate_);
   buttons->addWidget(plan_);
   buttons->addStretch(1);
+  // Left: what the person gives, then what the estimate says; right: the frame, then the sphere.
   auto* left = new QVBoxLayout;
   left->addWidget(inputs_);
   left->addLayout(buttons);
   left->addWidget(error_);
+  left->addWidget(summary_);
   left->addWidget(new QLabel("the k nearest map entries (Algorithm 1 votes among them):", this));
   left->addWidget(neighbours_, 1);
   auto* right = new QVBoxLayout;
   right->addWidget(picture_, 1);
-  auto* top = new QHBoxLayout;
-  top->addLayout(left, 1);
-  top->addLayout(right, 1);
-  auto* bottom = new QHBoxLayout;
-  bottom->addWidget(summary_, 1);
-  bottom->addWidget(sphere_);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(top, 1);
-  layout->addLayout(bottom);
-  connect(estimate_, &QPushButton::clicked, this, [this] { emit estimateRequested(); });
+  right->addWidget(sphere_, 0, Qt::AlignHCenter);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(left, 1);
+  layout->addLayout(right);
+  connect(estimate_, &QPushButton::clicked, this, [this] {
+    if (!inputs_->missing().isEmpty()) showError(inputs_->missing());  // a mask cut without a mask is no cut at all
+    else emit estimateRequested();
+  });
   connect(plan_, &QPushButton::clicked, this, [this] { emit planRequested(); });
 }
 

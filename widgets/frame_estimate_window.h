@@ -45,7 +45,7 @@ class FrameEstimateWindow : public QWidget {
   ViewSphereBrowser* sphere() const { return sphere_; }
 
  signals:
-  void estimateRequested();
+  void estimateRequested();  // Estimate, with the inputs complete (else the window says what is missing)
   void planRequested();
 
  private:

@@ -131,6 +131,10 @@ FrameSource FrameInputs::source() const {
   return s;
 }
 
+QString FrameInputs::missing() const {
+  return cut() == Cut::Mask && mask_->text().isEmpty() ? QString("choose the mask PNG, or another cut") : QString();
+}
+
 void FrameInputs::setSource(const FrameSource& s) {
   depth_->setText(QString::fromStdString(s.depthPng));
   camera_->setText(QString::fromStdString(s.cameraJson));

@@ -27,6 +27,7 @@ class FrameInputs : public QWidget {
   explicit FrameInputs(QWidget* parent = nullptr);
 
   FrameSource source() const;  // as the fields say now
+  QString missing() const;     // what the chosen cut still needs (a mask cut's PNG); empty when nothing
   // Fills the fields from `source` (its first cut: the mask, else the box, else the range).
   void setSource(const FrameSource& source);
   // The PNG; the camera field follows to the file beside it, unless a person chose another.

@@ -212,6 +212,7 @@ void ViewSphereBrowser::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(kMarked, 3, Qt::SolidLine, Qt::RoundCap));
     painter.drawLine(m + QPointF(-kMarkArm, -kMarkArm), m + QPointF(kMarkArm, kMarkArm));
     painter.drawLine(m + QPointF(-kMarkArm, kMarkArm), m + QPointF(kMarkArm, -kMarkArm));
+    painter.setPen(palette().color(QPalette::Text));  // the word in the text's colour: orange on grey dots does not read
     painter.drawText(m + QPointF(kMarkArm + 2, -kMarkArm), "frame");
   }
 }

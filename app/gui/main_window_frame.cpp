@@ -41,7 +41,7 @@ bool MainWindow::estimateFromFrame() {
   selectEntry(static_cast<long>(frames_->approach().entry));  // the map's own view of the estimate, in the detail
   showFramePlanEnabled();
   statusBar()->showMessage(QString("step 2 from %1: the object is turned %2° about +z")
-                               .arg(frames_->planStep().frameName)
+                               .arg(frames_->frameName())
                                .arg(frames_->headingDeg(), 0, 'f', 1));
   return true;
 }

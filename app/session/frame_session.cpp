@@ -25,6 +25,11 @@ bool FrameSession::estimate(const FrameSource& source, std::shared_ptr<const Aff
     *error = "open a map first (File > Open map): the estimate matches the frame against its views";
     return false;
   }
+  if (source.depthPng.empty() || source.cameraJson.empty()) {
+    *error = source.depthPng.empty() ? QString("choose a depth frame: a 16-bit grey PNG of depth units")
+                                     : QString("choose the camera file of %1: there is none beside it with its name").arg(QString::fromStdString(source.depthPng));
+    return false;
+  }
   try {
     SourcedFrame frame = loadFrameView(source);
     const ApproachEstimate estimate = estimateFromFrame(*map, frame.view, approachMethod(method, map->meta.sphere.stepDeg));
@@ -43,7 +48,7 @@ QString FrameSession::summary() const {
   const ApproachEstimate& e = approach();
   return QString("%1, %2 x %3: %4 pixels with a depth, %5 kept; seen from lat %6°, lon %7° (table frame).\n"
                  "Estimate (%8, map of %9): lat %10°, lon %11° in the map's object frame, entry %12; the object is turned %13° about +z.")
-      .arg(QFileInfo(QString::fromStdString(source().depthPng)).fileName())
+      .arg(frameName())
       .arg(frame().camera.width)
       .arg(frame().camera.height)
       .arg(v.readings)
@@ -57,8 +62,8 @@ QString FrameSession::summary() const {
       .arg(headingDeg(), 0, 'f', 1);
 }
 
-FrameStep FrameSession::planStep() const {
-  return FrameStep{.view = view(), .method = method(), .frameName = QFileInfo(QString::fromStdString(source().depthPng)).fileName()};
-}
+QString FrameSession::frameName() const { return QFileInfo(QString::fromStdString(source().depthPng)).fileName(); }
+
+FrameStep FrameSession::planStep() const { return FrameStep{.view = view(), .method = method(), .frameName = frameName()}; }
 
 }  // namespace semgrasp::app

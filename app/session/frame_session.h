@@ -31,7 +31,8 @@ class FrameSession {
   static const std::vector<std::string>& methods();
 
   // Reads and cuts the frame, then estimates on `map` with `method`. False with `error` (naming
-  // the file, or the map or method) when any of it fails; the session then holds what it held.
+  // the file, or what is missing: the map, a file) when any of it fails; the session then holds
+  // what it held.
   bool estimate(const FrameSource& source, std::shared_ptr<const AffordanceMap> map, const std::string& method, QString* error);
   bool hasEstimate() const { return result_.has_value(); }
   void clear() { result_.reset(); }
@@ -44,6 +45,7 @@ class FrameSession {
   const ApproachEstimate& approach() const { return result_->estimate; }
   const std::shared_ptr<const AffordanceMap>& map() const { return result_->map; }  // the one estimated on
   double headingDeg() const { return frameHeadingDeg(view(), approach()); }
+  QString frameName() const;  // the frame's file name
   RgbImage picture() const;  // the frame in grey, the kept pixels in orange (framePicture)
   // "mug_on_table.png, 640 x 640: 409600 pixels with a depth, 2380 kept; seen from …", the lines
   // `semgrasp estimate --depth` prints, in words.

@@ -167,6 +167,12 @@ TEST(FrameEstimateGui, ABadFrameIsSaidNamingItsFileAndNothingIsLost) {
     EXPECT_EQ(in->source().cameraJson, asked.cameraJson);
     EXPECT_EQ(in->cut(), asked.depthRangeM ? Cut::DepthRange : Cut::Box);
   }
+  // A mask cut without its mask is said, not taken for no cut.
+  in->cutBox()->setCurrentIndex(static_cast<int>(Cut::Mask));
+  in->maskEdit()->clear();
+  QTest::mouseClick(fw->estimateButton(), Qt::LeftButton);
+  EXPECT_TRUE(fw->errorText().contains("choose the mask PNG")) << fw->errorText().toStdString();
+  EXPECT_EQ(w.frameSession()->approach().entry, entry);
   // Put right, the error goes.
   in->depthEdit()->setText(png);
   in->cameraEdit()->setText(camera);

@@ -109,7 +109,35 @@ TEST(FrameSession, WhatIsNotAFrameIsRefusedNamingItsFileAndTheLastEstimateStays)
   }
   EXPECT_FALSE(s.estimate(good, nullptr, kFramePlanMethod, &error));
   EXPECT_TRUE(error.contains("open a map")) << error.toStdString();
+  FrameSource unnamed = good;
+  unnamed.cameraJson.clear();
+  EXPECT_FALSE(s.estimate(unnamed, mugMap(), kFramePlanMethod, &error));
+  EXPECT_TRUE(error.contains("choose the camera file of") && error.contains("mug_on_table.png")) << error.toStdString();
+  unnamed.depthPng.clear();
+  EXPECT_FALSE(s.estimate(unnamed, mugMap(), kFramePlanMethod, &error));
+  EXPECT_TRUE(error.contains("choose a depth frame")) << error.toStdString();
   EXPECT_EQ(s.approach().entry, entry);
+}
+
+// A segmenter's mask of exactly the pixels the box kept keeps them again: the same points, the same estimate.
+TEST(FrameSession, AMaskOfTheBoxesPixelsCutsAsTheBoxDoes) {
+  app::FrameSession s;
+  QString error;
+  const FrameSource boxed = test::shippedMugFrame();
+  ASSERT_TRUE(s.estimate(boxed, mugMap(), kFramePlanMethod, &error)) << error.toStdString();
+  const std::vector<uint8_t> kept = s.view().kept;
+  const ApproachEstimate byBox = s.approach();
+  const int w = s.frame().camera.width;
+  RgbImage mask(w, s.frame().camera.height);
+  for (size_t i = 0; i < kept.size(); ++i)
+    if (kept[i]) mask.set(static_cast<int>(i % static_cast<size_t>(w)), static_cast<int>(i / static_cast<size_t>(w)), 255, 255, 255);
+  FrameSource masked = boxed;
+  masked.box.reset();
+  masked.maskPng = test::tempDir("frame-session-mask") + "/mask.png";
+  mask.savePng(masked.maskPng);
+  ASSERT_TRUE(s.estimate(masked, mugMap(), kFramePlanMethod, &error)) << error.toStdString();
+  EXPECT_EQ(s.view().kept, kept);
+  expectSameEstimate(s.approach(), byBox);
 }
 
 // A frame of the mug as it stands, so the plan's target is what the frame shows.
