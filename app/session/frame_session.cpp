@@ -27,7 +27,7 @@ bool FrameSession::estimate(const FrameSource& source, std::shared_ptr<const Aff
   }
   if (source.depthPng.empty() || source.cameraJson.empty()) {
     *error = source.depthPng.empty() ? QString("choose a depth frame: a 16-bit grey PNG of depth units")
-                                     : QString("choose the camera file of %1: there is none beside it with its name").arg(QString::fromStdString(source.depthPng));
+                                     : QString("choose the camera file of %1 (its intrinsics and pose, a .json)").arg(QString::fromStdString(source.depthPng));
     return false;
   }
   try {
