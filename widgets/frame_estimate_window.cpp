@@ -1,5 +1,6 @@
 #include "widgets/frame_estimate_window.h"
 
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -10,6 +11,7 @@
 #include "widgets/frame_inputs.h"
 #include "widgets/row_table.h"
 #include "widgets/view_sphere_browser.h"
+#include "widgets/yaw_box.h"
 
 namespace semgrasp::widgets {
 
@@ -28,8 +30,11 @@ FrameEstimateWindow::FrameEstimateWindow(QWidget* parent) : QWidget(parent) {
   estimate_->setObjectName("frameEstimate");
   plan_ = new QPushButton("Plan from this frame", this);
   plan_->setObjectName("framePlan");
-  plan_->setToolTip("Plan on the planning panel's target and task, step 2 taken from this frame (as plan --depth)");
+  plan_->setToolTip("Plan on the planning panel's target and task, step 2 taken from this frame, the target turned by the yaw "
+                    "beside (as plan --depth --yaw)");
   plan_->setEnabled(false);
+  planYaw_ = makeYawBox(this, "framePlanYaw", "The target's turn about +z for the plan: the heading the frame's estimate says, by default");
+  planYaw_->setEnabled(false);
   error_ = new QLabel(this);
   error_->setObjectName("frameError");
   error_->setWordWrap(true);
@@ -54,6 +59,8 @@ FrameEstimateWindow::FrameEstimateWindow(QWidget* parent) : QWidget(parent) {
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(estimate_);
   buttons->addWidget(plan_);
+  buttons->addWidget(new QLabel("at yaw", this));
+  buttons->addWidget(planYaw_);
   buttons->addStretch(1);
   // Left: what the person gives, then what the estimate says; right: the frame, then the sphere.
   auto* left = new QVBoxLayout;
@@ -77,7 +84,7 @@ FrameEstimateWindow::FrameEstimateWindow(QWidget* parent) : QWidget(parent) {
 }
 
 void FrameEstimateWindow::showEstimate(const QImage& picture, const QString& summary, std::shared_ptr<const AffordanceMap> map,
-                                       const ApproachEstimate& estimate) {
+                                       const ApproachEstimate& estimate, double headingDeg) {
   image_ = picture;
   picture_->setPixmap(QPixmap::fromImage(picture.scaled(kPicturePx, kPicturePx, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
   summary_->setText(summary);
@@ -94,6 +101,7 @@ void FrameEstimateWindow::showEstimate(const QImage& picture, const QString& sum
   sphere_->setMap(std::move(map));
   sphere_->setSelected(static_cast<long>(estimate.entry));
   sphere_->setMarkedDirection(estimate.direction);
+  planYaw_->setValue(headingDeg);
   showError({});
 }
 
@@ -104,6 +112,11 @@ void FrameEstimateWindow::showError(const QString& error) {
 
 QString FrameEstimateWindow::errorText() const { return error_->text(); }
 
-void FrameEstimateWindow::setPlanEnabled(bool enabled) { plan_->setEnabled(enabled); }
+void FrameEstimateWindow::setPlanEnabled(bool enabled) {
+  plan_->setEnabled(enabled);
+  planYaw_->setEnabled(enabled);
+}
+
+double FrameEstimateWindow::planYawDeg() const { return planYaw_->value(); }
 
 }  // namespace semgrasp::widgets

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -17,6 +18,7 @@
 #include <limits>
 
 #include "widgets/row_table.h"
+#include "widgets/yaw_box.h"
 
 namespace semgrasp::widgets {
 
@@ -42,6 +44,8 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   openFolder_ = menu->addAction("An object folder…");
   openFolder_->setObjectName("openTargetFolder");
   open_->setMenu(menu);
+  yaw_ = makeYawBox(this, "planYaw", "How far the target stands turned about +z (its table turns with it), as plan --yaw: "
+                                      "the grasps are planned and shown on it turned, and stored on it unturned");
   task_ = new QComboBox(this);
   task_->setObjectName("planTask");
   plan_ = new QPushButton("Plan", this);
@@ -78,6 +82,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   targetRow->addWidget(open_);
   auto* form = new QFormLayout;
   form->addRow("target", targetRow);
+  form->addRow("yaw", yaw_);
   form->addRow("task", task_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(plan_);
@@ -98,6 +103,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   connect(open_, &QToolButton::clicked, this, [this] { emit openTargetRequested(false); });
   connect(openFile, &QAction::triggered, this, [this] { emit openTargetRequested(false); });
   connect(openFolder_, &QAction::triggered, this, [this] { emit openTargetRequested(true); });
+  connect(yaw_, &QDoubleSpinBox::valueChanged, this, &PlanningPanel::yawChanged);
   connect(plan_, &QPushButton::clicked, this, [this] { emit planRequested(target(), task()); });
   connect(search_, &QPushButton::clicked, this, [this] { emit searchRequested(target(), task()); });
   connect(searchInstead_, &QPushButton::clicked, this, [this] { emit searchRequested(target(), task()); });
@@ -146,6 +152,10 @@ QString PlanningPanel::target() const {
 }
 
 QString PlanningPanel::task() const { return task_->currentText(); }
+
+double PlanningPanel::yawDeg() const { return yaw_->value(); }
+
+void PlanningPanel::setYawDeg(double yawDeg) { yaw_->setValue(yawDeg); }
 
 void PlanningPanel::setRunning(bool running) {
   running_ = running;
@@ -218,6 +228,7 @@ void PlanningPanel::updateButtons() {
   cancel_->setEnabled(running_);
   accept_->setEnabled(!running_ && selectedResult() >= 0);
   open_->setEnabled(!running_);
+  yaw_->setEnabled(!running_);  // the running job's target stays as it was turned
   approach_->setEnabled(!running_ && approachAvailable_);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Planning on a target: pick the target (one of the class's, or "Open target…": a mesh, an
-// object.json or an object folder) and the task, run (Plan) or sweep the ceiling (Search), watch
+// object.json or an object folder), how far it is turned about +z (the yaw, as plan --yaw) and
+// the task, run (Plan) or sweep the ceiling (Search), watch
 // the progress, cancel. The ranked results (rank, epsilon, robustness when measured, volume,
 // eq. 1 distance, whether the task constraint holds) appear in a table whose columns sort; a plan
 // that found nothing offers Search; a plan's step 2 (the target's live feature beside the chosen
@@ -14,6 +15,7 @@
 
 class QAction;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -43,6 +45,8 @@ class PlanningPanel : public QWidget {
   void addTarget(const QString& display, const QString& key);
   QString target() const;  // the selected target's key
   QString task() const;
+  double yawDeg() const;  // the target's turn about +z, degrees (0 by default)
+  void setYawDeg(double yawDeg);
   void setRunning(bool running);  // Plan disabled and Cancel enabled while running; the bar empties either way
   bool running() const { return running_; }
   void setProgress(double fraction);  // 0..1
@@ -56,6 +60,7 @@ class PlanningPanel : public QWidget {
 
   QComboBox* targetBox() const { return target_; }
   QComboBox* taskBox() const { return task_; }
+  QDoubleSpinBox* yawBox() const { return yaw_; }
   QPushButton* planButton() const { return plan_; }
   QPushButton* searchButton() const { return search_; }
   QPushButton* cancelButton() const { return cancel_; }
@@ -76,6 +81,7 @@ class PlanningPanel : public QWidget {
   void resultSelected(int row);
   void acceptRequested(int row);
   void openTargetRequested(bool folder);
+  void yawChanged(double yawDeg);
   void approachRequested();
   void frameRequested();  // "Estimate from a depth image…"
 
@@ -87,6 +93,7 @@ class PlanningPanel : public QWidget {
   std::vector<std::pair<QString, QString>> opened_;  // targets opened by path: display, key
   QComboBox* target_ = nullptr;
   QComboBox* task_ = nullptr;
+  QDoubleSpinBox* yaw_ = nullptr;
   QPushButton* plan_ = nullptr;
   QPushButton* search_ = nullptr;
   QPushButton* cancel_ = nullptr;

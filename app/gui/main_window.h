@@ -110,10 +110,11 @@ class MainWindow : public QMainWindow {
   // the grasp database. A target is any key PlanSession::openTarget takes; false (lastError) when
   // it cannot be loaded.
   bool setPlanTarget(const QString& nameOrPath);
+  // Both plan and search on the target turned by the panel's yaw (PlanSession::setTargetYawDeg).
   // With `frame`, step 2 is that frame's estimate (PlanSession::startPlan).
   void startPlanning(const QString& target, const QString& task, const std::optional<FrameStep>& frame = std::nullopt);
-  // The ceiling on the target (its own frame, PlanSession::setSearchParams' grid): its fitting
-  // grasps are reviewed and accepted like planned ones.
+  // The ceiling on the target (swept in its own frame on PlanSession::setSearchParams' grid, shown
+  // turned by the yaw): its fitting grasps are reviewed and accepted like planned ones.
   void startSearch(const QString& target, const QString& task);
   bool planning() const { return plans_->running(); }
   bool waitForPlanning(int timeoutMs) { return plans_->waitForJob(timeoutMs); }  // runs the event loop meanwhile
@@ -129,7 +130,8 @@ class MainWindow : public QMainWindow {
   // spheres mark (its entry selected). estimateFromFrame reads the window's inputs as its
   // Estimate button does: false (lastError, said in the window) when the frame cannot be read or
   // cut or there is no map, the last estimate kept. planFromFrame plans the panel's target and
-  // task from the last estimate, as the window's "Plan from this frame" does.
+  // task from the last estimate, as the window's "Plan from this frame" does, the panel's yaw set
+  // to the window's (the frame's heading unless the person changed it).
   void showFrameWindow();
   bool estimateFromFrame();
   bool planFromFrame();
@@ -184,6 +186,7 @@ class MainWindow : public QMainWindow {
   void updateCompare();    // the counterpart beside the session's view (main_window_compare.cpp)
   void updateTitle();
   bool haveObject();  // else false, with lastError saying to open one
+  bool notTurnedResult();  // else false, with lastError saying the object is a plan's target shown turned
   bool savePng(const QImage& image, const QString& path);  // atomically
   // Asking the person: file choosers and dialogs behind the menus and panels.
   void chooseObject();

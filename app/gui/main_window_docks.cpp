@@ -70,6 +70,10 @@ void MainWindow::buildDocks() {
     if (!setPlanTarget(planning_->target())) planning_->setResults({}, lastError_);
   });
   connect(planning_, &widgets::PlanningPanel::openTargetRequested, this, &MainWindow::chooseTarget);
+  connect(planning_, &widgets::PlanningPanel::yawChanged, this, [this](double yawDeg) {
+    plans_->setTargetYawDeg(yawDeg);  // the next plan's, and the target beside the source shown so
+    updateCompare();
+  });
   connect(planning_, &widgets::PlanningPanel::cancelRequested, this, [this] { plans_->cancel(); });
   connect(planning_, &widgets::PlanningPanel::approachRequested, this, [this] { showApproach(); });
   connect(planning_, &widgets::PlanningPanel::frameRequested, this, [this] { showFrameWindow(); });

@@ -1,6 +1,7 @@
 // The main window's view of step 2 from a sensor's depth frame, over the FrameSession: a window
 // asks for the frame and shows it with the cut-out object, the estimate and its neighbours; both
-// view spheres mark the estimate; "Plan from this frame" plans with it as plan --depth does.
+// view spheres mark the estimate; "Plan from this frame" plans with it as plan --depth --yaw does,
+// the target turned by the frame's heading (or the yaw the person put in its place).
 #include <QDockWidget>
 #include <QStatusBar>
 
@@ -35,7 +36,8 @@ bool MainWindow::estimateFromFrame() {
     statusBar()->showMessage(lastError_);
     return false;
   }
-  frameWindow_->showEstimate(widgets::toQImage(frames_->picture()), frames_->summary(), frames_->map(), frames_->approach());
+  frameWindow_->showEstimate(widgets::toQImage(frames_->picture()), frames_->summary(), frames_->map(), frames_->approach(),
+                             frames_->headingDeg());
   sphere_->setMarkedDirection(frames_->approach().direction);
   sphere3d_->setMarkedDirection(frames_->approach().direction);
   selectEntry(static_cast<long>(frames_->approach().entry));  // the map's own view of the estimate, in the detail
@@ -51,6 +53,7 @@ bool MainWindow::planFromFrame() {
     lastError_ = "estimate from a depth frame first";
     return false;
   }
+  if (!plans_->running()) planning_->setYawDeg(frameWindow_ ? frameWindow_->planYawDeg() : frames_->headingDeg());
   startPlanning(planning_->target(), planning_->task(), frames_->planStep());
   if (!plans_->running()) {
     if (frameWindow_) frameWindow_->showError(lastError_);

@@ -43,9 +43,11 @@ bool MainWindow::openObject(const QString& nameOrPath, bool quiet) {
 void MainWindow::showObject() {
   const ObjectModel& o = *session_->object();
   scene_->setObject(o);
-  // Bundled objects are as their object.json says; the person's own may be set up again.
-  objectPanel_->setObject(o, !isBundled(o));
-  partsEditor_->setParts(o.info.parts, !isBundled(o));
+  // Bundled objects are as their object.json says; the person's own may be set up again, but not
+  // as a plan's target shown turned.
+  const bool editable = !isBundled(o) && !plans_->isTurnedResult(&o);
+  objectPanel_->setObject(o, editable);
+  partsEditor_->setParts(o.info.parts, editable);
   partsEditor_->setNewPartBox(o.mesh.bounds());
   QStringList tasks;
   for (const auto& t : tasksOfClass(o.info.objectClass)) tasks << QString::fromStdString(t);
@@ -64,6 +66,7 @@ bool MainWindow::setObjectParts(const std::vector<PartRegion>& parts) {
     lastError_ = "the parts of a bundled object are as its object.json says";
     return false;
   }
+  if (!notTurnedResult()) return false;
   const bool isSource = sameObject(doc_->source().get(), session_->object());
   session_->setParts(parts);  // not the mesh: the content hash, the world and the maps stay valid
   if (isSource) doc_->setSourceParts(parts);
@@ -79,8 +82,15 @@ bool MainWindow::haveObject() {
   return session_->object() != nullptr;
 }
 
+bool MainWindow::notTurnedResult() {
+  if (!plans_->isTurnedResult(session_->object())) return true;
+  lastError_ = QString("%1 is shown turned%2 as it was planned: open it on its own to set it up, change its parts or save it")
+                   .arg(QString::fromStdString(session_->object()->info.name), turnedWords(plans_->resultYawDeg()));
+  return false;
+}
+
 bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
-  if (!haveObject()) return false;
+  if (!haveObject() || !notTurnedResult()) return false;
   const ObjectModel& o = *session_->object();
   if (doc_->source() && doc_->map() && o.info.name == doc_->source()->info.name) {
     lastError_ = QString("%1 is the source of the open map: changing its geometry would leave the map behind; "
@@ -98,7 +108,7 @@ bool MainWindow::applyObjectSetup(const ObjectSetup& setup) {
 }
 
 bool MainWindow::saveObjectTo(const QString& modelsDir) {
-  if (!haveObject()) return false;
+  if (!haveObject() || !notTurnedResult()) return false;
   try {
     // The panel may hold edits not applied yet: what is saved is what the person sees set up.
     if (objectPanel_->editable()) {

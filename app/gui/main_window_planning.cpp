@@ -84,8 +84,9 @@ void MainWindow::startPlanning(const QString& target, const QString& task, const
   }
   planning_->setRunning(true);
   showFramePlanEnabled();
-  planning_->setResults({}, QString("planning %1 on %2%3…")
-                                .arg(task, QString::fromStdString(plans_->target()->info.name), frame ? " from the frame " + frame->frameName : QString()));
+  planning_->setResults({}, QString("planning %1 on %2%3%4…")
+                                .arg(task, QString::fromStdString(plans_->target()->info.name), turnedWords(plans_->targetYawDeg()),
+                                     frame ? " from the frame " + frame->frameName : QString()));
   findChild<QDockWidget*>("planning")->raise();  // its tab in front (--plan starts there), so the results are in sight
 }
 
@@ -97,7 +98,8 @@ void MainWindow::startSearch(const QString& target, const QString& task) {
   }
   planning_->setRunning(true);
   showFramePlanEnabled();
-  planning_->setResults({}, QString("searching %1 for %2…").arg(QString::fromStdString(plans_->target()->info.name), task));
+  planning_->setResults({}, QString("searching %1%2 for %3…")
+                                .arg(QString::fromStdString(plans_->target()->info.name), turnedWords(plans_->targetYawDeg()), task));
   findChild<QDockWidget*>("planning")->raise();
 }
 
@@ -127,16 +129,17 @@ void MainWindow::planFinished() {
 
 bool MainWindow::showResult(int rank) {
   if (!plans_->show(rank)) return false;
-  const ObjectModel& target = *plans_->resultTarget();
-  // The planned target itself, not reopened by name: a folder or a bare mesh has no name to find it by.
-  if (!sameObject(session_->object(), &target)) session_->setObject(plans_->resultTarget());
-  const GraspOutcome& g = plans_->report()->result.grasps[static_cast<size_t>(rank)].outcome;
+  const ObjectModel& target = *plans_->resultPosedTarget();
+  // The planned target itself, turned as it was planned, not reopened by name: a folder or a bare
+  // mesh has no name to find it by.
+  if (!sameObject(session_->object(), &target)) session_->setObject(plans_->resultPosedTarget());
+  const GraspOutcome& g = plans_->report()->result.grasps[static_cast<size_t>(rank)].outcome;  // on the posed target
   session_->setPregrasp(g.grasp.state);
   updateCompare();
   scene_->fitView();
-  statusBar()->showMessage(QString("result #%1 on %2: epsilon %3, task %4")
+  statusBar()->showMessage(QString("result #%1 on %2%3: epsilon %4, task %5")
                                .arg(rank + 1)
-                               .arg(QString::fromStdString(target.info.name))
+                               .arg(QString::fromStdString(target.info.name), turnedWords(plans_->resultYawDeg()))
                                .arg(g.quality.epsilon, 0, 'f', 4)
                                .arg(plans_->report()->verdict(static_cast<size_t>(rank))));
   return true;
@@ -153,7 +156,10 @@ bool MainWindow::previewGrasp(const DbGrasp& g) {
   try {
     const std::string context = "grasp " + std::to_string(g.id) + " in " + plans_->databasePath().toStdString();
     const HandState s = recordState(readGraspRecord(g.grasp, context), *hand_, context);
-    if (!session_->object() || session_->object()->info.name != g.object) {
+    // By content too: the session may show the object turned as it was planned, and the database
+    // holds its grasps unturned.
+    const bool otherContent = !g.objectHash.empty() && session_->object() && session_->object()->contentHash != g.objectHash;
+    if (!session_->object() || session_->object()->info.name != g.object || otherContent) {
       // A target opened from a folder or a bare mesh is not found by name: the planning session holds it.
       if (std::shared_ptr<const ObjectModel> held = plans_->heldObject(g.object, g.objectHash)) session_->setObject(std::move(held));
       else if (!openObject(QString::fromStdString(g.object), true)) return false;

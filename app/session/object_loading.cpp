@@ -1,6 +1,7 @@
 #include "app/session/object_loading.h"
 
 #include <QDir>
+#include <cmath>
 #include <filesystem>
 
 #include "core/common/error.h"
@@ -24,6 +25,16 @@ std::optional<ScaledMesh> loadInOtherUnits(const QString& path) {
     }
   }
   return std::nullopt;
+}
+
+ObjectModel yawedObject(const ObjectModel& object, double yawDeg) {
+  ObjectModel turned = object;
+  if (yawDeg == 0.0) return turned;
+  turned.mesh = yawedMesh(object.mesh, yawDeg);
+  turned.contentHash = turned.mesh.contentHash();
+  const Eigen::Isometry3d turn(Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  for (PartRegion& part : turned.info.parts) part.box = part.box.transformed(turn);
+  return turned;
 }
 
 bool isBundled(const ObjectModel& object) { return object.info.meshPath.rfind(defaultModelsDir(), 0) == 0; }

@@ -34,6 +34,13 @@ ObjectModel setUpAgain(const ObjectModel& object, const ObjectSetup& setup);
 // The same object, by name and content (not by address: a copy or a reload is the same object).
 bool sameObject(const ObjectModel* a, const ObjectModel* b);
 
+// `object` as it stands when planned at `yawDeg` (plan --yaw): its mesh turned about +z by
+// yawedMesh, as the planner poses it, and its content hash that mesh's (so it is not the same
+// object at another yaw). Each part is the box around the turned part: the part itself at quarter
+// turns, a little larger in between (the parts are axis-aligned boxes); it is drawn, never
+// checked: the plan checks its grasps on the unturned object. At yaw 0, the object as it is.
+ObjectModel yawedObject(const ObjectModel& object, double yawDeg);
+
 // The bundled targets of `objectClass`, then the person's own objects of it (any role), by name.
 // Loads every object: callers keep the answer (PlanSession::targetsOfClass).
 QStringList listTargetsOfClass(const std::string& objectClass);

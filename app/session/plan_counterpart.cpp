@@ -12,8 +12,8 @@ QString nameOf(const ObjectModel& o) { return QString::fromStdString(o.info.name
 
 QString resultCaption(const PlanSession& plans, const ObjectModel& target, int rank) {
   const PlannedGrasp& pg = plans.report()->result.grasps[static_cast<size_t>(rank)];
-  return QString("Target %1: result #%2, ε %3, task %4")
-      .arg(nameOf(target))
+  return QString("Target %1%2: result #%3, ε %4, task %5")
+      .arg(nameOf(target), turnedWords(plans.resultYawDeg()))
       .arg(rank + 1)
       .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
       .arg(plans.report()->verdict(static_cast<size_t>(rank)));
@@ -29,7 +29,7 @@ Counterpart counterpartOf(const GraspSession& session, const MapDocument& doc, c
   if (object) c.sessionCaption = QString("%1 %2").arg(onSource ? "Source" : "Object", nameOf(*object));
   if (!enabled) return c;
   const int shown = plans.shown();
-  const ObjectModel* resultTarget = plans.resultTarget().get();
+  const ObjectModel* resultTarget = plans.resultPosedTarget().get();  // the grasps stand on it as planned
   const ObjectModel* target = plans.target().get();
   const bool onResultTarget = shown >= 0 && sameObject(object, resultTarget);
   try {
@@ -53,15 +53,15 @@ Counterpart counterpartOf(const GraspSession& session, const MapDocument& doc, c
       c.onLeft = true;
       c.caption = QString("Source %1 (a search's grasps have no exemplar)").arg(nameOf(*source));
     } else if (onSource && target) {
-      c.object = target;
-      if (shown >= 0 && sameObject(resultTarget, target)) {
+      c.object = plans.posedTarget().get();  // as the next plan will pose it
+      if (shown >= 0 && sameObject(plans.resultTarget().get(), target)) {
         const PlannedGrasp& pg = plans.report()->result.grasps[static_cast<size_t>(shown)];
         c.object = resultTarget;
         c.hand = pg.outcome.grasp.state;
         c.contacts = pg.outcome.grasp.contacts;
         c.caption = resultCaption(plans, *target, shown);
       } else {
-        c.caption = QString("Target %1 (plan a task to see its grasps here)").arg(nameOf(*target));
+        c.caption = QString("Target %1%2 (plan a task to see its grasps here)").arg(nameOf(*target), turnedWords(plans.targetYawDeg()));
       }
     }
   } catch (const std::exception& e) {

@@ -15,17 +15,17 @@
 namespace semgrasp::app {
 namespace {
 
-// Step 2's views again, as the planner takes them (planAndReport poses the target at yaw 0 and
+// Step 2's views again, as the planner takes them (planAndReport poses the target at `yawDeg` and
 // estimateFromView renders it from the initial direction and each orbit motion with the map's
 // camera, each view's sensor noise drawing stream v): the same renderer, camera and noise give the
 // same features, bit for bit.
-std::optional<PlanSession::ApproachView> approachViewOf(const AffordanceMap& map, const ObjectModel& target, const PlannerParams& p,
-                                                        const ApproachEstimate& estimate) {
+std::optional<PlanSession::ApproachView> approachViewOf(const AffordanceMap& map, const ObjectModel& target, double yawDeg,
+                                                        const PlannerParams& p, const ApproachEstimate& estimate) {
   if (estimate.chosen >= estimate.neighbours.size() || estimate.entry >= map.size()) return std::nullopt;
   PlanSession::ApproachView a;
   a.entry = estimate.entry;
   a.estimateDistance = estimate.neighbours[estimate.chosen].distance;
-  const TriangleMesh posed = yawedMesh(target.mesh, 0.0);
+  const TriangleMesh posed = yawedMesh(target.mesh, yawDeg);
   auto renderer = makeDepthRenderer(p.estimator.renderer, posed);
   const std::vector<ViewDirection> dirs = viewsOfTrial(p.initial, p.estimator.extraViews, map.meta.sphere.stepDeg);
   for (size_t v = 0; v < dirs.size(); ++v) {
@@ -41,6 +41,12 @@ std::optional<PlanSession::ApproachView> approachViewOf(const AffordanceMap& map
     a.views.push_back(std::move(view));
   }
   return a;
+}
+
+// `object` as it stands turned `yawDeg` about +z: itself at yaw 0.
+std::shared_ptr<const ObjectModel> turned(const std::shared_ptr<const ObjectModel>& object, double yawDeg) {
+  if (!object || yawDeg == 0.0) return object;
+  return std::make_shared<const ObjectModel>(yawedObject(*object, yawDeg));
 }
 
 }  // namespace
@@ -72,9 +78,16 @@ bool PlanSession::openTarget(const QString& key, const AffordanceMap* map, QStri
     return false;
   }
   target_ = std::make_shared<const ObjectModel>(std::move(*o));
+  posedTarget_ = turned(target_, yawDeg_);
   targetKey_ = key;
   targetNote_ = note;
   return true;
+}
+
+void PlanSession::setTargetYawDeg(double yawDeg) {
+  if (yawDeg == yawDeg_) return;
+  yawDeg_ = yawDeg;
+  posedTarget_ = turned(target_, yawDeg_);
 }
 
 bool PlanSession::startPlan(std::shared_ptr<const AffordanceMap> map, const QString& mapPath, const QString& task, QString* error,
@@ -104,11 +117,13 @@ bool PlanSession::startPlan(std::shared_ptr<const AffordanceMap> map, const QStr
     *error = QString::fromStdString(e.what());
     return false;
   }
-  // As Table 1 is measured: the source's part regions carried over to the target.
-  auto work = [map, object, p, method, hand = hand_, path = mapPath.toStdString(), taskName = task.toStdString()](const Progress& progress) {
-    const PriorChoice prior = partPriorFor(*map, *object, 0.0, "source", defaultModelsDir());
-    JobResult out{.report = planAndReport(*map, path, hand, *object, taskName, 0.0, p, method, progress, {}, prior), .approach = std::nullopt};
-    if (!p.givenEstimate) out.approach = approachViewOf(*map, *object, p, out.report.result.estimate);
+  // As Table 1 is measured: the source's part regions carried over to the target; as plan --yaw:
+  // the target turned, the grasps reported on it turned and stored on it unturned.
+  auto work = [map, object, p, method, yaw = yawDeg_, hand = hand_, path = mapPath.toStdString(),
+               taskName = task.toStdString()](const Progress& progress) {
+    const PriorChoice prior = partPriorFor(*map, *object, yaw, "source", defaultModelsDir());
+    JobResult out{.report = planAndReport(*map, path, hand, *object, taskName, yaw, p, method, progress, {}, prior), .approach = std::nullopt};
+    if (!p.givenEstimate) out.approach = approachViewOf(*map, *object, yaw, p, out.report.result.estimate);
     return out;
   };
   if (!begin(object, work, error)) return false;
@@ -122,8 +137,12 @@ bool PlanSession::startSearch(const QString& task, const SweepParams& params, QS
     *error = "choose a target first";
     return false;
   }
-  auto work = [object = target_, hand = hand_, params, taskName = task.toStdString()](const Progress& progress) {
-    return JobResult{.report = searchAndReport(hand, *object, taskName, params, progress), .approach = std::nullopt};
+  auto work = [object = target_, hand = hand_, params, yaw = yawDeg_, taskName = task.toStdString()](const Progress& progress) {
+    // The sweep is of the unturned target, as `semgrasp search` makes it; the table turns with
+    // the target, so its grasps turned with it (inTargetFrame's inverse) stand as they closed.
+    JobResult out{.report = searchAndReport(hand, *object, taskName, params, progress), .approach = std::nullopt};
+    for (PlannedGrasp& g : out.report.result.grasps) g.outcome = inTargetFrame(g.outcome, -yaw);
+    return out;
   };
   return begin(target_, work, error);  // a search has no exemplar to show beside its grasps: no map
 }
@@ -133,6 +152,8 @@ bool PlanSession::begin(std::shared_ptr<const ObjectModel> object, std::function
     *error = "a plan or search is running";
     return false;
   }
+  jobYaw_ = yawDeg_;
+  jobPosed_ = object == target_ ? posedTarget_ : turned(object, jobYaw_);
   jobTarget_ = std::move(object);
   jobMap_ = nullptr;
   jobFrame_.clear();
@@ -166,14 +187,18 @@ void PlanSession::jobFinished() {
     report_ = std::make_unique<PlanReport>(std::move(job->result()->report));
     approach_ = std::move(job->result()->approach);
     resultTarget_ = std::move(jobTarget_);
+    resultPosed_ = std::move(jobPosed_);
+    resultYaw_ = jobYaw_;
     resultMap_ = std::move(jobMap_);
     resultFrame_ = std::move(jobFrame_);
-    status_ = planSummary(*report_, approach_ ? approach_->views.size() : 1);
+    status_ = planSummary(*report_, approach_ ? approach_->views.size() : 1, resultYaw_);
     if (!resultFrame_.isEmpty() && !report_->result.grasps.empty()) status_ += QString("; step 2 from the frame %1").arg(resultFrame_);
   } else {
     report_.reset();
     approach_.reset();
     resultTarget_ = nullptr;
+    resultPosed_ = nullptr;
+    resultYaw_ = 0.0;
     resultMap_ = nullptr;
     resultFrame_.clear();
     status_ = job->cancelled() ? QString("cancelled") : "planning failed: " + QString::fromStdString(job->error());
@@ -181,6 +206,8 @@ void PlanSession::jobFinished() {
   shown_ = -1;
   emit finished();
 }
+
+bool PlanSession::isTurnedResult(const ObjectModel* object) const { return resultYaw_ != 0.0 && sameObject(object, resultPosed_.get()); }
 
 int PlanSession::resultCount() const { return report_ ? static_cast<int>(report_->result.grasps.size()) : 0; }
 
@@ -228,19 +255,24 @@ std::shared_ptr<const ObjectModel> PlanSession::heldObject(const std::string& na
   return nullptr;
 }
 
-QString planSummary(const PlanReport& report, size_t estimateViews) {
+QString turnedWords(double yawDeg) { return yawDeg == 0.0 ? QString() : QString(" turned %1°").arg(yawDeg, 0, 'f', 1); }
+
+QString planSummary(const PlanReport& report, size_t estimateViews, double yawDeg) {
   const PlanResult& r = report.result;
   if (r.grasps.empty()) return QString::fromStdString(r.reason);
+  const QString turned = yawDeg == 0.0 ? QString() : " on the target" + turnedWords(yawDeg);
   if (report.search)
-    return QString("search: %1 pre-grasps closed, %2 stable, %3 fitting in %4 s; the best %5 shown")
+    return QString("search: %1 pre-grasps closed, %2 stable, %3 fitting in %4 s; the best %5 shown%6")
         .arg(report.closed)
         .arg(report.stable)
         .arg(report.fitting)
         .arg(r.seconds, 0, 'f', 1)
-        .arg(r.grasps.size());
-  return QString("%1 grasps in %2 s; heading %3° estimated from %4 view%5; %6 samples and %7 annealing states, "
-                 "%8 closed, %9 stable, %10 predicted to fit by the source's parts")
+        .arg(r.grasps.size())
+        .arg(turned);
+  return QString("%1 grasps%2 in %3 s; heading %4° estimated from %5 view%6; %7 samples and %8 annealing states, "
+                 "%9 closed, %10 stable, %11 predicted to fit by the source's parts")
       .arg(r.grasps.size())
+      .arg(turned)
       .arg(r.seconds, 0, 'f', 1)
       .arg(r.headingDeg, 0, 'f', 0)
       .arg(estimateViews)

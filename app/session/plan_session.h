@@ -5,7 +5,9 @@
 // exemplar, and Accept into a grasp database. The main window shows it; tests drive it alone.
 //
 // The object a result is shown on is the one that was planned on (resultTarget()), never reloaded
-// by its name: a folder or a bare mesh has no name to be found by.
+// by its name: a folder or a bare mesh has no name to be found by. A plan or search poses it turned
+// by the target yaw about +z, as `semgrasp plan --yaw` does, and its grasps are shown on it turned
+// (resultPosedTarget()); the database keeps them on the unturned object, as plan --yaw --db does.
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -55,6 +57,12 @@ class PlanSession : public QObject {
   // The planner's budget and ranking (defaults: as Table 1 is planned); step 2's estimator is
   // kDefaultPlanMethod at the map's step, or a frame's own method.
   void setPlannerParams(const PlannerParams& p) { plannerParams_ = p; }
+  // How far the next plan or search turns the target (and its table) about +z, in degrees as
+  // `plan --yaw` takes it; 0 by default. A plan poses it so (planAndReport) and estimates its
+  // heading; a search sweeps it unturned, as `semgrasp search` does, and turns its grasps with it.
+  void setTargetYawDeg(double yawDeg);
+  double targetYawDeg() const { return yawDeg_; }
+  const std::shared_ptr<const ObjectModel>& posedTarget() const { return posedTarget_; }  // target() turned so (yawedObject)
   void cancel();
   bool running() const { return job_ != nullptr; }
   double progress() const;          // 0..1 of the running job, 0 when none
@@ -68,6 +76,13 @@ class PlanSession : public QObject {
   const QString& status() const { return status_; }  // "cancelled", "planning failed: …" or the summary
   const QString& resultFrame() const { return resultFrame_; }  // the frame step 2 came from; empty: rendered views
   int resultCount() const;
+  // What the last job's grasps stand on: resultTarget() turned by resultYawDeg() (yawedObject;
+  // resultTarget() itself at yaw 0). report()->result.grasps are on it, as plan --yaw reports
+  // them; report()->rows and checks are on resultTarget(), in its own frame.
+  const std::shared_ptr<const ObjectModel>& resultPosedTarget() const { return resultPosed_; }
+  double resultYawDeg() const { return resultYaw_; }
+  // `object` is the last job's target turned: what is shown, not an object to set up or save.
+  bool isTurnedResult(const ObjectModel* object) const;
 
   // The result being shown (-1: none). A search's grasps have no exemplar.
   bool show(int rank);
@@ -100,7 +115,8 @@ class PlanSession : public QObject {
   };
   const std::optional<ApproachView>& approachView() const { return approach_; }
 
-  // Stores result `rank` in the grasp database at `dbPath` (created with its folder if need be).
+  // Stores result `rank` in the grasp database at `dbPath` (created with its folder if need be), on
+  // the unturned target (report()->rows), as plan --yaw --db stores it.
   bool accept(int rank, const QString& dbPath, QString* error);
   bool accept(int rank, QString* error) { return accept(rank, databasePath_, error); }
   void setDatabasePath(const QString& path) { databasePath_ = path; }
@@ -130,26 +146,32 @@ class PlanSession : public QObject {
   std::shared_ptr<const HandModel> hand_;
   PlannerParams plannerParams_;
   SweepParams searchParams_ = tableCeilingSweep();
+  double yawDeg_ = 0.0;
   QString databasePath_;
   std::optional<std::string> targetsClass_;  // the class targets_ lists
   QStringList targets_;
-  std::shared_ptr<const ObjectModel> target_;
+  std::shared_ptr<const ObjectModel> target_, posedTarget_;
   QString targetKey_;
   QString targetNote_;
   std::unique_ptr<WorkerJob<JobResult>> job_;
-  std::shared_ptr<const ObjectModel> jobTarget_;
+  std::shared_ptr<const ObjectModel> jobTarget_, jobPosed_;
+  double jobYaw_ = 0.0;
   std::shared_ptr<const AffordanceMap> jobMap_;
   QString jobFrame_;
   std::unique_ptr<PlanReport> report_;
   std::optional<ApproachView> approach_;
-  std::shared_ptr<const ObjectModel> resultTarget_;
+  std::shared_ptr<const ObjectModel> resultTarget_, resultPosed_;
+  double resultYaw_ = 0.0;
   std::shared_ptr<const AffordanceMap> resultMap_;
   QString resultFrame_;
   QString status_;
   int shown_ = -1;
 };
 
-// The panel's summary line of a finished report.
-QString planSummary(const PlanReport& report, size_t estimateViews);  // views: how many step 2 took
+// " turned 94.0°" for a target turned so about +z, nothing at yaw 0: for captions and summaries.
+QString turnedWords(double yawDeg);
+
+// The panel's summary line of a finished report, on a target turned `yawDeg`.
+QString planSummary(const PlanReport& report, size_t estimateViews, double yawDeg = 0.0);  // views: how many step 2 took
 
 }  // namespace semgrasp::app

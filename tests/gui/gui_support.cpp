@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/gui/main_window.h"
@@ -164,6 +165,13 @@ long orangePixels(const QImage& picture) {
   for (int r = 0; r < x.height(); ++r)
     for (int c = 0; c < x.width(); ++c) n += qRed(x.pixel(c, r)) != qBlue(x.pixel(c, r));
   return n;
+}
+
+std::string untimedRecord(const std::string& record) {
+  nlohmann::json j = nlohmann::json::parse(record);
+  j.erase("seconds");
+  j.erase("seconds_detail");
+  return j.dump();
 }
 
 PlannerParams quickPlan() {

@@ -67,6 +67,10 @@ long orangePixels(const QImage& picture);
 // Fraction of pixels that are the hand's blue (b well above r and g).
 double bluishFraction(const QImage& image);
 
+// A stored grasp record (DbGrasp::grasp) without the keys that time its closing ("seconds",
+// "seconds_detail"): the rest is the same, digit for digit, for the same grasp closed again.
+std::string untimedRecord(const std::string& record);
+
 // A smaller planner budget than Table 1's, enough for stable pour-water grasps on the mugs: the
 // GUI tests are about the app and its sessions, not the planner's reach.
 PlannerParams quickPlan();

@@ -2,7 +2,7 @@
 // panel's button opens the frame window; the shipped frame, cut by the README's box, estimates as
 // `semgrasp estimate --depth` does on the same map, shows the cut-out object in orange and marks
 // the estimate on both view spheres; a bad frame is said naming its file and nothing is lost;
-// "Plan from this frame" plans with the frame's estimate.
+// "Plan from this frame" plans with the frame's estimate on the target turned by its heading.
 #include <gtest/gtest.h>
 
 #include <QComboBox>
@@ -181,21 +181,39 @@ TEST(FrameEstimateGui, ABadFrameIsSaidNamingItsFileAndNothingIsLost) {
   EXPECT_TRUE(fw->errorText().isEmpty()) << fw->errorText().toStdString();
 }
 
-TEST(FrameEstimateGui, PlanFromThisFrameReturnsGraspsWithTheFramesEstimate) {
+// The shipped frame shows the MuJoCo mug turned 90°: "Plan from this frame" plans on it turned by
+// the heading the frame's estimate says (the window offers it; the person may change it), as
+// `plan --depth ... --yaw` plans on the mug turned as the frame shows it.
+TEST(FrameEstimateGui, PlanFromThisFramePlansOnTheTargetTurnedByTheFramesHeading) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
   w.show();
   test::mugMapWithExemplar(w, "frame-plan");
   w.planSession()->setPlannerParams(test::quickPlan());
   ASSERT_TRUE(w.setPlanTarget("mujoco_mug")) << w.lastError().toStdString();
-  // A frame of the target as it stands: the app plans on it unturned.
-  const FrameSource frame = test::renderedMugFrame(test::tempDir("frame-gui-plan"), {30.0, 60.0}, w.map()->meta.camera);
   widgets::FrameEstimateWindow* fw = openFrameWindow(w);
-  fw->inputs()->setDepthFile(QString::fromStdString(frame.depthPng));
-  EXPECT_EQ(fw->inputs()->cameraEdit()->text().toStdString(), frame.cameraJson);
-  fw->inputs()->cutBox()->setCurrentIndex(static_cast<int>(Cut::None));
+  pickShippedFrame(fw->inputs());
+  EXPECT_FALSE(fw->planYawBox()->isEnabled()) << "no heading to plan at yet";
   QTest::mouseClick(fw->estimateButton(), Qt::LeftButton);
   ASSERT_TRUE(w.frameSession()->hasEstimate()) << w.lastError().toStdString();
+  const double heading = w.frameSession()->headingDeg();
+  // The frame shows the mug turned 90°; on this 10-degree map the estimate reads it within a step
+  // and a half (the full map's reads 94°: README).
+  EXPECT_NEAR(heading, 90.0, 15.0);
+  EXPECT_NEAR(fw->planYawDeg(), heading, 0.05) << "offered as the yaw to plan at, to the box's tenth of a degree";
+  EXPECT_EQ(w.planningPanel()->yawDeg(), 0.0) << "the panel's yaw is the person's until they plan from the frame";
+
+  // A yaw the person puts in its place is the one planned at (the plan is cancelled at once).
+  fw->planYawBox()->setValue(100.0);
+  QTest::mouseClick(fw->planButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.planning()) << w.lastError().toStdString();
+  EXPECT_EQ(w.planningPanel()->yawDeg(), 100.0);
+  EXPECT_EQ(w.planSession()->targetYawDeg(), 100.0);
+  QTest::mouseClick(w.planningPanel()->cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(w.waitForPlanning(120000));
+
+  // The heading back, then the whole plan.
+  fw->planYawBox()->setValue(heading);
   ASSERT_TRUE(fw->planButton()->isEnabled());
   QTest::mouseClick(fw->planButton(), Qt::LeftButton);
   ASSERT_TRUE(w.planning()) << w.lastError().toStdString();
@@ -203,9 +221,20 @@ TEST(FrameEstimateGui, PlanFromThisFrameReturnsGraspsWithTheFramesEstimate) {
   ASSERT_TRUE(w.waitForPlanning(300000));
   ASSERT_NE(w.planReport(), nullptr) << w.planningPanel()->summary()->text().toStdString();
   ASSERT_FALSE(w.planReport()->result.grasps.empty()) << w.planningPanel()->summary()->text().toStdString();
+  const double yaw = w.planningPanel()->yawDeg();
+  EXPECT_NEAR(yaw, heading, 0.05);
+  EXPECT_EQ(w.planSession()->resultYawDeg(), yaw);
+  EXPECT_EQ(nlohmann::json::parse(w.planReport()->json).at("yaw_deg").get<double>(), yaw) << "planned at it, as plan --yaw";
   EXPECT_EQ(w.planReport()->result.estimate.entry, w.frameSession()->approach().entry) << "step 2 is the frame's";
+  // The planner's heading is the frame's estimate on a mug turned as the frame says: it agrees
+  // with the yaw to the map's step.
+  EXPECT_NEAR(w.planReport()->result.headingDeg, yaw, 10.0);
+  // Shown on the mug turned so.
+  EXPECT_EQ(w.object()->contentHash, yawedMesh(loadObject("mujoco_mug", test::modelsDir()).mesh, yaw).contentHash());
   EXPECT_EQ(w.planningPanel()->results()->rowCount(), static_cast<int>(w.planReport()->result.grasps.size()));
-  EXPECT_TRUE(w.planningPanel()->summary()->text().contains("from the frame frame.png")) << w.planningPanel()->summary()->text().toStdString();
+  const QString summary = w.planningPanel()->summary()->text();
+  EXPECT_TRUE(summary.contains(QString("on the target turned %1°").arg(yaw, 0, 'f', 1))) << summary.toStdString();
+  EXPECT_TRUE(summary.contains("from the frame mug_on_table.png")) << summary.toStdString();
   EXPECT_FALSE(w.planningPanel()->approachButton()->isEnabled()) << "no rendered step-2 views to page through";
   EXPECT_TRUE(fw->planButton()->isEnabled());
 }

@@ -1,17 +1,21 @@
 // The windowless planning session on its own: targets a person brings (an object folder, a bare
 // mesh), plan and search on a worker thread, the result on the very object that was planned on,
-// its exemplar, Accept into a database, Cancel, an empty plan, and what it refuses.
+// its exemplar, Accept into a database, Cancel, an empty plan, what it refuses, and a target
+// turned about +z as plan --yaw turns it.
 #include <QCoreApplication>
 #include <QSignalSpy>
 #include <gtest/gtest.h>
 
 #include "app/session/plan_session.h"
+#include "app/session/grasp_session.h"
 #include "core/database/grasp_database.h"
+#include "core/grasp/grasp_record.h"
 #include "core/features/shape_context.h"
 #include "core/geometry/view_sphere.h"
 #include "core/planning/search_report.h"
 #include "core/map/approach_methods.h"
 #include "core/map/view_estimate.h"
+#include "core/planning/plan_report.h"
 #include "core/render/depth_renderer.h"
 #include "tests/gui/gui_support.h"
 #include "tests/support/test_support.h"
@@ -223,6 +227,115 @@ TEST(PlanSession, KeepsEachOfStepTwosViewsAndItsChiSquareToItsEntry) {
   // plain double chi2Distance by float rounding on features of unit mass: 1e-5 per view is
   // a hundred floats' epsilon, far below the 0.01s that separate entries.
   EXPECT_NEAR(sum, a.estimateDistance, 1e-5 * static_cast<double>(a.views.size())) << "differs by " << sum - a.estimateDistance;
+}
+
+// The stored record of `row` as a hand state (as the database panel's Preview reads it).
+HandState storedState(const DbGrasp& row) { return recordState(readGraspRecord(row.grasp, "row"), *test::barrett(), "row"); }
+
+// A plan at yaw 90 is plan --yaw 90's (planAndReport at 90 with the same params and seed, on the
+// same map and target): the same grasps with the same epsilon, on the target turned 90 degrees as
+// the planner poses it, and kept for the database on the unturned target, turned back by 90.
+TEST(PlanSession, PlansATurnedTargetAsPlanYawDoes) {
+  app::PlanSession s(test::barrett());
+  s.setPlannerParams(test::quickPlan());
+  QString error;
+  auto map = std::make_shared<const AffordanceMap>(mugMap());
+  ASSERT_TRUE(s.openTarget("mujoco_mug", map.get(), &error)) << error.toStdString();
+  EXPECT_EQ(s.posedTarget(), s.target()) << "unturned by default";
+  s.setTargetYawDeg(90.0);
+  ASSERT_NE(s.posedTarget(), nullptr);
+  EXPECT_EQ(s.posedTarget()->contentHash, yawedMesh(s.target()->mesh, 90.0).contentHash()) << "what the next plan stands on";
+  ASSERT_TRUE(s.startPlan(map, "mug.sgmap", "pour-water", &error)) << error.toStdString();
+  ASSERT_TRUE(s.waitForJob(300000));
+  ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
+  ASSERT_GE(s.resultCount(), 1) << s.status().toStdString();
+  EXPECT_EQ(s.resultYawDeg(), 90.0);
+  EXPECT_TRUE(s.status().contains("on the target turned 90.0°")) << s.status().toStdString();
+
+  PlannerParams p = test::quickPlan();  // as cmd_plan.cpp sets them for --samples 800 --iterations 800 --robust-candidates 2
+  p.estimator = approachMethod(kDefaultPlanMethod, map->meta.sphere.stepDeg);
+  const ObjectModel& target = *s.resultTarget();
+  const PlanReport cli = planAndReport(*map, "mug.sgmap", test::barrett(), target, "pour-water", 90.0, p, kDefaultPlanMethod, {}, {},
+                                       partPriorFor(*map, target, 90.0, "source", defaultModelsDir()));
+  const PlanReport& mine = *s.report();
+  EXPECT_EQ(mine.result.headingDeg, cli.result.headingDeg);
+  ASSERT_EQ(mine.result.grasps.size(), cli.result.grasps.size());
+  ASSERT_EQ(mine.rows.size(), cli.rows.size());
+  for (size_t i = 0; i < cli.result.grasps.size(); ++i) {
+    const GraspOutcome& a = mine.result.grasps[i].outcome;
+    const GraspOutcome& b = cli.result.grasps[i].outcome;
+    EXPECT_EQ(a.quality.epsilon, b.quality.epsilon) << i << ": the same computation, bit for bit";
+    EXPECT_TRUE(a.grasp.state.wrist.isApprox(b.grasp.state.wrist, 1e-12)) << i;
+    EXPECT_EQ(test::untimedRecord(mine.rows[i].grasp), test::untimedRecord(cli.rows[i].grasp)) << i << ": the database row plan --yaw 90 --db stores";
+    EXPECT_EQ(mine.rows[i].objectHash, target.contentHash) << i << ": stored on the unturned target";
+  }
+
+  // Shown on the target as the planner posed it, which is not an object of its own to change.
+  const ObjectModel& posed = *s.resultPosedTarget();
+  EXPECT_EQ(posed.info.name, target.info.name);
+  EXPECT_EQ(posed.contentHash, yawedMesh(target.mesh, 90.0).contentHash());
+  EXPECT_NE(posed.contentHash, target.contentHash);
+  EXPECT_TRUE(s.isTurnedResult(&posed));
+  EXPECT_FALSE(s.isTurnedResult(&target));
+  // The part boxes turned with it: a quarter turn takes x to y exactly (to rounding).
+  ASSERT_EQ(posed.info.parts.size(), target.info.parts.size());
+  for (size_t k = 0; k < posed.info.parts.size(); ++k) {
+    const Eigen::AlignedBox3d& own = target.info.parts[k].box;
+    EXPECT_NEAR(posed.info.parts[k].box.min().y(), own.min().x(), 1e-12) << target.info.parts[k].name;
+    EXPECT_NEAR(posed.info.parts[k].box.max().x(), -own.min().y(), 1e-12) << target.info.parts[k].name;
+  }
+  // The shown grasp is the stored one turned by 90: judged on each of the two, it is the same
+  // grasp (rotation changes the coordinates only in their last digits: 1e-9 is far above that).
+  const HandState shown = mine.result.grasps[0].outcome.grasp.state;
+  const HandState stored = storedState(mine.rows[0]);
+  const Eigen::Isometry3d quarter(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE((quarter * stored.wrist).isApprox(shown.wrist, 1e-9));
+  const GraspOutcome onPosed = evaluateState(*app::makeSessionWorld(test::barrett(), posed.mesh), shown);
+  const GraspOutcome onOwn = evaluateState(*app::makeSessionWorld(test::barrett(), target.mesh), stored);
+  EXPECT_GT(onPosed.quality.epsilon, 0.0);
+  EXPECT_NEAR(onPosed.quality.epsilon, onOwn.quality.epsilon, 1e-9);
+  EXPECT_EQ(onPosed.grasp.contacts.size(), onOwn.grasp.contacts.size());
+  // Accept stores the unturned row, and Preview finds the unturned target by it.
+  const std::string db = test::tempDir("plan-session-yaw-db") + "/grasps.db";
+  ASSERT_TRUE(s.accept(0, QString::fromStdString(db), &error)) << error.toStdString();
+  const auto rows = GraspDatabase(db).find("mujoco_mug", "pour-water");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(test::untimedRecord(rows[0].grasp), test::untimedRecord(cli.rows[0].grasp));
+  EXPECT_EQ(s.heldObject(rows[0].object, rows[0].objectHash), s.resultTarget());
+}
+
+// A search at a yaw sweeps the unturned target, as `semgrasp search` does (the table turns with
+// the target, so one sweep serves every yaw), and turns its grasps with the target.
+TEST(PlanSession, SearchesATurnedTargetUnturnedAndTurnsItsGrasps) {
+  app::PlanSession s(test::barrett());
+  QString error;
+  ASSERT_TRUE(s.openTarget("mug_wide", &mugMap(), &error)) << error.toStdString();
+  SweepParams small;  // a few side approaches, as the search test above
+  small.grid.latDeg = {15.0};
+  small.grid.lonStepDeg = 90.0;
+  small.grid.rollDeg = {90.0, 270.0};
+  small.grid.spreadRad = {0.0};
+  small.grid.flexRad = {0.0, 0.6};
+  s.setTargetYawDeg(200.0);
+  ASSERT_TRUE(s.startSearch("pour-water", small, &error)) << error.toStdString();
+  ASSERT_TRUE(s.waitForJob(300000));
+  ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
+  ASSERT_GE(s.resultCount(), 1) << s.status().toStdString();
+  EXPECT_EQ(s.resultYawDeg(), 200.0);
+  const PlanReport own = searchAndReport(test::barrett(), *s.resultTarget(), "pour-water", small);
+  ASSERT_EQ(own.result.grasps.size(), s.report()->result.grasps.size());
+  const Eigen::Isometry3d turn(Eigen::AngleAxisd(200.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  for (size_t i = 0; i < own.result.grasps.size(); ++i) {
+    const GraspOutcome& a = s.report()->result.grasps[i].outcome;
+    const GraspOutcome& b = own.result.grasps[i].outcome;
+    EXPECT_EQ(a.quality.epsilon, b.quality.epsilon) << i;
+    EXPECT_TRUE(a.grasp.state.wrist.isApprox(turn * b.grasp.state.wrist, 1e-12)) << i;
+    ASSERT_EQ(a.grasp.contacts.size(), b.grasp.contacts.size()) << i;
+    for (size_t c = 0; c < a.grasp.contacts.size(); ++c)
+      EXPECT_TRUE(a.grasp.contacts[c].position.isApprox(turn * b.grasp.contacts[c].position, 1e-12)) << i << " contact " << c;
+    EXPECT_EQ(test::untimedRecord(s.report()->rows[i].grasp), test::untimedRecord(own.rows[i].grasp)) << i << ": stored as semgrasp search finds it";
+  }
+  EXPECT_EQ(s.resultPosedTarget()->contentHash, yawedMesh(s.resultTarget()->mesh, 200.0).contentHash());
 }
 
 }  // namespace

@@ -113,13 +113,17 @@ TEST(ReadmeShots, EachMainView) {
   raiseDock(w, "object");
   shoot(&w, "app_object.png");
 
-  // Step 2 from the shipped sensor frame, cut by the README's box around the mug.
+  // Step 2 from the shipped sensor frame, cut by the README's box around the mug. Named from the
+  // repository's root, as the README's commands name it, so the picture shows no one's checkout.
   w.showFrameWindow();
   ASSERT_NE(w.frameWindow(), nullptr);
-  const FrameSource frame = test::shippedMugFrame();
-  w.frameWindow()->inputs()->setDepthFile(QString::fromStdString(frame.depthPng));
+  const QString workingDir = QDir::currentPath();
+  ASSERT_TRUE(QDir::setCurrent(QDir(QString(SEMGRASP_FRAMES_DIR) + "/../..").absolutePath()));
+  w.frameWindow()->inputs()->setDepthFile("resources/frames/mug_on_table.png");
   w.frameWindow()->inputs()->setCut(widgets::FrameInputs::Cut::Box);
-  ASSERT_TRUE(w.estimateFromFrame()) << w.lastError().toStdString();
+  const bool estimated = w.estimateFromFrame();
+  QDir::setCurrent(workingDir);
+  ASSERT_TRUE(estimated) << w.lastError().toStdString();
   w.frameWindow()->resize(w.frameWindow()->sizeHint().expandedTo(QSize(1100, 0)));
   EXPECT_GE(shoot(w.frameWindow(), "app_frame.png").width(), 1000);
   EXPECT_GT(test::orangePixels(w.frameWindow()->picture()), 500) << "the cut-out mug is in the picture";
