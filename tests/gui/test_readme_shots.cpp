@@ -127,6 +127,7 @@ TEST(ReadmeShots, EachMainView) {
   w.frameWindow()->resize(w.frameWindow()->sizeHint().expandedTo(QSize(1100, 0)));
   EXPECT_GE(shoot(w.frameWindow(), "app_frame.png").width(), 1000);
   EXPECT_GT(test::orangePixels(w.frameWindow()->picture()), 500) << "the cut-out mug is in the picture";
+  EXPECT_NEAR(w.frameWindow()->planYawDeg(), 94.0, 1.0) << "the heading docs/app.md and the README give, offered as the plan's yaw";
   w.frameWindow()->close();
   raiseDock(w, "hand");
 }
