@@ -3,23 +3,11 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/mesh/internal/polygon_clip.h"
+
 namespace semgrasp {
 
 namespace {
-
-// Sutherland-Hodgman against one half-space: keep sign * (p[a] - bound) >= 0.
-void clip(std::vector<Eigen::Vector3d>& poly, int a, double bound, double sign) {
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(poly.size() + 2);
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const Eigen::Vector3d& p = poly[i];
-    const Eigen::Vector3d& q = poly[(i + 1) % poly.size()];
-    const double dp = sign * (p[a] - bound), dq = sign * (q[a] - bound);
-    if (dp >= 0.0) out.push_back(p);
-    if ((dp >= 0.0) != (dq >= 0.0)) out.push_back(p + (q - p) * (dp / (dp - dq)));
-  }
-  poly.swap(out);
-}
 
 // The bounding box of the surface clipped to `box` on every axis but `skip` (-1: none).
 std::optional<Eigen::AlignedBox3d> clippedBounds(const TriangleMesh& mesh, const Eigen::Isometry3d& frame,
@@ -32,8 +20,8 @@ std::optional<Eigen::AlignedBox3d> clippedBounds(const TriangleMesh& mesh, const
     poly = {v[t[0]], v[t[1]], v[t[2]]};
     for (int a = 0; a < 3 && !poly.empty(); ++a) {
       if (a == skip) continue;
-      clip(poly, a, box.min()[a], 1.0);
-      if (!poly.empty()) clip(poly, a, box.max()[a], -1.0);
+      clipPolygon(poly, a, box.min()[a], 1.0);
+      if (!poly.empty()) clipPolygon(poly, a, box.max()[a], -1.0);
     }
     for (const Eigen::Vector3d& p : poly) out.extend(p);
   }

@@ -27,6 +27,7 @@ std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::
       // unless the target's surface gave those ends, and by the clearance), never below a third.
       Eigen::Index axis = 0;
       size.maxCoeff(&axis);
+      if (i < placed.axes.size()) axis = placed.axes[i];
       const double shrink = (measured ? 0.0 : margin[axis] * size[axis]) + clearance;
       grow[axis] = -std::min(shrink, size[axis] / 3.0);
     }

@@ -8,6 +8,7 @@
 #include "core/planning/hollow_opening.h"
 #include "core/mesh/mirror_symmetry.h"
 #include "core/mesh/surface_extent.h"
+#include "core/mesh/waist_band.h"
 
 namespace semgrasp {
 
@@ -18,9 +19,16 @@ constexpr double kBandGap = 1e-3;      // metres: the band under a part starts t
 constexpr double kBandDepth = 0.3;     // ... and is this share of the part's height deep
 constexpr double kSupportShare = 0.5;  // a support is narrower than this share of the part's length
 constexpr double kSectionShare = 0.4;  // a lying part's section is measured in this middle share of its length
+constexpr double kWaistMatch = 0.15;   // a part is the waist when each end is within this share of the waist's length of it
 
 // A part's side counts as the surface's end within this: labels are drawn by hand and rounded.
 double endTolerance(double size) { return std::max(2e-3, 0.03 * size); }
+
+int longestSide(const Eigen::AlignedBox3d& box) {
+  Eigen::Index a = 0;
+  box.sizes().maxCoeff(&a);
+  return static_cast<int>(a);
+}
 
 bool inside(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
   return (a.min().array() >= b.min().array() - kInsideSlack).all() && (a.max().array() <= b.max().array() + kInsideSlack).all();
@@ -65,6 +73,28 @@ bool sectionIsSolid(const TriangleMesh& mesh, const Eigen::AlignedBox3d& part, i
   return std::abs(s->min()[a] - part.min()[a]) <= tol && std::abs(s->max()[a] - part.max()[a]) <= tol;
 }
 
+// The waist rule's test on the source: an upright part whose ends are those of the waist found
+// in its height range, its width measured across its wider horizontal side.
+int waistAxisOf(const TriangleMesh& mesh, const Eigen::AlignedBox3d& part, const PartFit& f) {
+  if (f.axis != 2 || f.parent >= 0 || f.hollow) return -1;
+  const int across = part.sizes().x() >= part.sizes().y() ? 0 : 1;
+  const auto w = waistBand(mesh, Eigen::Isometry3d::Identity(), across, part.min().z(), part.max().z());
+  if (!w) return -1;
+  const double tol = kWaistMatch * (w->max - w->min);
+  return std::abs(part.min().z() - w->min) <= tol && std::abs(part.max().z() - w->max) <= tol ? across : -1;
+}
+
+// The waist rule on one placed box: each end beyond the target's waist (found near the box's
+// height) is moved to it.
+void keepInWaist(int axis, const TriangleMesh& target, const Eigen::Isometry3d& frame, Eigen::AlignedBox3d& box) {
+  const auto w = waistBand(target, frame, axis, box.min().z(), box.max().z());
+  if (!w) return;
+  const double lo = std::max(w->min, box.min().z()), hi = std::min(w->max, box.max().z());
+  if (!(lo < hi)) return;
+  box.min().z() = lo;
+  box.max().z() = hi;
+}
+
 PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh& mesh) {
   PartFit f;
   const Eigen::AlignedBox3d& box = parts[i].box;
@@ -72,9 +102,8 @@ PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh
     if (j == i || !inside(box, parts[j].box) || inside(parts[j].box, box)) continue;
     if (f.parent < 0 || parts[j].box.volume() < parts[static_cast<size_t>(f.parent)].box.volume()) f.parent = static_cast<int>(j);
   }
-  Eigen::Index a = 0;
-  box.sizes().maxCoeff(&a);
-  f.axis = static_cast<int>(a);
+  f.axis = longestSide(box);
+  const Eigen::Index a = f.axis;
   const double tol = endTolerance(box.sizes()[a]);
   if (const auto e = surfaceExtent(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
     f.toMin = std::abs(e->min - box.min()[a]) <= tol;
@@ -82,6 +111,7 @@ PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh
   }
   f.hollow = f.parent < 0 && planner::isHollowOpening(mesh, box);
   f.section = f.parent < 0 && !f.hollow && sectionIsSolid(mesh, box, f.axis);
+  f.waistAxis = waistAxisOf(mesh, box, f);
   if (const auto s = supportUnder(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
     f.fromSupport = !f.toMin && std::abs(box.min()[a] - s->max) <= tol   ? -1
                     : !f.toMax && std::abs(box.max()[a] - s->min) <= tol ? 1
@@ -201,6 +231,7 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
   const bool fitted = prior.fits.size() == prior.parts.size();
   out.parts.resize(prior.parts.size());
   out.measured.assign(prior.parts.size(), false);
+  out.axes.assign(prior.parts.size(), 0);
   std::vector<bool> placed(prior.parts.size(), false);
   // Parents first (strict containment has no cycles).
   std::function<void(size_t)> place = [&](size_t i) {
@@ -227,12 +258,14 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
       // A lever keeps its proportions: measured, its wider grip aimed the hook's palm at the arm
       // (0 of 3200 samples predicted to fit at yaw 90, against 22).
       if (f.section && bothEnds) measureSection(f.axis, f.fromSupport != 0, posedTarget, back, target, m.box);
+      if (f.waistAxis >= 0) keepInWaist(f.waistAxis, posedTarget, back, m.box);
       if (f.hollow)
         if (const auto measured = planner::measureHollowOpening(posedTarget, out.frame, m.box)) {
           m.box = *measured;
           out.measured[i] = true;
         }
     }
+    out.axes[i] = fitted ? f.axis : longestSide(m.box);
     out.parts[i] = m;
     placed[i] = true;
   };

@@ -9,7 +9,7 @@
 // reads the target's own parts, never these.
 //
 // Proportions alone cannot carry a lever's parts onto a bar: the lever has one post at one end,
-// the bar a post at each. Three rules, each read from the source's own geometry, do:
+// the bar a post at each. These rules, each read from the source's own geometry, do:
 //  - symmetry: on a target that is mirror-symmetric along x or y where the source is not, a part
 //    (one of a kind) must be symmetric itself: it is centred on the mirror plane;
 //  - ends: a part that runs to the end of the source's surface along its long axis (a grip to
@@ -24,6 +24,12 @@
 //    proportions give it. Where the source's band reached down to its support (the lever's
 //    neck), a target with a post at each end has none under the part, so the band is the
 //    target's section too: a bar's round section, not the posts below it;
+//  - waist: an upright part at the source's waist, the band where it narrows between two wider
+//    parts (a drill's grip between battery and housing, waist_band.h), is kept inside the
+//    target's waist: an end proportions put beyond it is moved to it. It is only ever narrowed,
+//    and its ends still count as unmeasured (the fit prediction shortens them): a waist's ends are
+//    where it widens, which a trigger guard blurs (the cordless drill's lies 11 mm above its
+//    labelled grip). By proportions that drill's taller battery put its grip 33 mm low;
 //  - openings: a part that reaches the source's top with the source hollow under it (a mug's
 //    mouth) takes the footprint of the target's hollow region under its mapped centre, found by
 //    downward rays; it then counts as measured.
@@ -46,6 +52,7 @@ struct PartFit {
   int fromSupport = 0;  // -1: its low end is the high edge of the support beneath it; +1: its high end the low edge
   bool hollow = false;  // an opening: it reaches the top and the source is hollow under it (hollow_opening.h)
   bool section = false;  // a lying part drawn as wide as its solid: its width is measured on a symmetric target
+  int waistAxis = -1;     // an upright part at the source's waist, its width measured along this axis; -1: none
 };
 
 struct PartPrior {
@@ -75,6 +82,10 @@ struct PlacedParts {
   // Per part: both its ends along its long axis were measured on the target (the ends rule), or
   // it lies in a part whose were; empty for the target's own parts.
   std::vector<bool> measured;
+  // Per part: its long axis, the source part's (proportions can stretch another side of the box
+  // past it: the cordless drill's side handle widens its box, and its grip's, in y); empty for
+  // the target's own parts, whose boxes say it.
+  std::vector<int> axes;
   // Per part, where a search aimed at it aims (parts frame): its box's centre, except the height
   // of a lying part (long axis horizontal), which is that of the target's solid in the box. Its
   // box's height was sized by the source's part (a lever's arm with its curled tip), so may hold

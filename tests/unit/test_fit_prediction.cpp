@@ -72,4 +72,30 @@ TEST(FitPrediction, APinchOnTheLeverIsPredictedNotToFit) {
   EXPECT_GT(v.shortfall, 0.0);
 }
 
+// The cordless drill's taller battery put its grip 33 mm low by proportions, and its side handle
+// stretched the grip's box across (108 mm in y), so the prediction shortened it across instead of
+// along its height. A Table 1 grasp with its palm on the battery's shoulder (77-79 mm) and one with
+// a fingertip on the body's lip (160-164 mm) were predicted to fit and failed the check. The
+// same wrap, on the grip, is predicted to fit and passes.
+TEST(FitPrediction, AWrapOnACordlessDrillsBatteryOrBodyIsNotOnItsGrip) {
+  const ObjectModel drill = loadObject("gazebo_cordless_drill", test::modelsDir());
+  const PartPrior prior = sourcePartPrior(loadObject("ycb_035_power_drill", test::modelsDir()));
+  const PlacedParts placed = placeParts(prior, drill.mesh, 0.0);
+  const FitPrediction predict(*barrett(), "hold-and-drill", "drill", placed, mappingMargin(prior, placed, 0.15), 0.0, drill.mesh);
+  const Eigen::AlignedBox3d grip = drill.part("grip")->box;
+  const double back = grip.min().x(), front = grip.max().x(), y = grip.center().y();
+  const HandState s = barrett()->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(4));
+  // Palm on the grip's back, fingers round its front: at heights hPalm and hFingers.
+  auto wrap = [&](double hPalm, double hFingers) {
+    return std::vector<Contact>{on("bh_base_link", {back, y, hPalm}), on("bh_finger_13_link", {front, y - 0.01, hFingers}),
+                                on("bh_finger_23_link", {front, y + 0.01, hFingers}), on("bh_finger_33_link", {front, y, hFingers})};
+  };
+  const std::vector<Contact> onGrip = wrap(0.11, 0.12), onShoulder = wrap(0.078, 0.11), onLip = wrap(0.12, 0.162);
+  ASSERT_TRUE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, onGrip).ok);
+  for (const auto* c : {&onShoulder, &onLip}) ASSERT_FALSE(checkTaskConstraint("hold-and-drill", drill, *barrett(), s, *c).ok);
+  EXPECT_TRUE(predict.judge(s, onGrip).fits) << predict.judge(s, onGrip).detail;
+  EXPECT_FALSE(predict.judge(s, onShoulder).fits) << predict.judge(s, onShoulder).detail;
+  EXPECT_FALSE(predict.judge(s, onLip).fits) << predict.judge(s, onLip).detail;
+}
+
 }  // namespace semgrasp

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
+#include <array>
 #include <cmath>
 #include <tuple>
 
@@ -13,7 +13,9 @@
 #include "core/mesh/mirror_symmetry.h"
 #include "core/mesh/object_model.h"
 #include "core/mesh/surface_extent.h"
+#include "core/mesh/waist_band.h"
 #include "core/planning/part_prior.h"
+#include "tools/shapes/drill_builder.h"
 #include "tools/shapes/handle_builder.h"
 #include "tools/shapes/mesh_ops.h"
 #include "tools/shapes/primitives.h"
@@ -31,6 +33,27 @@ shapes::BarHandleParams unseenBar() {  // longer, thicker and higher than the bu
   p.barRadius = 0.012;
   p.barHeight = 0.065;
   return p;
+}
+
+// Blocks stacked on the z axis, each {side, bottom, top}: a square section `side` wide.
+TriangleMesh stack(const std::vector<std::array<double, 3>>& blocks) {
+  TriangleMesh out;
+  for (const auto& [side, bottom, top] : blocks)
+    out.append(shapes::transformed(shapes::roundedBox({side, side, top - bottom}), shapes::translation({0, 0, 0.5 * (bottom + top)})));
+  return out;
+}
+
+Eigen::AlignedBox3d mapBox(const Eigen::AlignedBox3d& box, const Eigen::AlignedBox3d& from, const Eigen::AlignedBox3d& to) {
+  Eigen::AlignedBox3d m(mapByProportions(box.min(), from, to));
+  m.extend(mapByProportions(box.max(), from, to));
+  return m;
+}
+
+size_t partIndex(const std::vector<PartRegion>& parts, const std::string& name) {
+  for (size_t i = 0; i < parts.size(); ++i)
+    if (parts[i].name == name) return i;
+  ADD_FAILURE() << "no part " << name;
+  return 0;
 }
 
 Eigen::AlignedBox3d partBox(const std::vector<PartRegion>& parts, const std::string& name) {
@@ -143,17 +166,59 @@ TEST(PartPrior, ALeverStaysALever) {
   EXPECT_LT(grip.min().z(), lp.armHeight - lp.armHalfThickness - 0.005);
 }
 
-TEST(PartPrior, DrillsKeepTheirProportionsAndAMugsOpeningIsMeasured) {
-  // Neither class is mirror-symmetric along x, and no task part of theirs runs to the surface's
-  // end along its long axis: the drill's grip is carried over by proportions alone.
-  {
-    const ObjectModel s = loadObject("ycb_035_power_drill", test::modelsDir()), t = loadObject("drill_compact", test::modelsDir());
-    const PartPrior prior = sourcePartPrior(s);
-    const PlacedParts placed = placeParts(prior, t.mesh, 0.0);
-    EXPECT_FALSE(placed.centred[0]);
-    const Eigen::Vector3d expect = mapByProportions(partBox(s.info.parts, "grip").min(), prior.bounds, t.mesh.bounds());
-    EXPECT_LT((partBox(placed.parts, "grip").min() - expect).norm(), 1e-9);
+TEST(WaistBand, IsWhereAnUprightObjectNarrowsBetweenWiderParts) {
+  // A 6 cm post between two 12 cm blocks: the waist is the post.
+  const auto w = waistBand(stack({{0.12, 0, 0.05}, {0.06, 0.05, 0.15}, {0.12, 0.15, 0.2}}), kId, 0, 0.06, 0.14);
+  ASSERT_TRUE(w);
+  EXPECT_NEAR(w->min, 0.05, 0.002);
+  EXPECT_NEAR(w->max, 0.15, 0.002);
+  // Counterexamples: a plain block narrows nowhere; a post on one block has nothing wider above
+  // it; a slight taper is no waist; nor is a mug's body.
+  EXPECT_FALSE(waistBand(stack({{0.1, 0, 0.2}}), kId, 0, 0.05, 0.15));
+  EXPECT_FALSE(waistBand(stack({{0.12, 0, 0.05}, {0.06, 0.05, 0.15}}), kId, 0, 0.06, 0.14));
+  EXPECT_FALSE(waistBand(stack({{0.12, 0, 0.05}, {0.1, 0.05, 0.15}, {0.12, 0.15, 0.2}}), kId, 0, 0.06, 0.14));
+  for (const char* mug : {"ycb_025_mug", "mug_wide"})
+    EXPECT_FALSE(waistBand(loadObject(mug, test::modelsDir()).mesh, kId, 0, 0.02, 0.08)) << mug;
+}
+
+TEST(PartPrior, ADrillsGripIsKeptInsideItsWaist) {
+  // The YCB drill's grip is its waist, between battery and housing. On a target the grip carried
+  // over by proportions is kept inside the target's waist. The cordless drill's battery is taller:
+  // by proportions its grip started 33 mm low, and a Table 1 grasp whose palm sat on the
+  // battery's shoulder (77-79 mm) was predicted to fit and failed the check.
+  const ObjectModel s = loadObject("ycb_035_power_drill", test::modelsDir());
+  const PartPrior prior = sourcePartPrior(s);
+  for (size_t i = 0; i < prior.parts.size(); ++i)  // only the grip is a waist
+    EXPECT_EQ(prior.fits[i].waistAxis >= 0, prior.parts[i].name == "grip") << prior.parts[i].name;
+  shapes::DrillParams tall;  // a taller battery than any bundled drill's
+  tall.batterySize.z() = 0.075;
+  tall.bodyBottomZ = 0.165;
+  const auto tallDrill = shapes::buildDrill(tall, "drill_tall", "target", "");
+  std::vector<std::tuple<std::string, TriangleMesh, std::vector<PartRegion>>> targets{{"drill_tall", tallDrill.mesh, tallDrill.parts}};
+  for (const char* name : {"drill_compact", "gazebo_cordless_drill"}) {
+    const ObjectModel t = loadObject(name, test::modelsDir());
+    targets.emplace_back(name, t.mesh, t.info.parts);
   }
+  for (const auto& [name, mesh, parts] : targets) {
+    const Eigen::AlignedBox3d truth = partBox(parts, "grip");
+    const Eigen::AlignedBox3d byProportions = mapBox(partBox(s.info.parts, "grip"), prior.bounds, mesh.bounds());
+    for (double heading : {0.0, 200.0}) {
+      const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+      const PlacedParts placed = placeParts(prior, shapes::transformed(mesh, pose), heading);
+      const size_t i = partIndex(placed.parts, "grip");
+      const Eigen::AlignedBox3d got = placed.parts[i].box;
+      // Within 5 mm of the labelled start (the check's slack), never longer than by proportions.
+      EXPECT_NEAR(got.min().z(), truth.min().z(), 0.005) << name << " at " << heading;
+      EXPECT_GE(got.min().z(), byProportions.min().z() - 1e-9) << name;
+      EXPECT_LE(got.max().z(), byProportions.max().z() + 1e-9) << name;
+      ASSERT_EQ(placed.axes.size(), placed.parts.size());
+      EXPECT_EQ(placed.axes[i], 2) << name;  // along its height, as on the source, however wide proportions made it
+      EXPECT_FALSE(placed.measured[i]) << name;  // the fit prediction still shortens it
+    }
+  }
+}
+
+TEST(PartPrior, AMugsOpeningIsMeasured) {
   // A mug's opening reaches the source's top with the source hollow under it: on each target it
   // takes the footprint of the target's hollow (downward rays), within 5 mm of the labelled box
   // and never inside it by more than a grid cell, while proportions alone missed by up to 11 mm.
