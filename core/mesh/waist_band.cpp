@@ -10,7 +10,7 @@ namespace semgrasp {
 
 namespace {
 
-constexpr int kSlabs = 160;  // 1.6 mm slabs on a 25 cm drill
+constexpr int kSlabs = 160;  // 1.6 mm slabs on a 25 cm drill, 1.3 mm on a 21 cm handset
 
 // Height where the width crosses `level` between the centres of slab `in` (inside the waist) and
 // slab `out` (beyond it).
@@ -22,46 +22,54 @@ double crossing(const SectionProfile& p, size_t in, size_t out, double level) {
 
 }  // namespace
 
-SectionProfile sectionProfile(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, int axis, int slabs) {
+SectionProfile sectionProfile(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, SectionCut cut, int slabs) {
   SectionProfile p;
-  if (mesh.empty() || slabs < 1) return p;
+  if (mesh.empty() || slabs < 1 || cut.along < 0 || cut.along > 2 || cut.across == cut.along || cut.across < kSectionArea ||
+      cut.across > 2)
+    return p;
+  const int s = cut.along;
   std::vector<Eigen::Vector3d> v(mesh.vertices.size());
-  double zMin = std::numeric_limits<double>::infinity(), zMax = -zMin;
+  double sMin = std::numeric_limits<double>::infinity(), sMax = -sMin;
   for (size_t i = 0; i < v.size(); ++i) {
     v[i] = frame * mesh.vertices[i];
-    zMin = std::min(zMin, v[i].z());
-    zMax = std::max(zMax, v[i].z());
+    sMin = std::min(sMin, v[i][s]);
+    sMax = std::max(sMax, v[i][s]);
   }
-  if (!(zMax > zMin)) return p;
-  p.bottom = zMin;
-  p.slab = (zMax - zMin) / slabs;
-  std::vector<double> lo(static_cast<size_t>(slabs), std::numeric_limits<double>::infinity());
-  std::vector<double> hi(static_cast<size_t>(slabs), -std::numeric_limits<double>::infinity());
+  if (!(sMax > sMin)) return p;
+  p.bottom = sMin;
+  p.slab = (sMax - sMin) / slabs;
+  const auto n = static_cast<size_t>(slabs);
+  std::vector<Eigen::Vector3d> lo(n, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
+  std::vector<Eigen::Vector3d> hi(n, Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity()));
   std::vector<Eigen::Vector3d> poly;
   for (const Eigen::Vector3i& t : mesh.triangles) {
     const Eigen::Vector3d& a = v[static_cast<size_t>(t[0])];
     const Eigen::Vector3d& b = v[static_cast<size_t>(t[1])];
     const Eigen::Vector3d& c = v[static_cast<size_t>(t[2])];
-    const double z0 = std::min({a.z(), b.z(), c.z()}), z1 = std::max({a.z(), b.z(), c.z()});
-    const int i0 = std::clamp(static_cast<int>(std::floor((z0 - zMin) / p.slab)), 0, slabs - 1);
-    const int i1 = std::clamp(static_cast<int>(std::floor((z1 - zMin) / p.slab)), 0, slabs - 1);
+    const double s0 = std::min({a[s], b[s], c[s]}), s1 = std::max({a[s], b[s], c[s]});
+    const int i0 = std::clamp(static_cast<int>(std::floor((s0 - sMin) / p.slab)), 0, slabs - 1);
+    const int i1 = std::clamp(static_cast<int>(std::floor((s1 - sMin) / p.slab)), 0, slabs - 1);
     for (int i = i0; i <= i1; ++i) {
       poly = {a, b, c};
-      clipPolygon(poly, 2, zMin + i * p.slab, 1.0);
-      if (!poly.empty()) clipPolygon(poly, 2, zMin + (i + 1) * p.slab, -1.0);
+      clipPolygon(poly, s, sMin + i * p.slab, 1.0);
+      if (!poly.empty()) clipPolygon(poly, s, sMin + (i + 1) * p.slab, -1.0);
       for (const Eigen::Vector3d& q : poly) {
-        lo[static_cast<size_t>(i)] = std::min(lo[static_cast<size_t>(i)], q[axis]);
-        hi[static_cast<size_t>(i)] = std::max(hi[static_cast<size_t>(i)], q[axis]);
+        lo[static_cast<size_t>(i)] = lo[static_cast<size_t>(i)].cwiseMin(q);
+        hi[static_cast<size_t>(i)] = hi[static_cast<size_t>(i)].cwiseMax(q);
       }
     }
   }
-  p.widths.resize(static_cast<size_t>(slabs));
-  for (size_t i = 0; i < p.widths.size(); ++i) p.widths[i] = hi[i] >= lo[i] ? hi[i] - lo[i] : 0.0;
+  p.widths.assign(n, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    if (!(hi[i][s] >= lo[i][s])) continue;
+    const Eigen::Vector3d e = hi[i] - lo[i];
+    p.widths[i] = cut.across >= 0 ? e[cut.across] : e[(s + 1) % 3] * e[(s + 2) % 3];
+  }
   return p;
 }
 
-std::optional<Extent> waistBand(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, int axis, double lo, double hi) {
-  const SectionProfile p = sectionProfile(mesh, frame, axis, kSlabs);
+std::optional<Extent> waistBand(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, SectionCut cut, double lo, double hi) {
+  const SectionProfile p = sectionProfile(mesh, frame, cut, kSlabs);
   const size_t n = p.widths.size();
   std::optional<size_t> narrowest;
   for (size_t i = 0; i < n; ++i)

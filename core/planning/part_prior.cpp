@@ -73,26 +73,30 @@ bool sectionIsSolid(const TriangleMesh& mesh, const Eigen::AlignedBox3d& part, i
   return std::abs(s->min()[a] - part.min()[a]) <= tol && std::abs(s->max()[a] - part.max()[a]) <= tol;
 }
 
-// The waist rule's test on the source: an upright part whose ends are those of the waist found
-// in its height range, its width measured across its wider horizontal side.
-int waistAxisOf(const TriangleMesh& mesh, const Eigen::AlignedBox3d& part, const PartFit& f) {
-  if (f.axis != 2 || f.parent >= 0 || f.hollow) return -1;
-  const int across = part.sizes().x() >= part.sizes().y() ? 0 : 1;
-  const auto w = waistBand(mesh, Eigen::Isometry3d::Identity(), across, part.min().z(), part.max().z());
-  if (!w) return -1;
+// The waist rule's test on the source: a part whose ends are those of the waist found in its
+// range. An upright part's width is measured across its wider horizontal side; a lying part's
+// section along its length by its area.
+std::optional<SectionCut> waistOf(const TriangleMesh& mesh, const Eigen::AlignedBox3d& part, const PartFit& f) {
+  if (f.parent >= 0 || f.hollow) return std::nullopt;
+  const SectionCut cut = f.axis == 2 ? SectionCut{2, part.sizes().x() >= part.sizes().y() ? 0 : 1} : SectionCut{f.axis, kSectionArea};
+  const int a = cut.along;
+  const auto w = waistBand(mesh, Eigen::Isometry3d::Identity(), cut, part.min()[a], part.max()[a]);
+  if (!w) return std::nullopt;
   const double tol = kWaistMatch * (w->max - w->min);
-  return std::abs(part.min().z() - w->min) <= tol && std::abs(part.max().z() - w->max) <= tol ? across : -1;
+  if (std::abs(part.min()[a] - w->min) <= tol && std::abs(part.max()[a] - w->max) <= tol) return cut;
+  return std::nullopt;
 }
 
 // The waist rule on one placed box: each end beyond the target's waist (found near the box's
-// height) is moved to it.
-void keepInWaist(int axis, const TriangleMesh& target, const Eigen::Isometry3d& frame, Eigen::AlignedBox3d& box) {
-  const auto w = waistBand(target, frame, axis, box.min().z(), box.max().z());
+// range) is moved to it.
+void keepInWaist(const SectionCut& cut, const TriangleMesh& target, const Eigen::Isometry3d& frame, Eigen::AlignedBox3d& box) {
+  const int a = cut.along;
+  const auto w = waistBand(target, frame, cut, box.min()[a], box.max()[a]);
   if (!w) return;
-  const double lo = std::max(w->min, box.min().z()), hi = std::min(w->max, box.max().z());
+  const double lo = std::max(w->min, box.min()[a]), hi = std::min(w->max, box.max()[a]);
   if (!(lo < hi)) return;
-  box.min().z() = lo;
-  box.max().z() = hi;
+  box.min()[a] = lo;
+  box.max()[a] = hi;
 }
 
 PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh& mesh) {
@@ -111,7 +115,7 @@ PartFit fitOf(const std::vector<PartRegion>& parts, size_t i, const TriangleMesh
   }
   f.hollow = f.parent < 0 && planner::isHollowOpening(mesh, box);
   f.section = f.parent < 0 && !f.hollow && sectionIsSolid(mesh, box, f.axis);
-  f.waistAxis = waistAxisOf(mesh, box, f);
+  f.waist = waistOf(mesh, box, f);
   if (const auto s = supportUnder(mesh, Eigen::Isometry3d::Identity(), box, f.axis)) {
     f.fromSupport = !f.toMin && std::abs(box.min()[a] - s->max) <= tol   ? -1
                     : !f.toMax && std::abs(box.max()[a] - s->min) <= tol ? 1
@@ -215,9 +219,10 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
     const MeshQuery query(posedTarget);
     for (const PartRegion& r : out.parts) {
       Eigen::Vector3d aim = r.box.center();
-      Eigen::Index along = 0;
-      r.box.sizes().maxCoeff(&along);
-      if (along != 2) aim.z() = solidCentroidIn(query, out.frame, r.box).value_or(aim).z();
+      // A lying part is aimed at its solid's height. Lying is judged by the placed box: by the
+      // source part's own axis (PlacedParts::axes) the drills met both bars on 7 of 18 rows over
+      // seeds 1-3, against 9 (docs/method.md).
+      if (longestSide(r.box) != 2) aim.z() = solidCentroidIn(query, out.frame, r.box).value_or(aim).z();
       out.aims.push_back(aim);
     }
   };
@@ -258,7 +263,7 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
       // A lever keeps its proportions: measured, its wider grip aimed the hook's palm at the arm
       // (0 of 3200 samples predicted to fit at yaw 90, against 22).
       if (f.section && bothEnds) measureSection(f.axis, f.fromSupport != 0, posedTarget, back, target, m.box);
-      if (f.waistAxis >= 0) keepInWaist(f.waistAxis, posedTarget, back, m.box);
+      if (f.waist) keepInWaist(*f.waist, posedTarget, back, m.box);
       if (f.hollow)
         if (const auto measured = planner::measureHollowOpening(posedTarget, out.frame, m.box)) {
           m.box = *measured;

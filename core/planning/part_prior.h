@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "core/mesh/object_model.h"
+#include "core/mesh/waist_band.h"
 
 namespace semgrasp {
 
@@ -52,7 +53,7 @@ struct PartFit {
   int fromSupport = 0;  // -1: its low end is the high edge of the support beneath it; +1: its high end the low edge
   bool hollow = false;  // an opening: it reaches the top and the source is hollow under it (hollow_opening.h)
   bool section = false;  // a lying part drawn as wide as its solid: its width is measured on a symmetric target
-  int waistAxis = -1;     // an upright part at the source's waist, its width measured along this axis; -1: none
+  std::optional<SectionCut> waist;  // the part is the source's waist, cut and measured so (waist_band.h)
 };
 
 struct PartPrior {

@@ -90,7 +90,7 @@ PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, do
         c.note = "the source object " + map.meta.objectName + " found is not the one the map was built on: no part prior";
       } else {
         c.prior = sourcePartPrior(source);
-        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions and the target's geometry (symmetry, ends)";
+        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions and the target's geometry (symmetry, ends, section, waist, opening)";
       }
     } catch (const Error& e) {
       c.note = std::string("the source object could not be loaded (") + e.what() + "): no part prior";

@@ -8,6 +8,7 @@
 #include "core/grasp/grasp_outcome.h"
 #include "core/grasp/task_constraints.h"
 #include "core/planning/fit_prediction.h"
+#include "core/mesh/surface_extent.h"
 #include "core/planning/part_prior.h"
 #include "tests/support/test_support.h"
 
@@ -96,6 +97,42 @@ TEST(FitPrediction, AWrapOnACordlessDrillsBatteryOrBodyIsNotOnItsGrip) {
   EXPECT_TRUE(predict.judge(s, onGrip).fits) << predict.judge(s, onGrip).detail;
   EXPECT_FALSE(predict.judge(s, onShoulder).fits) << predict.judge(s, onShoulder).detail;
   EXPECT_FALSE(predict.judge(s, onLip).fits) << predict.judge(s, onLip).detail;
+}
+
+}  // namespace semgrasp
+
+namespace semgrasp {
+
+// A handset the planner has not seen, phone_fat_short stretched 1.2 times along its length and
+// 0.9 across (docs/method.md, "Stretched, not scaled"): its grip is 40 % as long as the source
+// handset's. Carried by proportions and shortened by the mapping margin, the predicted grip still
+// reached 7 mm onto the mouthpiece's cup, and a Table 1 grasp with two contacts there failed the
+// check. Kept inside the handset's waist, a pinch with a fingertip on the cup is predicted not to
+// fit; the same pinch on the grip is.
+TEST(FitPrediction, APinchOnAHandsetsCupIsNotOnItsGrip) {
+  ObjectModel phone = loadObject("phone_fat_short", test::modelsDir());
+  const Eigen::Vector3d stretch(1.2, 0.9, 1.0);
+  for (Eigen::Vector3d& v : phone.mesh.vertices) v = v.cwiseProduct(stretch);
+  for (PartRegion& r : phone.info.parts) r.box = Eigen::AlignedBox3d(r.box.min().cwiseProduct(stretch), r.box.max().cwiseProduct(stretch));
+  const PartPrior prior = sourcePartPrior(loadObject("phone_handset", test::modelsDir()));
+  const PlacedParts placed = placeParts(prior, phone.mesh, 0.0);
+  const FitPrediction predict(*barrett(), "answer-call", "phone", placed, mappingMargin(prior, placed, 0.15), 0.0, phone.mesh);
+  const Eigen::AlignedBox3d grip = phone.part("grip")->box;
+  const double z = grip.center().z();
+  const auto sides = surfaceExtent(phone.mesh, Eigen::Isometry3d::Identity(), grip, 1);  // the grip's surface across it
+  ASSERT_TRUE(sides);
+  const HandState s = barrett()->stateFromDofs(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(4));
+  // Fingers 1 and 2 on the -y side at x1 and x2, the thumb (finger 3) on the +y side at x3.
+  auto pinch = [&](double x1, double x2, double x3) {
+    return std::vector<Contact>{on("bh_finger_13_link", {x1, sides->min, z}), on("bh_finger_23_link", {x2, sides->min, z}),
+                                on("bh_finger_33_link", {x3, sides->max, z})};
+  };
+  const double cup = grip.min().x() - 0.0065;  // 1.5 mm beyond the check's slack
+  const std::vector<Contact> onGrip = pinch(-0.006, 0.006, 0.0), onCup = pinch(cup, 0.006, 0.0);
+  ASSERT_TRUE(checkTaskConstraint("answer-call", phone, *barrett(), s, onGrip).ok);
+  ASSERT_FALSE(checkTaskConstraint("answer-call", phone, *barrett(), s, onCup).ok);
+  EXPECT_TRUE(predict.judge(s, onGrip).fits) << predict.judge(s, onGrip).detail;
+  EXPECT_FALSE(predict.judge(s, onCup).fits) << predict.judge(s, onCup).detail;
 }
 
 }  // namespace semgrasp

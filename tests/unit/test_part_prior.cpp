@@ -18,6 +18,7 @@
 #include "tools/shapes/drill_builder.h"
 #include "tools/shapes/handle_builder.h"
 #include "tools/shapes/mesh_ops.h"
+#include "tools/shapes/phone_builder.h"
 #include "tools/shapes/primitives.h"
 #include "tests/support/test_support.h"
 
@@ -168,17 +169,17 @@ TEST(PartPrior, ALeverStaysALever) {
 
 TEST(WaistBand, IsWhereAnUprightObjectNarrowsBetweenWiderParts) {
   // A 6 cm post between two 12 cm blocks: the waist is the post.
-  const auto w = waistBand(stack({{0.12, 0, 0.05}, {0.06, 0.05, 0.15}, {0.12, 0.15, 0.2}}), kId, 0, 0.06, 0.14);
+  const auto w = waistBand(stack({{0.12, 0, 0.05}, {0.06, 0.05, 0.15}, {0.12, 0.15, 0.2}}), kId, {2, 0}, 0.06, 0.14);
   ASSERT_TRUE(w);
   EXPECT_NEAR(w->min, 0.05, 0.002);
   EXPECT_NEAR(w->max, 0.15, 0.002);
   // Counterexamples: a plain block narrows nowhere; a post on one block has nothing wider above
   // it; a slight taper is no waist; nor is a mug's body.
-  EXPECT_FALSE(waistBand(stack({{0.1, 0, 0.2}}), kId, 0, 0.05, 0.15));
-  EXPECT_FALSE(waistBand(stack({{0.12, 0, 0.05}, {0.06, 0.05, 0.15}}), kId, 0, 0.06, 0.14));
-  EXPECT_FALSE(waistBand(stack({{0.12, 0, 0.05}, {0.1, 0.05, 0.15}, {0.12, 0.15, 0.2}}), kId, 0, 0.06, 0.14));
+  EXPECT_FALSE(waistBand(stack({{0.1, 0, 0.2}}), kId, {2, 0}, 0.05, 0.15));
+  EXPECT_FALSE(waistBand(stack({{0.12, 0, 0.05}, {0.06, 0.05, 0.15}}), kId, {2, 0}, 0.06, 0.14));
+  EXPECT_FALSE(waistBand(stack({{0.12, 0, 0.05}, {0.1, 0.05, 0.15}, {0.12, 0.15, 0.2}}), kId, {2, 0}, 0.06, 0.14));
   for (const char* mug : {"ycb_025_mug", "mug_wide"})
-    EXPECT_FALSE(waistBand(loadObject(mug, test::modelsDir()).mesh, kId, 0, 0.02, 0.08)) << mug;
+    EXPECT_FALSE(waistBand(loadObject(mug, test::modelsDir()).mesh, kId, {2, 0}, 0.02, 0.08)) << mug;
 }
 
 TEST(PartPrior, ADrillsGripIsKeptInsideItsWaist) {
@@ -189,7 +190,7 @@ TEST(PartPrior, ADrillsGripIsKeptInsideItsWaist) {
   const ObjectModel s = loadObject("ycb_035_power_drill", test::modelsDir());
   const PartPrior prior = sourcePartPrior(s);
   for (size_t i = 0; i < prior.parts.size(); ++i)  // only the grip is a waist
-    EXPECT_EQ(prior.fits[i].waistAxis >= 0, prior.parts[i].name == "grip") << prior.parts[i].name;
+    EXPECT_EQ(prior.fits[i].waist.has_value(), prior.parts[i].name == "grip") << prior.parts[i].name;
   shapes::DrillParams tall;  // a taller battery than any bundled drill's
   tall.batterySize.z() = 0.075;
   tall.bodyBottomZ = 0.165;
@@ -214,6 +215,70 @@ TEST(PartPrior, ADrillsGripIsKeptInsideItsWaist) {
       ASSERT_EQ(placed.axes.size(), placed.parts.size());
       EXPECT_EQ(placed.axes[i], 2) << name;  // along its height, as on the source, however wide proportions made it
       EXPECT_FALSE(placed.measured[i]) << name;  // the fit prediction still shortens it
+    }
+  }
+}
+
+// Blocks in a row along x, each {start, end, width (y), height (z)}, standing on z = 0.
+TriangleMesh row(const std::vector<std::array<double, 4>>& blocks) {
+  TriangleMesh out;
+  for (const auto& [x0, x1, w, h] : blocks)
+    out.append(shapes::transformed(shapes::roundedBox({x1 - x0, w, h}), shapes::translation({0.5 * (x0 + x1), 0, 0.5 * h})));
+  return out;
+}
+
+TEST(WaistBand, IsWhereALyingObjectsSectionNarrowsBetweenWiderEnds) {
+  // A handset's grip is both lower and narrower than its cups: its section's area is measured.
+  const SectionCut area{0, kSectionArea};
+  const auto w = waistBand(row({{-0.1, -0.05, 0.05, 0.045}, {-0.05, 0.05, 0.04, 0.03}, {0.05, 0.1, 0.05, 0.045}}), kId, area, -0.06, 0.06);
+  ASSERT_TRUE(w);
+  EXPECT_NEAR(w->min, -0.05, 0.002);
+  EXPECT_NEAR(w->max, 0.05, 0.002);
+  // Its width alone narrows to 0.8 of the cups' and is no waist; its area does, to 0.53.
+  EXPECT_FALSE(waistBand(row({{-0.1, -0.05, 0.05, 0.045}, {-0.05, 0.05, 0.04, 0.03}, {0.05, 0.1, 0.05, 0.045}}), kId,
+                         SectionCut{0, 1}, -0.06, 0.06));
+  // Counterexamples: a box-shaped phone narrows nowhere; a lever's arm, wider only at its rose,
+  // has nothing wider beyond its tip; a grip barely thinner than its ends is no waist.
+  EXPECT_FALSE(waistBand(row({{-0.07, 0.07, 0.07, 0.01}}), kId, area, -0.05, 0.05));
+  EXPECT_FALSE(waistBand(row({{-0.1, -0.07, 0.06, 0.06}, {-0.07, 0.06, 0.02, 0.02}}), kId, area, -0.06, 0.05));
+  EXPECT_FALSE(waistBand(row({{-0.1, -0.05, 0.05, 0.045}, {-0.05, 0.05, 0.048, 0.04}, {0.05, 0.1, 0.05, 0.045}}), kId, area, -0.06, 0.06));
+}
+
+TEST(PartPrior, AHandsetsGripIsKeptInsideItsWaist) {
+  // The source handset's grip is its waist between earpiece and mouthpiece. Carried by
+  // proportions onto the fat handset, whose grip is half as long, it reached 15 mm onto both
+  // cups; kept inside the target's waist it ends within 3 mm of the labelled grip, never beyond
+  // where proportions put it.
+  const ObjectModel s = loadObject("phone_handset", test::modelsDir());
+  const PartPrior prior = sourcePartPrior(s);
+  for (size_t i = 0; i < prior.parts.size(); ++i)  // only the grip is a waist, along its length
+    EXPECT_EQ(prior.fits[i].waist.has_value() && prior.fits[i].waist->along == 0, prior.parts[i].name == "grip") << prior.parts[i].name;
+  for (const char* source : {"gazebo_door_handle", "ycb_025_mug"}) {  // a lever's grip, a mug's parts: no waist
+    const PartPrior other = sourcePartPrior(loadObject(source, test::modelsDir()));
+    for (size_t i = 0; i < other.parts.size(); ++i) EXPECT_FALSE(other.fits[i].waist.has_value()) << source << " " << other.parts[i].name;
+  }
+  shapes::PhoneParams longGrip;  // a handset unlike the bundled ones: far-apart, large cups
+  longGrip.cupDistance = 0.19;
+  longGrip.ear.radius = longGrip.mouth.radius = 0.032;
+  longGrip.gripHalfThickness = 0.009;
+  const auto generated = shapes::buildPhone(longGrip, "phone_long", "target", "");
+  std::vector<std::tuple<std::string, TriangleMesh, std::vector<PartRegion>>> targets{{"phone_long", generated.mesh, generated.parts}};
+  for (const char* name : {"phone_fat_short", "phone_thin_grip"}) {
+    const ObjectModel t = loadObject(name, test::modelsDir());
+    targets.emplace_back(name, t.mesh, t.info.parts);
+  }
+  for (const auto& [name, mesh, parts] : targets) {
+    const Eigen::AlignedBox3d truth = partBox(parts, "grip");
+    const Eigen::AlignedBox3d byProportions = mapBox(partBox(s.info.parts, "grip"), prior.bounds, mesh.bounds());
+    for (double heading : {0.0, 200.0}) {
+      const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+      const PlacedParts placed = placeParts(prior, shapes::transformed(mesh, pose), heading);
+      const Eigen::AlignedBox3d got = partBox(placed.parts, "grip");
+      EXPECT_LE(got.max().x(), truth.max().x() + 0.003) << name << " at " << heading;
+      EXPECT_GE(got.min().x(), truth.min().x() - 0.003) << name << " at " << heading;
+      EXPECT_GE(got.min().x(), byProportions.min().x() - 1e-9) << name;
+      EXPECT_LE(got.max().x(), byProportions.max().x() + 1e-9) << name;
+      EXPECT_GT(got.sizes().x(), 0.6 * truth.sizes().x()) << name;  // narrowed to the grip, not past it
     }
   }
 }
