@@ -174,6 +174,8 @@ void SceneView::setContacts(const std::vector<Contact>& contacts, double mu) {
   if (impl_->contacts) renderer()->RemoveActor(impl_->contacts);
   impl_->contacts = nullptr;
   contactCount_ = contacts.size();
+  // A grasp is what the person looks at now: the handles over it go quiet, so it shows through.
+  impl_->handles->setQuiet(!contacts.empty());
   if (contacts.empty()) {
     requestRender();
     return;

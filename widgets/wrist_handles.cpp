@@ -38,6 +38,8 @@ vtkSmartPointer<vtkActor> actorFor(vtkAlgorithm* source) {
   actor->GetProperty()->SetAmbient(0.35);  // vivid from any side: the gizmo is a tool, not a part
   actor->GetProperty()->SetDiffuse(0.7);
   actor->GetProperty()->SetSpecular(0.2);
+  // One surface of each closed tube and arrow: a quiet handle's near and far sides would blend twice.
+  actor->GetProperty()->BackfaceCullingOn();
   return actor;
 }
 
@@ -123,7 +125,16 @@ void WristHandles::applyColours() {
     const bool lit = static_cast<int>(k) == static_cast<int>(highlight_);
     const double* c = lit ? kHighlight : kColours[k % 3];
     actors_[k]->GetProperty()->SetColor(c[0], c[1], c[2]);
+    actors_[k]->GetProperty()->SetOpacity(opacity(static_cast<Handle>(k)));
   }
+  centre_->GetProperty()->SetOpacity(quiet_ ? kQuietOpacity : 1.0);
+}
+
+double WristHandles::opacity(Handle h) const { return quiet_ && (h == Handle::None || h != highlight_) ? kQuietOpacity : 1.0; }
+
+void WristHandles::setQuiet(bool quiet) {
+  quiet_ = quiet;
+  applyColours();
 }
 
 void WristHandles::setVisible(bool visible) {

@@ -10,6 +10,11 @@
 // scene camera, so it stays visible through the hand and the object. Picking is a vtkCellPicker
 // restricted to the six handles. It knows nothing of Qt: positions are VTK display coordinates
 // (pixels, y up). During a drag it moves itself; its owner decides what to do with the poses.
+//
+// Drawn on top, the rings (about 16 cm across at the largest size) would cover a closed grasp's
+// palm, fingers and contacts. So the gizmo can be quiet: every handle translucent
+// (kQuietOpacity), the grasp showing through, except the hovered or dragged one, which is drawn
+// whole so a person sees what they are about to turn. Quiet handles pick as loud ones do.
 #include <Eigen/Geometry>
 #include <array>
 
@@ -27,6 +32,9 @@ class WristHandles {
  public:
   enum class Handle { None = -1, MoveX, MoveY, MoveZ, TurnX, TurnY, TurnZ };
   static constexpr double kRingRatio = 1.35;
+  // A quiet handle changes what lies under it by at most a fifth of the colours' difference: the
+  // hand shows through, and the faint rings still say where to grab.
+  static constexpr double kQuietOpacity = 0.2;
 
   // Adds the overlay renderer to scene's render window (which must exist); hidden at first.
   explicit WristHandles(vtkRenderer* scene);
@@ -57,8 +65,11 @@ class WristHandles {
   Handle active() const { return active_; }
   const Eigen::Isometry3d& dragStart() const { return start_; }
 
-  void setHighlight(Handle h);  // the hovered or dragged handle is drawn yellow
+  void setHighlight(Handle h);  // the hovered or dragged handle is drawn yellow (and whole when quiet)
   Handle highlight() const { return highlight_; }
+  void setQuiet(bool quiet);
+  bool quiet() const { return quiet_; }
+  double opacity(Handle h) const;  // as drawn now: 1, or kQuietOpacity
 
  private:
   struct Ray {
@@ -79,6 +90,7 @@ class WristHandles {
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   double size_ = 0.045;
   bool visible_ = false;
+  bool quiet_ = false;
   Handle highlight_ = Handle::None;
   // Drag state: the pose, the handle and what the press hit.
   Handle active_ = Handle::None;

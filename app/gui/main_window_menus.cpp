@@ -43,6 +43,7 @@ void MainWindow::buildMenus() {
   fit->setObjectName("fitView");
   view->addAction("Reset camera", scene_, &widgets::SceneView::resetCamera);
   wristAction_ = view->addAction("Wrist handles");
+  wristAction_->setObjectName("wristHandles");
   wristAction_->setCheckable(true);
   wristAction_->setChecked(true);
   connect(wristAction_, &QAction::toggled, scene_, &widgets::SceneView::setWristHandlesVisible);
