@@ -28,7 +28,7 @@ if(SEMGRASP_BUILD_GUI)
   add_library(semgrasp_gui STATIC gui/main_window.cpp gui/main_window.h gui/main_window_planning.cpp
               gui/main_window_maps.cpp gui/main_window_compare.cpp gui/main_window_settings.cpp gui/main_window_object.cpp
               gui/main_window_authoring.cpp gui/main_window_approach.cpp gui/main_window_docks.cpp gui/main_window_menus.cpp
-              gui/main_window_frame.cpp)
+              gui/main_window_frame.cpp gui/command_line.cpp gui/command_line.h)
   set_target_properties(semgrasp_gui PROPERTIES AUTOMOC ON)
   # Planning reports, grasp records and the database are core's: the app does not contain the CLI.
   target_link_libraries(semgrasp_gui PUBLIC semgrasp_widgets semgrasp_session)
