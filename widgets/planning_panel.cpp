@@ -121,7 +121,9 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void PlanningPanel::setChoices(const QStringList& targets, const QStringList& tasks) {
-  const QString keepTarget = target(), keepTask = task();  // a person's choice survives a refresh
+  // A person's choice survives a refresh; before there is one, an earlier session's is taken.
+  const QString keepTarget = target_->count() > 0 ? target() : preferredTarget_;
+  const QString keepTask = task_->count() > 0 ? task() : preferredTask_;
   target_->clear();
   target_->addItems(targets);
   for (const auto& [display, key] : opened_) target_->addItem(display, key);
@@ -144,6 +146,11 @@ void PlanningPanel::addTarget(const QString& display, const QString& key) {
   }
   target_->setCurrentIndex(index);
   updateButtons();
+}
+
+void PlanningPanel::preferChoices(const QString& targetKey, const QString& task) {
+  preferredTarget_ = targetKey;
+  preferredTask_ = task;
 }
 
 QString PlanningPanel::target() const {

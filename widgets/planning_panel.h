@@ -43,6 +43,9 @@ class PlanningPanel : public QWidget {
   void setChoices(const QStringList& targets, const QStringList& tasks);
   // Offers `display` for `key` (the name or path its owner opens it by) and selects it.
   void addTarget(const QString& display, const QString& key);
+  // What an earlier session had chosen (a target's key, a task): setChoices selects each when it
+  // offers it and nothing is chosen yet.
+  void preferChoices(const QString& targetKey, const QString& task);
   QString target() const;  // the selected target's key
   QString task() const;
   double yawDeg() const;  // the target's turn about +z, degrees (0 by default)
@@ -90,6 +93,7 @@ class PlanningPanel : public QWidget {
 
   bool running_ = false;
   bool approachAvailable_ = false;
+  QString preferredTarget_, preferredTask_;  // an earlier session's, until the first choices are offered
   std::vector<std::pair<QString, QString>> opened_;  // targets opened by path: display, key
   QComboBox* target_ = nullptr;
   QComboBox* task_ = nullptr;

@@ -28,6 +28,7 @@ class QImage;
 class QLabel;
 class QMenu;
 class QProgressBar;
+class QSettings;
 class QSplitter;
 class QPushButton;
 class QUndoStack;
@@ -204,6 +205,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   QDockWidget* addDock(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area);
   void restoreSettings();
+  void restorePlanningSettings(const QSettings& s);  // the panel's target, yaw and task
   void rebuildRecentMenu();
 
   // The default layout's dock column: as narrow as the hand panel allows (about 520 px), so the

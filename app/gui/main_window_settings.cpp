@@ -1,13 +1,16 @@
 // What the main window remembers between sessions (QSettings: ~/.config/SemGrasp/SemGrasp.conf):
 // its geometry and dock layout (panels collapsed or not), the recent files (File > Open recent), the grasp database, the
-// folder file dialogs start in, and the View menu's toggles.
+// folder file dialogs start in, the View menu's toggles, and the planning panel's target, yaw and
+// task (a target opened by path comes back while its file does).
 #include <QAction>
+#include <QComboBox>
 #include <QFileInfo>
 #include <QMenu>
 #include <QSettings>
 #include <QSignalBlocker>
 
 #include "app/gui/main_window.h"
+#include "widgets/planning_panel.h"
 
 namespace semgrasp::app {
 
@@ -72,6 +75,7 @@ void MainWindow::restoreSettings() {
   wristAction_->setChecked(s.value("view/wristHandles", true).toBool());
   const QString db = s.value("database/path").toString();
   if (!db.isEmpty()) setDatabasePath(db);
+  restorePlanningSettings(s);
   rebuildRecentMenu();
 }
 
@@ -84,6 +88,23 @@ void MainWindow::saveSettings() const {
   s.setValue("view/compare", compareAction_->isChecked());
   s.setValue("view/wristHandles", wristAction_->isChecked());
   s.setValue("database/path", plans_->databasePath());
+  // A session that never offered a target or a task keeps the ones remembered before it.
+  if (!planning_->target().isEmpty()) {
+    s.setValue("planning/target", planning_->target());
+    s.setValue("planning/targetName", planning_->targetBox()->currentText());
+  }
+  if (!planning_->task().isEmpty()) s.setValue("planning/task", planning_->task());
+  s.setValue("planning/yaw", planning_->yawDeg());
+}
+
+void MainWindow::restorePlanningSettings(const QSettings& s) {
+  // The yaw at once: the next target is shown and planned turned so, as the person left it.
+  planning_->setYawDeg(s.value("planning/yaw", 0.0).toDouble());
+  const QString target = s.value("planning/target").toString();
+  planning_->preferChoices(target, s.value("planning/task").toString());
+  // A target opened by path is offered again under its name, and opened when it is planned on;
+  // one of the class's waits for the map that offers it.
+  if (!target.isEmpty() && QFileInfo::exists(target)) planning_->addTarget(s.value("planning/targetName", target).toString(), target);
 }
 
 }  // namespace semgrasp::app
