@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   semgrasp::app::MainWindow window(hand);
   if (const int code = semgrasp::app::startFromCommandLine(window, line)) return code;
   // Headless runs wait for the result so the screenshot shows it; otherwise the window is live.
-  if (line.headless() && !line.task.isEmpty() && (!window.waitForPlanning(600000) || !window.showResult(0))) {
+  if (line.headless() && !line.task.isEmpty() && (!window.planSession()->waitForJob(600000) || !window.showResult(0))) {
     std::fprintf(stderr, "semgrasp-app: planning: %s\n", window.lastError().toLocal8Bit().constData());
     return 1;
   }

@@ -151,12 +151,12 @@ bool MainWindow::savePng(const QImage& image, const QString& path) {
 void MainWindow::updateTitle() {
   QString t = "SemGrasp";
   if (session_->object()) t += " — " + QString::fromStdString(session_->object()->info.name);
-  if (doc_->map()) t += " — " + (doc_->path().isEmpty() ? QString("new map") : QFileInfo(doc_->path()).fileName()) + (mapModified() ? " *" : "");
+  if (doc_->map()) t += " — " + (doc_->path().isEmpty() ? QString("new map") : QFileInfo(doc_->path()).fileName()) + (doc_->modified() ? " *" : "");
   setWindowTitle(t);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (mapModified()) {
+  if (doc_->modified()) {
     const QString name = doc_->path().isEmpty() ? QString("the new map") : QFileInfo(doc_->path()).fileName();
     const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to " + name + "?",
                                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);

@@ -58,7 +58,9 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(std::shared_ptr<const HandModel> hand, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // The sessions the window shows, for scripts and tests.
+  // The sessions the window shows, for scripts and tests. What they hold (the object and the
+  // hand's state, the map and its file, the plan's report) and their waits are read from them;
+  // the window's own methods are the ones that also draw or ask.
   GraspSession* session() const { return session_; }
   MapDocument* document() const { return doc_; }
   PlanSession* planSession() const { return plans_; }
@@ -74,23 +76,12 @@ class MainWindow : public QMainWindow {
   bool saveObjectTo(const QString& modelsDir);  // as modelsDir/objects/<name>/object.json
   // The person's own object's part regions (kept when it is saved); bundled objects refuse.
   bool setObjectParts(const std::vector<PartRegion>& parts);
-  const ObjectModel* object() const { return session_->object(); }
-  const HandState& handState() const { return session_->state(); }
-  const GraspOutcome& outcome() const { return session_->outcome(); }
-  bool volumePending() const { return session_->volumePending(); }
-  void setHandState(const HandState& state) { session_->setState(state); }  // the views follow
-  void closeHand();  // auto-grasp from the current state
-  void openHand() { session_->open(); }
+  void closeHand();  // auto-grasp from the current state, said in the status bar
 
   // The map (main_window_authoring.cpp) and its file. If an autosave newer than the map exists, it
   // is loaded instead when `recover` (a person is asked unless quiet). Same error rules as openObject.
   bool openMap(const QString& path, bool quiet = false, bool recover = false);
   bool saveMapFile();  // atomically over the map's file; clears the modified state and the autosave
-  bool saveMapAs(const QString& path);  // the map (e.g. a new one) under a new name, which it then keeps
-  bool mapModified() const { return doc_->modified(); }
-  QString mapPath() const { return doc_->path(); }
-  const AffordanceMap* map() const { return doc_->map().get(); }
-  QUndoStack* undoStack() const { return doc_->undoStack(); }
   void writeAutosave();  // now (it also runs a few seconds after each edit)
   // Authors the closed grasp under `label`. False (with lastError) if there is no closed grasp,
   // no map, or the grasp fails its checks; the map is then unchanged.
@@ -103,8 +94,6 @@ class MainWindow : public QMainWindow {
   // Building a map of the session object (main_window_maps.cpp): the document builds it on a
   // worker thread, with progress and Cancel in the status bar. The new map becomes the document's, unsaved.
   void startMapBuild(const MapBuildParams& params);
-  bool buildingMap() const { return doc_->building(); }
-  bool waitForMapBuild(int timeoutMs) { return doc_->waitForBuild(timeoutMs); }  // runs the event loop meanwhile
 
   // Planning (main_window_planning.cpp): the panel shows the PlanSession's progress and ranked
   // results; showResult puts the target and the grasp in the 3-D view; acceptResult stores it in
@@ -117,9 +106,6 @@ class MainWindow : public QMainWindow {
   // The ceiling on the target (swept in its own frame on PlanSession::setSearchParams' grid, shown
   // turned by the yaw): its fitting grasps are reviewed and accepted like planned ones.
   void startSearch(const QString& target, const QString& task);
-  bool planning() const { return plans_->running(); }
-  bool waitForPlanning(int timeoutMs) { return plans_->waitForJob(timeoutMs); }  // runs the event loop meanwhile
-  const PlanReport* planReport() const { return plans_->report(); }
   bool showResult(int rank);
   // Step 2 of the last plan (main_window_approach.cpp, the panel's "Step 2…"): the target's live
   // feature beside the chosen entry's, with their chi-square, in a window at a readable size.

@@ -20,7 +20,7 @@
 namespace semgrasp::app {
 
 bool MainWindow::openMap(const QString& path, bool quiet, bool recover) {
-  if (mapModified() && !quiet) {
+  if (doc_->modified() && !quiet) {
     if (QMessageBox::question(this, "Open map", "The current map has unsaved changes. Discard them?") != QMessageBox::Yes) return false;
   }
   bool useAutosave = false;

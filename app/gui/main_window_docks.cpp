@@ -160,21 +160,21 @@ void MainWindow::connectDocks() {
   });
 
   connect(handPanel_, &widgets::HandPanel::dofsChanged, this, [this](const Eigen::VectorXd& dofs) {
-    setHandState(hand_->stateFromDofs(session_->state().wrist, dofs));
+    session_->setState(hand_->stateFromDofs(session_->state().wrist, dofs));
   });
   connect(handPanel_, &widgets::HandPanel::wristChanged, this, [this](const Eigen::Isometry3d& wrist) {
     HandState s = session_->state();
     s.wrist = wrist;
-    setHandState(s);
+    session_->setState(s);
   });
   // Dragging a wrist handle in the 3-D view moves the hand like the wrist fields do.
   connect(scene_, &widgets::SceneView::wristDragged, this, [this](const Eigen::Isometry3d& wrist) {
     HandState s = session_->state();
     s.wrist = wrist;
-    setHandState(s);
+    session_->setState(s);
   });
   connect(handPanel_, &widgets::HandPanel::closeRequested, this, &MainWindow::closeHand);
-  connect(handPanel_, &widgets::HandPanel::openRequested, this, &MainWindow::openHand);
+  connect(handPanel_, &widgets::HandPanel::openRequested, session_, &GraspSession::open);
 }
 
 }  // namespace semgrasp::app

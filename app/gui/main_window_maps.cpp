@@ -48,7 +48,7 @@ void MainWindow::chooseMapBuild() {
     QMessageBox::information(this, "Build a map", "Open an object first (File > Open object).");
     return;
   }
-  if (mapModified() &&
+  if (doc_->modified() &&
       QMessageBox::question(this, "Build a map", "The current map has unsaved changes. Build a new one and discard them?") !=
           QMessageBox::Yes)
     return;
@@ -85,8 +85,6 @@ void MainWindow::chooseMapBuild() {
   startMapBuild(p);
 }
 
-bool MainWindow::saveMapAs(const QString& path) { return doc_->saveAs(path, &lastError_); }
-
 void MainWindow::chooseSaveMapAs() {
   if (!doc_->map()) return;
   const QString suggested =
@@ -94,7 +92,7 @@ void MainWindow::chooseSaveMapAs() {
   const QString file = QFileDialog::getSaveFileName(this, "Save the map as", suggested, "SemGrasp maps (*.sgmap)");
   if (file.isEmpty()) return;
   noteDialogFile(file);
-  if (saveMapAs(file)) noteRecent(file);
+  if (doc_->saveAs(file, &lastError_)) noteRecent(file);
   else QMessageBox::warning(this, "Save map", lastError_);
 }
 

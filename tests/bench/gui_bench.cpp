@@ -53,9 +53,9 @@ void BM_SliderToFrame(benchmark::State& state) {
     }
     evalMs += e;
     frameMs += w.sceneView()->lastFrameMs();
-    contactMs += 1e3 * w.outcome().graspSeconds;
-    tactileMs += 1e3 * w.outcome().tactileSeconds;
-    qualityMs += 1e3 * w.outcome().qualitySeconds;
+    contactMs += 1e3 * w.session()->outcome().graspSeconds;
+    tactileMs += 1e3 * w.session()->outcome().tactileSeconds;
+    qualityMs += 1e3 * w.session()->outcome().qualitySeconds;
   }
   state.counters["evaluate_ms"] = evalMs / static_cast<double>(state.iterations());
   state.counters["paint_ms"] = frameMs / static_cast<double>(state.iterations());

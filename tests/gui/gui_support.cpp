@@ -93,11 +93,11 @@ std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, doub
   const std::string path = tempDir("gui-plan-" + name) + "/mug.sgmap";
   saveMap(buildMap(loadObject("ycb_025_mug", modelsDir()), p), path);
   EXPECT_TRUE(w.openMap(QString::fromStdString(path), true)) << w.lastError().toStdString();
-  const GraspWorld world(barrett(), w.object()->mesh, {true, 0.0});
+  const GraspWorld world(barrett(), w.session()->object()->mesh, {true, 0.0});
   HandState s = barrett()->stateFromDofs(
-      wristOnViewSphere(*barrett(), w.object()->mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
+      wristOnViewSphere(*barrett(), w.session()->object()->mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
   approachToContact(world, s, 0.3, 0.5e-3, nullptr);
-  w.setHandState(s);
+  w.session()->setState(s);
   w.closeHand();
   EXPECT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();
   EXPECT_TRUE(w.saveMapFile());

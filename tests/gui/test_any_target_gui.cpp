@@ -53,24 +53,24 @@ void planShowAndAccept(app::MainWindow& w, const std::string& targetName, const 
   EXPECT_EQ(panel->targetBox()->currentText().toStdString(), targetName);
   EXPECT_TRUE(w.compareCaption().startsWith(QString::fromStdString("Target " + targetName))) << w.compareCaption().toStdString();
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.planning()) << panel->summary()->text().toStdString();
-  ASSERT_TRUE(w.waitForPlanning(300000));
-  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->running()) << panel->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->waitForJob(300000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
   ASSERT_GE(panel->results()->rowCount(), 1) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->progressBar()->value(), 0) << "the bar empties when the work has ended";
   // Result #1 on the planned object itself, its exemplar on the source beside it.
-  ASSERT_NE(w.object(), nullptr);
-  EXPECT_EQ(w.object()->info.name, targetName);
-  EXPECT_GT(w.outcome().grasp.contacts.size(), 0u);
+  ASSERT_NE(w.session()->object(), nullptr);
+  EXPECT_EQ(w.session()->object()->info.name, targetName);
+  EXPECT_GT(w.session()->outcome().grasp.contacts.size(), 0u);
   EXPECT_TRUE(w.compareCaption().startsWith("Exemplar on the source ycb_025_mug")) << w.compareCaption().toStdString();
   w.setDatabasePath(QString::fromStdString(db));
   ASSERT_EQ(panel->selectedResult(), 0);
   QTest::mouseClick(panel->acceptButton(), Qt::LeftButton);
   const auto rows = GraspDatabase(db).find(targetName, "pour-water");
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planReport()->result.grasps[0].outcome.quality.epsilon);
+  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planSession()->report()->result.grasps[0].outcome.quality.epsilon);
   // Preview from the database finds the object the session planned on, not by its name.
-  const Eigen::Vector3d planned = w.planReport()->result.grasps[0].outcome.grasp.state.wrist.translation();
+  const Eigen::Vector3d planned = w.planSession()->report()->result.grasps[0].outcome.grasp.state.wrist.translation();
   ASSERT_TRUE(w.openObject("ycb_025_mug", true));
   widgets::DatabasePanel* dbPanel = w.databasePanel();
   dbPanel->objectBox()->setCurrentText(QString::fromStdString(targetName));
@@ -78,8 +78,8 @@ void planShowAndAccept(app::MainWindow& w, const std::string& targetName, const 
   ASSERT_EQ(dbPanel->shown().size(), 1u);
   dbPanel->selectRow(0);
   QTest::mouseClick(dbPanel->previewButton(), Qt::LeftButton);
-  EXPECT_EQ(w.object()->info.name, targetName) << w.lastError().toStdString();
-  EXPECT_LT((w.handState().wrist.translation() - planned).norm(), 1e-9);
+  EXPECT_EQ(w.session()->object()->info.name, targetName) << w.lastError().toStdString();
+  EXPECT_LT((w.session()->state().wrist.translation() - planned).norm(), 1e-9);
 }
 
 TEST(AnyTargetGui, AnObjectFolderOpenedFromThePanelIsPlannedAndAccepted) {

@@ -36,8 +36,8 @@ TEST(ApproachGui, StepTwoShowsTheLiveFeatureBesideTheChosenEntrysWithTheirChiSqu
   panel->targetBox()->setCurrentText("mujoco_mug");
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
   EXPECT_FALSE(panel->approachButton()->isEnabled()) << "not while planning";
-  ASSERT_TRUE(w.waitForPlanning(120000));
-  const PlanReport* report = w.planReport();
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
+  const PlanReport* report = w.planSession()->report();
   ASSERT_NE(report, nullptr) << w.lastError().toStdString();
   ASSERT_TRUE(panel->approachButton()->isEnabled());
   QTest::mouseClick(panel->approachButton(), Qt::LeftButton);
@@ -93,7 +93,7 @@ TEST(ApproachGui, StepTwoShowsTheLiveFeatureBesideTheChosenEntrysWithTheirChiSqu
   small.grid.flexRad = {0.0};
   w.planSession()->setSearchParams(small);
   QTest::mouseClick(panel->searchButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
   EXPECT_FALSE(panel->approachButton()->isEnabled());
   EXPECT_FALSE(pages->isVisible());
   EXPECT_FALSE(w.showApproach());
@@ -116,7 +116,7 @@ TEST(ApproachGui, StepTwoPagesThroughEveryViewOfTheEstimate) {
   widgets::PlanningPanel* panel = w.planningPanel();
   panel->targetBox()->setCurrentText("mujoco_mug");
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
   ASSERT_TRUE(panel->approachButton()->isEnabled()) << w.lastError().toStdString();
   QTest::mouseClick(panel->approachButton(), Qt::LeftButton);
   widgets::FeaturePages* pages = w.approachWindow();

@@ -54,27 +54,27 @@ TEST(Authoring, SaveUndoRenameDeleteAndReload) {
     app::MainWindow w(barrett());
     w.show();
     ASSERT_TRUE(w.openMap(QString::fromStdString(path), true)) << w.lastError().toStdString();
-    ASSERT_NE(w.object(), nullptr);
-    EXPECT_EQ(w.object()->info.name, "ycb_025_mug");
+    ASSERT_NE(w.session()->object(), nullptr);
+    EXPECT_EQ(w.session()->object()->info.name, "ycb_025_mug");
     widgets::GraspListPanel* list = w.graspList();
     EXPECT_EQ(list->table()->rowCount(), 0);
     EXPECT_EQ(list->labelBox()->currentText(), "pour-water") << "the class's task is offered";
     EXPECT_FALSE(w.authorCurrentGrasp("pour-water")) << "nothing is closed yet";
     EXPECT_TRUE(w.lastError().contains("close the hand")) << w.lastError().toStdString();
-    w.setHandState(sideWrap(*w.object()));
+    w.session()->setState(sideWrap(*w.session()->object()));
     w.closeHand();
-    ASSERT_GT(w.outcome().quality.epsilon, 0.0);
+    ASSERT_GT(w.session()->outcome().quality.epsilon, 0.0);
     QTest::mouseClick(list->addButton(), Qt::LeftButton);  // "Save grasp as" pour-water
     ASSERT_EQ(list->table()->rowCount(), 1);
     EXPECT_EQ(list->table()->item(0, 2)->text(), "pour-water");
-    EXPECT_TRUE(w.mapModified());
+    EXPECT_TRUE(w.document()->modified());
     EXPECT_TRUE(w.windowTitle().endsWith("*")) << w.windowTitle().toStdString();
     EXPECT_EQ(std::filesystem::last_write_time(path), before) << "nothing is written until the map is saved";
     // Labels other than the class's tasks are free, but only of [a-z0-9_-].
     EXPECT_FALSE(w.authorCurrentGrasp("Bad Label"));
-    w.undoStack()->undo();
+    w.document()->undoStack()->undo();
     EXPECT_EQ(list->table()->rowCount(), 0);
-    w.undoStack()->redo();
+    w.document()->undoStack()->redo();
     ASSERT_EQ(list->table()->rowCount(), 1);
     list->selectRow(0);
     list->labelBox()->setEditText("rim-wrap");
@@ -83,10 +83,10 @@ TEST(Authoring, SaveUndoRenameDeleteAndReload) {
     list->selectRow(0);
     QTest::mouseClick(list->deleteButton(), Qt::LeftButton);
     EXPECT_EQ(list->table()->rowCount(), 0);
-    w.undoStack()->undo();  // the delete
+    w.document()->undoStack()->undo();  // the delete
     ASSERT_EQ(list->table()->rowCount(), 1);
     ASSERT_TRUE(w.saveMapFile()) << w.lastError().toStdString();
-    EXPECT_FALSE(w.mapModified());
+    EXPECT_FALSE(w.document()->modified());
     EXPECT_FALSE(w.windowTitle().endsWith("*"));
   }
   // The saved file holds the renamed grasp, with the label inside its record too.
@@ -112,7 +112,7 @@ TEST(Authoring, UnsavedEditsAreRecoveredFromTheAutosave) {
     app::MainWindow w(barrett());
     w.show();
     ASSERT_TRUE(w.openMap(QString::fromStdString(path), true));
-    w.setHandState(sideWrap(*w.object()));
+    w.session()->setState(sideWrap(*w.session()->object()));
     w.closeHand();
     ASSERT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();
     w.writeAutosave();
@@ -129,7 +129,7 @@ TEST(Authoring, UnsavedEditsAreRecoveredFromTheAutosave) {
   w.show();
   ASSERT_TRUE(w.openMap(QString::fromStdString(path), true, /*recover=*/true));
   EXPECT_EQ(w.graspList()->table()->rowCount(), 1) << "the unsaved grasp is back";
-  EXPECT_TRUE(w.mapModified()) << "and still to be saved";
+  EXPECT_TRUE(w.document()->modified()) << "and still to be saved";
   ASSERT_TRUE(w.saveMapFile());
   EXPECT_FALSE(std::filesystem::exists(app::MapDocument::autosavePath(QString::fromStdString(path)).toStdString()));
 }
@@ -144,7 +144,7 @@ TEST(Authoring, AMapOfAnotherMeshIsRefused) {
   w.show();
   EXPECT_FALSE(w.openMap(QString::fromStdString(path), true));
   EXPECT_TRUE(w.lastError().contains("another mesh")) << w.lastError().toStdString();
-  EXPECT_EQ(w.map(), nullptr);
+  EXPECT_EQ(w.document()->map(), nullptr);
   const std::string truncated = test::tempDir("gui-author-trunc") + "/cut.sgmap";
   const std::string bytes = readFileBytes(freshMap("trunc-src"));
   writeFileAtomically(truncated, bytes.substr(0, bytes.size() / 2));

@@ -58,10 +58,10 @@ TEST(CommandLineGui, YawTurnsThePanelsTargetBeforeThePlan) {
   widgets::PlanningPanel* panel = w.planningPanel();
   EXPECT_EQ(panel->yawBox()->value(), 90.0) << "the box a person would turn";
   EXPECT_EQ(w.planSession()->targetYawDeg(), 90.0);
-  ASSERT_TRUE(w.planning()) << "--plan started it: " << panel->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->running()) << "--plan started it: " << panel->summary()->text().toStdString();
   EXPECT_TRUE(panel->summary()->text().contains("turned 90.0°")) << panel->summary()->text().toStdString();
-  ASSERT_TRUE(w.waitForPlanning(300000));
-  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->waitForJob(300000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
   EXPECT_EQ(w.planSession()->resultYawDeg(), 90.0) << "planned on the turned target";
   EXPECT_TRUE(panel->summary()->text().contains("on the target turned 90.0°")) << panel->summary()->text().toStdString();
 }

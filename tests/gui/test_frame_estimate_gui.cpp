@@ -81,7 +81,7 @@ TEST(FrameEstimateGui, TheShippedFrameEstimatesAsTheCommandLineDoes) {
   EXPECT_EQ(cli.at("kept").get<size_t>(), w.frameSession()->view().points.size());
   ASSERT_EQ(cli.at("neighbours").size(), est.neighbours.size());
   // And the core function the command calls, on the window's own map.
-  const ApproachEstimate core = estimateFromFrame(*w.map(), loadFrameView(shipped).view, approachMethod(kFramePlanMethod, w.map()->meta.sphere.stepDeg));
+  const ApproachEstimate core = estimateFromFrame(*w.document()->map(), loadFrameView(shipped).view, approachMethod(kFramePlanMethod, w.document()->map()->meta.sphere.stepDeg));
   EXPECT_EQ(core.entry, est.entry);
   EXPECT_EQ(core.direction.lonDeg, est.direction.lonDeg);
 
@@ -206,32 +206,32 @@ TEST(FrameEstimateGui, PlanFromThisFramePlansOnTheTargetTurnedByTheFramesHeading
   // A yaw the person puts in its place is the one planned at (the plan is cancelled at once).
   fw->planYawBox()->setValue(100.0);
   QTest::mouseClick(fw->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.planning()) << w.lastError().toStdString();
+  ASSERT_TRUE(w.planSession()->running()) << w.lastError().toStdString();
   EXPECT_EQ(w.planningPanel()->yawDeg(), 100.0);
   EXPECT_EQ(w.planSession()->targetYawDeg(), 100.0);
   QTest::mouseClick(w.planningPanel()->cancelButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
 
   // The heading back, then the whole plan.
   fw->planYawBox()->setValue(heading);
   ASSERT_TRUE(fw->planButton()->isEnabled());
   QTest::mouseClick(fw->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.planning()) << w.lastError().toStdString();
+  ASSERT_TRUE(w.planSession()->running()) << w.lastError().toStdString();
   EXPECT_FALSE(fw->planButton()->isEnabled()) << "one job at a time";
-  ASSERT_TRUE(w.waitForPlanning(300000));
-  ASSERT_NE(w.planReport(), nullptr) << w.planningPanel()->summary()->text().toStdString();
-  ASSERT_FALSE(w.planReport()->result.grasps.empty()) << w.planningPanel()->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->waitForJob(300000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << w.planningPanel()->summary()->text().toStdString();
+  ASSERT_FALSE(w.planSession()->report()->result.grasps.empty()) << w.planningPanel()->summary()->text().toStdString();
   const double yaw = w.planningPanel()->yawDeg();
   EXPECT_NEAR(yaw, heading, 0.05);
   EXPECT_EQ(w.planSession()->resultYawDeg(), yaw);
-  EXPECT_EQ(nlohmann::json::parse(w.planReport()->json).at("yaw_deg").get<double>(), yaw) << "planned at it, as plan --yaw";
-  EXPECT_EQ(w.planReport()->result.estimate.entry, w.frameSession()->approach().entry) << "step 2 is the frame's";
+  EXPECT_EQ(nlohmann::json::parse(w.planSession()->report()->json).at("yaw_deg").get<double>(), yaw) << "planned at it, as plan --yaw";
+  EXPECT_EQ(w.planSession()->report()->result.estimate.entry, w.frameSession()->approach().entry) << "step 2 is the frame's";
   // The planner's heading is the frame's estimate on a mug turned as the frame says: it agrees
   // with the yaw to the map's step.
-  EXPECT_NEAR(w.planReport()->result.headingDeg, yaw, 10.0);
+  EXPECT_NEAR(w.planSession()->report()->result.headingDeg, yaw, 10.0);
   // Shown on the mug turned so.
-  EXPECT_EQ(w.object()->contentHash, yawedMesh(loadObject("mujoco_mug", test::modelsDir()).mesh, yaw).contentHash());
-  EXPECT_EQ(w.planningPanel()->results()->rowCount(), static_cast<int>(w.planReport()->result.grasps.size()));
+  EXPECT_EQ(w.session()->object()->contentHash, yawedMesh(loadObject("mujoco_mug", test::modelsDir()).mesh, yaw).contentHash());
+  EXPECT_EQ(w.planningPanel()->results()->rowCount(), static_cast<int>(w.planSession()->report()->result.grasps.size()));
   const QString summary = w.planningPanel()->summary()->text();
   EXPECT_TRUE(summary.contains(QString("on the target turned %1°").arg(yaw, 0, 'f', 1))) << summary.toStdString();
   EXPECT_TRUE(summary.contains("from the frame mug_on_table.png")) << summary.toStdString();

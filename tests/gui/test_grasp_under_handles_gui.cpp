@@ -84,9 +84,9 @@ TEST(GraspUnderHandlesGui, TheClosedGraspShowsThroughTheWristHandles) {
   EXPECT_DOUBLE_EQ(view->wristHandles().opacity(Handle::TurnX), widgets::WristHandles::kQuietOpacity);
 
   // The hand backed off the mug touches nothing: no grasp to see, so the handles are whole for posing it.
-  HandState away = w.handState();
+  HandState away = w.session()->state();
   away.wrist.translation() -= 0.10 * away.wrist.linear().col(2);  // along the approach axis, away from the mug
-  w.setHandState(away);
+  w.session()->setState(away);
   EXPECT_EQ(view->contactCount(), 0u);
   EXPECT_FALSE(view->wristHandles().quiet());
 }

@@ -80,7 +80,7 @@ TEST(KeysAndMenus, EditMenuUndoesAndRedoes) {
   ASSERT_NE(save, nullptr);
   EXPECT_EQ(save->shortcut(), QKeySequence(QKeySequence::Save));
   save->trigger();
-  EXPECT_FALSE(e.w->mapModified());
+  EXPECT_FALSE(e.w->document()->modified());
   EXPECT_EQ(graspsIn(e.path), 2u);
 }
 
@@ -95,7 +95,7 @@ TEST(KeysAndMenus, CtrlZAndCtrlSOnTheWindow) {
   ASSERT_EQ(e.w->graspList()->table()->rowCount(), 2);
   EXPECT_EQ(graspsIn(e.path), 1u) << "nothing written yet";
   QTest::keySequence(e.w.get(), QKeySequence::Save);
-  EXPECT_FALSE(e.w->mapModified());
+  EXPECT_FALSE(e.w->document()->modified());
   EXPECT_EQ(graspsIn(e.path), 2u) << "Ctrl+S wrote the map";
 }
 
@@ -106,7 +106,7 @@ TEST(KeysAndMenus, ClosingWithUnsavedChangesAsks) {
     answerNextQuestion(QMessageBox::Cancel);
     EXPECT_FALSE(e.w->close());
     EXPECT_TRUE(e.w->isVisible()) << "Cancel keeps the window";
-    EXPECT_TRUE(e.w->mapModified());
+    EXPECT_TRUE(e.w->document()->modified());
     answerNextQuestion(QMessageBox::Discard);
     EXPECT_TRUE(e.w->close());
     EXPECT_EQ(graspsIn(e.path), 1u) << "Discard writes nothing";

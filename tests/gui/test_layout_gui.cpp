@@ -114,9 +114,9 @@ TEST(LayoutGui, APlanResultAndFitViewKeepTheWholeHandInThePicture) {
   EXPECT_TRUE(w.planningPanel()->visibleRegion().isEmpty()) << "a tab behind the hand's panel";
   w.startPlanning("mujoco_mug", "pour-water");  // as --plan does, without the panel's button
   EXPECT_FALSE(w.planningPanel()->visibleRegion().isEmpty()) << "a plan brings its panel forward: its results are in sight";
-  ASSERT_TRUE(w.waitForPlanning(300000));
-  ASSERT_NE(w.planReport(), nullptr);
-  ASSERT_FALSE(w.planReport()->result.grasps.empty());
+  ASSERT_TRUE(w.planSession()->waitForJob(300000));
+  ASSERT_NE(w.planSession()->report(), nullptr);
+  ASSERT_FALSE(w.planSession()->report()->result.grasps.empty());
   QTest::qWait(50);
   EXPECT_TRUE(handInView(*w.sceneView())) << "the result on the target";
   EXPECT_TRUE(handInView(*w.compareView())) << "its exemplar on the source";

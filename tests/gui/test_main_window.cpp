@@ -29,24 +29,24 @@ TEST(MainWindow, OpenCloseAndSeeTheGrasp) {
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
   ASSERT_TRUE(w.openObject("ycb_025_mug", true)) << w.lastError().toStdString();
-  EXPECT_EQ(w.sceneView()->objectTriangles(), static_cast<int>(w.object()->mesh.triangles.size()));
-  const double before = w.outcome().quality.epsilon;
+  EXPECT_EQ(w.sceneView()->objectTriangles(), static_cast<int>(w.session()->object()->mesh.triangles.size()));
+  const double before = w.session()->outcome().quality.epsilon;
   QTest::mouseClick(w.handPanel()->closeButton(), Qt::LeftButton);
   // The start pose (lat 20, lon 180, roll 90) closes to a stable wrap of the mug.
-  EXPECT_GT(w.outcome().quality.epsilon, 0.0);
+  EXPECT_GT(w.session()->outcome().quality.epsilon, 0.0);
   EXPECT_EQ(before, 0.0) << "open fingers hold nothing";
   EXPECT_GT(w.tactilePanel()->activeCells(), 0);
-  EXPECT_EQ(w.sceneView()->contactCount(), w.outcome().grasp.contacts.size());
+  EXPECT_EQ(w.sceneView()->contactCount(), w.session()->outcome().grasp.contacts.size());
   EXPECT_TRUE(w.handPanel()->qualityLabel()->text().contains("epsilon")) << w.handPanel()->qualityLabel()->text().toStdString();
   // Open returns to where the close started: nothing pressed any more.
   QTest::mouseClick(w.handPanel()->openButton(), Qt::LeftButton);
-  EXPECT_EQ(w.outcome().quality.epsilon, 0.0);
+  EXPECT_EQ(w.session()->outcome().quality.epsilon, 0.0);
   // A finger slider moves the hand: its joint follows, and the view redraws.
   const int frames = w.sceneView()->framesRendered();
   QSlider* f1 = w.handPanel()->dofSlider(1);
   f1->setValue(f1->maximum() / 2);
   QTest::qWait(50);
-  EXPECT_GT(w.handState().joints.maxCoeff(), 0.5);
+  EXPECT_GT(w.session()->state().joints.maxCoeff(), 0.5);
   EXPECT_GT(w.sceneView()->framesRendered(), frames);
 }
 
@@ -63,10 +63,10 @@ TEST(MainWindow, BadInputLeavesTheSessionUsable) {
   EXPECT_FALSE(w.openObject(QString::fromStdString(broken), true));
   EXPECT_TRUE(w.lastError().contains("broken.obj")) << w.lastError().toStdString();
   EXPECT_FALSE(w.openObject("no_such_object", true));
-  ASSERT_NE(w.object(), nullptr);
-  EXPECT_EQ(w.object()->info.name, "ycb_025_mug") << "the mug is still loaded";
+  ASSERT_NE(w.session()->object(), nullptr);
+  EXPECT_EQ(w.session()->object()->info.name, "ycb_025_mug") << "the mug is still loaded";
   QTest::mouseClick(w.handPanel()->closeButton(), Qt::LeftButton);
-  EXPECT_GT(w.outcome().quality.epsilon, 0.0) << "and still works";
+  EXPECT_GT(w.session()->outcome().quality.epsilon, 0.0) << "and still works";
 }
 
 TEST(MainWindow, ScreenshotsFromTheWindowAndTheCommandLine) {

@@ -28,9 +28,9 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   panel->targetBox()->setCurrentText("mug_wide");
   // Cancelled.
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.planning());
+  ASSERT_TRUE(w.planSession()->running());
   QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
   EXPECT_EQ(panel->summary()->text(), "cancelled");
   EXPECT_EQ(panel->progressBar()->value(), 0);
   EXPECT_TRUE(panel->searchInsteadButton()->isHidden()) << "a cancel is not an empty result";
@@ -41,8 +41,8 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   none.chains = 1;
   w.planSession()->setPlannerParams(none);
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
-  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->results()->rowCount(), 0);
   EXPECT_EQ(panel->progressBar()->value(), 0);
   EXPECT_FALSE(panel->summary()->text().isEmpty());
@@ -56,16 +56,16 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   small.grid.flexRad = {0.0, 0.6};
   w.planSession()->setSearchParams(small);
   QTest::mouseClick(panel->searchInsteadButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.planning());
-  ASSERT_TRUE(w.waitForPlanning(120000));
-  ASSERT_NE(w.planReport(), nullptr);
-  EXPECT_TRUE(w.planReport()->search);
+  ASSERT_TRUE(w.planSession()->running());
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
+  ASSERT_NE(w.planSession()->report(), nullptr);
+  EXPECT_TRUE(w.planSession()->report()->search);
   ASSERT_GE(panel->results()->rowCount(), 1) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->progressBar()->value(), 0);
   const int distance = 4;
   EXPECT_EQ(panel->results()->horizontalHeaderItem(distance)->text(), "eq. 1 distance");
   for (int r = 0; r < panel->results()->rowCount(); ++r) EXPECT_EQ(panel->results()->item(r, distance)->text(), "—") << r;
-  EXPECT_EQ(w.object()->info.name, "mug_wide");
+  EXPECT_EQ(w.session()->object()->info.name, "mug_wide");
   EXPECT_TRUE(w.compareCaption().startsWith("Source ycb_025_mug")) << "the source stays beside a search's grasp: "
                                                                    << w.compareCaption().toStdString();
 }

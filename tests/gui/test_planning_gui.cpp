@@ -38,16 +38,16 @@ TEST(PlanningGui, ViewSphereEntryShowsItsViewAndTakesTheHand) {
   mugMapWithExemplar(w, "sphere");
   EXPECT_EQ(w.viewSphere()->entriesWithGrasps(), 1);
   long entry = -1;
-  for (size_t e = 0; e < w.map()->entries.size(); ++e)
-    if (!w.map()->entries[e].grasps.empty()) entry = static_cast<long>(e);
+  for (size_t e = 0; e < w.document()->map()->entries.size(); ++e)
+    if (!w.document()->map()->entries[e].grasps.empty()) entry = static_cast<long>(e);
   ASSERT_GE(entry, 0);
   QTest::mouseClick(w.viewSphere(), Qt::LeftButton, {}, w.viewSphere()->entryPosition(entry).toPoint());
   EXPECT_EQ(w.viewSphere()->selected(), entry);
   EXPECT_EQ(w.viewDetail()->entry(), entry);
   EXPECT_TRUE(w.viewDetail()->featureMatches()) << w.viewDetail()->caption().toStdString();
-  const Eigen::Vector3d before = w.handState().wrist.translation();
+  const Eigen::Vector3d before = w.session()->state().wrist.translation();
   w.snapHandToEntry(entry);
-  EXPECT_GT((w.handState().wrist.translation() - before).norm(), 0.01) << "the hand moved to the entry's direction";
+  EXPECT_GT((w.session()->state().wrist.translation() - before).norm(), 0.01) << "the hand moved to the entry's direction";
 }
 
 TEST(PlanningGui, PlanShowAcceptAndCancel) {
@@ -65,34 +65,34 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   // Cancel stops a run and leaves no result: both buttons clicked, as a person does.
   panel->targetBox()->setCurrentText("mujoco_mug");
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  EXPECT_TRUE(w.planning());
+  EXPECT_TRUE(w.planSession()->running());
   EXPECT_FALSE(panel->planButton()->isEnabled());
   ASSERT_TRUE(panel->cancelButton()->isEnabled());
   QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(60000));
-  EXPECT_EQ(w.planReport(), nullptr);
+  ASSERT_TRUE(w.planSession()->waitForJob(60000));
+  EXPECT_EQ(w.planSession()->report(), nullptr);
   EXPECT_EQ(panel->summary()->text(), "cancelled");
   // A whole run: ranked results in the table, each stable.
   panel->targetBox()->setCurrentText("mujoco_mug");
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
-  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
-  const size_t n = w.planReport()->result.grasps.size();
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
+  const size_t n = w.planSession()->report()->result.grasps.size();
   ASSERT_GE(n, 1u) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->results()->rowCount(), static_cast<int>(n));
-  for (const auto& g : w.planReport()->result.grasps) EXPECT_GT(g.outcome.quality.epsilon, 0.0);
+  for (const auto& g : w.planSession()->report()->result.grasps) EXPECT_GT(g.outcome.quality.epsilon, 0.0);
   // The best result is shown on the target, with its exemplar on the source beside it, on the left
   // (the paper's Fig. 14).
   panel->selectResult(0);
-  ASSERT_NE(w.object(), nullptr);
-  EXPECT_EQ(w.object()->info.name, "mujoco_mug");
-  EXPECT_GT(w.outcome().grasp.contacts.size(), 0u);
+  ASSERT_NE(w.session()->object(), nullptr);
+  EXPECT_EQ(w.session()->object()->info.name, "mujoco_mug");
+  EXPECT_GT(w.session()->outcome().grasp.contacts.size(), 0u);
   EXPECT_TRUE(w.compareCaption().startsWith("Exemplar on the source ycb_025_mug: pour-water")) << w.compareCaption().toStdString();
   EXPECT_GT(w.compareView()->contactCount(), 0u) << "the exemplar's contacts on the source";
   EXPECT_LT(w.compareView()->mapTo(&w, QPoint(0, 0)).x(), w.sceneView()->mapTo(&w, QPoint(0, 0)).x());
   // Back on the source (an authored grasp from the list), the target and its result sit on the right.
   ASSERT_TRUE(w.showAuthoredGrasp(0));
-  EXPECT_EQ(w.object()->info.name, "ycb_025_mug");
+  EXPECT_EQ(w.session()->object()->info.name, "ycb_025_mug");
   EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug: result #1")) << w.compareCaption().toStdString();
   EXPECT_GT(w.compareView()->mapTo(&w, QPoint(0, 0)).x(), w.sceneView()->mapTo(&w, QPoint(0, 0)).x());
   panel->selectResult(0);
@@ -104,18 +104,18 @@ TEST(PlanningGui, PlanShowAcceptAndCancel) {
   const GraspDatabase d(db);
   const auto rows = d.find("mujoco_mug", "pour-water");
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planReport()->result.grasps[0].outcome.quality.epsilon);
+  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planSession()->report()->result.grasps[0].outcome.quality.epsilon);
   // The database panel finds it; preview puts it back on its object; export writes MoveIt JSON.
   widgets::DatabasePanel* dbPanel = w.databasePanel();
   dbPanel->objectBox()->setCurrentText("mujoco_mug");
   dbPanel->labelBox()->setCurrentText("pour-water");
   ASSERT_EQ(dbPanel->shown().size(), 1u);
-  const Eigen::Isometry3d planned = w.planReport()->result.grasps[0].outcome.grasp.state.wrist;
+  const Eigen::Isometry3d planned = w.planSession()->report()->result.grasps[0].outcome.grasp.state.wrist;
   w.openObject("ycb_025_mug", true);  // somewhere else first
   dbPanel->selectRow(0);
   QTest::mouseClick(dbPanel->previewButton(), Qt::LeftButton);
-  EXPECT_EQ(w.object()->info.name, "mujoco_mug");
-  EXPECT_LT((w.handState().wrist.translation() - planned.translation()).norm(), 1e-9) << "yaw 0: the target's own frame";
+  EXPECT_EQ(w.session()->object()->info.name, "mujoco_mug");
+  EXPECT_LT((w.session()->state().wrist.translation() - planned.translation()).norm(), 1e-9) << "yaw 0: the target's own frame";
   const std::string json = test::tempDir("gui-plan-export") + "/grasp.json";
   ASSERT_TRUE(dbPanel->exportSelected(QString::fromStdString(json))) << dbPanel->errorText().toStdString();
   EXPECT_NE(readFileBytes(json).find("grasp_pose"), std::string::npos);
@@ -147,29 +147,29 @@ TEST(PlanningGui, SearchFindsFittingGraspsThatAreReviewedAndAcceptedLikePlannedO
   ASSERT_TRUE(panel->searchButton()->isEnabled());
   // Cancel stops it and leaves no result.
   QTest::mouseClick(panel->searchButton(), Qt::LeftButton);
-  EXPECT_TRUE(w.planning());
+  EXPECT_TRUE(w.planSession()->running());
   EXPECT_FALSE(panel->searchButton()->isEnabled());
   QTest::mouseClick(panel->cancelButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(60000));
+  ASSERT_TRUE(w.planSession()->waitForJob(60000));
   EXPECT_EQ(panel->summary()->text(), "cancelled");
   QTest::mouseClick(panel->searchButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.waitForPlanning(120000));
-  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
-  const size_t n = w.planReport()->result.grasps.size();
+  ASSERT_TRUE(w.planSession()->waitForJob(120000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
+  const size_t n = w.planSession()->report()->result.grasps.size();
   ASSERT_GE(n, 1u) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->results()->rowCount(), static_cast<int>(n));
   EXPECT_TRUE(panel->summary()->text().startsWith("search:")) << panel->summary()->text().toStdString();
-  for (size_t i = 0; i < n; ++i) EXPECT_TRUE(w.planReport()->checks[i].ok) << i;
+  for (size_t i = 0; i < n; ++i) EXPECT_TRUE(w.planSession()->report()->checks[i].ok) << i;
   panel->selectResult(0);
-  ASSERT_NE(w.object(), nullptr);
-  EXPECT_EQ(w.object()->info.name, "mug_wide");
-  EXPECT_GT(w.outcome().quality.epsilon, 0.0);
+  ASSERT_NE(w.session()->object(), nullptr);
+  EXPECT_EQ(w.session()->object()->info.name, "mug_wide");
+  EXPECT_GT(w.session()->outcome().quality.epsilon, 0.0);
   const std::string db = test::tempDir("gui-search-db") + "/grasps.db";
   w.setDatabasePath(QString::fromStdString(db));
   QTest::mouseClick(panel->acceptButton(), Qt::LeftButton);
   const auto rows = GraspDatabase(db).find("mug_wide", "pour-water");
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planReport()->result.grasps[0].outcome.quality.epsilon);
+  EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planSession()->report()->result.grasps[0].outcome.quality.epsilon);
 }
 
 }  // namespace

@@ -62,8 +62,8 @@ TEST(ReadmeShots, EachMainView) {
   w.show();
   // The full 8100-view map a person would use, with the bundled pour-water exemplar authored.
   test::mugMapWithExemplar(w, "readme", 2.0, 128);
-  ASSERT_NE(w.map(), nullptr);
-  ASSERT_EQ(w.map()->entries.size(), 8100u);
+  ASSERT_NE(w.document()->map(), nullptr);
+  ASSERT_EQ(w.document()->map()->entries.size(), 8100u);
   EXPECT_GT(w.tactilePanel()->activeCells(), 0);
 
   raiseDock(w, "hand");
@@ -81,9 +81,9 @@ TEST(ReadmeShots, EachMainView) {
 
   w.setPlanTarget("mujoco_mug");
   w.startPlanning("mujoco_mug", "pour-water");
-  ASSERT_TRUE(w.waitForPlanning(180000));
-  ASSERT_NE(w.planReport(), nullptr) << w.lastError().toStdString();
-  ASSERT_FALSE(w.planReport()->result.grasps.empty());
+  ASSERT_TRUE(w.planSession()->waitForJob(180000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << w.lastError().toStdString();
+  ASSERT_FALSE(w.planSession()->report()->result.grasps.empty());
   raiseDock(w, "planning");
   const QImage planning = shoot(&w, "app_planning.png");
   EXPECT_GE(static_cast<double>(w.centralWidget()->width()) / w.width(), 0.60) << "the 3-D views have the room";

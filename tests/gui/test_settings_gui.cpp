@@ -51,12 +51,12 @@ TEST(SettingsGui, RecentFilesNewestFirstAndOpenable) {
   QAction* first = menu->actions().front();
   EXPECT_EQ(first->data().toString(), "ycb_025_mug");
   first->trigger();
-  ASSERT_NE(w.object(), nullptr);
-  EXPECT_EQ(w.object()->info.name, "ycb_025_mug");
+  ASSERT_NE(w.session()->object(), nullptr);
+  EXPECT_EQ(w.session()->object()->info.name, "ycb_025_mug");
   // A recent file that has gone says so and leaves the session as it was.
   EXPECT_FALSE(w.openMap("/nonexistent/gone.sgmap", true));
   EXPECT_TRUE(w.lastError().contains("gone.sgmap")) << w.lastError().toStdString();
-  EXPECT_EQ(w.object()->info.name, "ycb_025_mug");
+  EXPECT_EQ(w.session()->object()->info.name, "ycb_025_mug");
 }
 
 TEST(SettingsGui, LayoutTogglesAndDatabaseComeBack) {

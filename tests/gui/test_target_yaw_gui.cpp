@@ -45,26 +45,26 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug turned 90.0° (plan")) << w.compareCaption().toStdString();
 
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
-  ASSERT_TRUE(w.planning());
+  ASSERT_TRUE(w.planSession()->running());
   EXPECT_FALSE(panel->yawBox()->isEnabled()) << "the running plan's target stays as it was turned";
-  ASSERT_TRUE(w.waitForPlanning(300000));
-  ASSERT_NE(w.planReport(), nullptr) << panel->summary()->text().toStdString();
-  ASSERT_FALSE(w.planReport()->result.grasps.empty()) << panel->summary()->text().toStdString();
+  ASSERT_TRUE(w.planSession()->waitForJob(300000));
+  ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
+  ASSERT_FALSE(w.planSession()->report()->result.grasps.empty()) << panel->summary()->text().toStdString();
   EXPECT_TRUE(panel->yawBox()->isEnabled());
   EXPECT_TRUE(panel->summary()->text().contains("on the target turned 90.0°")) << panel->summary()->text().toStdString();
   // The best result, shown on the target turned as the planner posed it, its hand as planned.
   const ObjectModel own = loadObject("mujoco_mug", test::modelsDir());
-  ASSERT_NE(w.object(), nullptr);
-  EXPECT_EQ(w.object()->info.name, "mujoco_mug");
-  EXPECT_EQ(w.object()->contentHash, yawedMesh(own.mesh, 90.0).contentHash()) << "the turned target, not the mug as it stands";
-  const GraspOutcome& best = w.planReport()->result.grasps[0].outcome;
-  EXPECT_TRUE(w.handState().wrist.isApprox(best.grasp.state.wrist, 1e-12));
-  EXPECT_GT(w.outcome().grasp.contacts.size(), 0u) << "the hand touches the turned mug";
+  ASSERT_NE(w.session()->object(), nullptr);
+  EXPECT_EQ(w.session()->object()->info.name, "mujoco_mug");
+  EXPECT_EQ(w.session()->object()->contentHash, yawedMesh(own.mesh, 90.0).contentHash()) << "the turned target, not the mug as it stands";
+  const GraspOutcome& best = w.planSession()->report()->result.grasps[0].outcome;
+  EXPECT_TRUE(w.session()->state().wrist.isApprox(best.grasp.state.wrist, 1e-12));
+  EXPECT_GT(w.session()->outcome().grasp.contacts.size(), 0u) << "the hand touches the turned mug";
   EXPECT_TRUE(w.compareCaption().startsWith("Exemplar on the source ycb_025_mug: pour-water")) << w.compareCaption().toStdString();
   ASSERT_TRUE(w.showAuthoredGrasp(0));  // back on the source: the turned target and its result beside it
   EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug turned 90.0°: result #1")) << w.compareCaption().toStdString();
   ASSERT_TRUE(w.showResult(0));  // shown again, on the turned target
-  EXPECT_EQ(w.object()->contentHash, yawedMesh(own.mesh, 90.0).contentHash());
+  EXPECT_EQ(w.session()->object()->contentHash, yawedMesh(own.mesh, 90.0).contentHash());
   // Not an object of its own to save: the turned mug is a picture of the plan.
   EXPECT_FALSE(w.saveObjectTo(QString::fromStdString(test::tempDir("gui-yaw-save"))));
   EXPECT_TRUE(w.lastError().contains("turned 90.0° as it was planned")) << w.lastError().toStdString();
@@ -80,7 +80,7 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
                                          "--samples", "800", "--iterations", "800", "--robust-candidates", "2", "--db", cliDb});
   ASSERT_EQ(run.code, 0) << run.err;
   const auto cliRows = GraspDatabase(cliDb).find("mujoco_mug", "pour-water");
-  ASSERT_EQ(cliRows.size(), w.planReport()->rows.size()) << "plan --db stores every reported grasp";
+  ASSERT_EQ(cliRows.size(), w.planSession()->report()->rows.size()) << "plan --db stores every reported grasp";
   const DbGrasp* same = nullptr;  // the database lists best first, so the rank is found by content
   for (const DbGrasp& c : cliRows)
     if (test::untimedRecord(c.grasp) == test::untimedRecord(rows[0].grasp)) same = &c;
@@ -99,9 +99,9 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   ASSERT_EQ(dbPanel->shown().size(), 1u);
   dbPanel->selectRow(0);
   QTest::mouseClick(dbPanel->previewButton(), Qt::LeftButton);
-  EXPECT_EQ(w.object()->contentHash, own.contentHash) << "the unturned mug, though the turned one was in the view";
+  EXPECT_EQ(w.session()->object()->contentHash, own.contentHash) << "the unturned mug, though the turned one was in the view";
   const Eigen::Isometry3d back(Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitZ()));
-  EXPECT_TRUE(w.handState().wrist.isApprox(back * best.grasp.state.wrist, 1e-9));
+  EXPECT_TRUE(w.session()->state().wrist.isApprox(back * best.grasp.state.wrist, 1e-9));
 }
 
 }  // namespace

@@ -33,13 +33,13 @@ TEST(ViewSphere3DGui, AClickOnAPointSelectsTheSameEntryAsTheDisk) {
   ASSERT_EQ(sphere->selected(), w.viewSphere()->selected()) << "both start on the authored grasp's entry";
   // Entries spread over the visible side: the authored one, and others the camera faces.
   std::vector<long> entries;
-  for (size_t e = 0; e < w.map()->size(); ++e)
-    if (!w.map()->entries[e].grasps.empty()) entries.push_back(static_cast<long>(e));
+  for (size_t e = 0; e < w.document()->map()->size(); ++e)
+    if (!w.document()->map()->entries[e].grasps.empty()) entries.push_back(static_cast<long>(e));
   ASSERT_EQ(entries.size(), 1u);
   std::vector<long> facing;
-  for (size_t e = 0; e < w.map()->size(); ++e)
+  for (size_t e = 0; e < w.document()->map()->size(); ++e)
     if (!sphere->entryPosition(static_cast<long>(e)).isNull()) facing.push_back(static_cast<long>(e));
-  EXPECT_LT(facing.size(), w.map()->size()) << "the far side is not clickable";
+  EXPECT_LT(facing.size(), w.document()->map()->size()) << "the far side is not clickable";
   for (size_t k = 0; k < 5 && !facing.empty(); ++k) entries.push_back(facing[k * facing.size() / 5]);
   ASSERT_GE(entries.size(), 4u);
   for (const long e : entries) {
@@ -52,7 +52,7 @@ TEST(ViewSphere3DGui, AClickOnAPointSelectsTheSameEntryAsTheDisk) {
     EXPECT_EQ(sphere->selected(), before) << "and the 3-D sphere follows the disk";
   }
   // The authored entry wears its label's colour on both; an empty one is grey.
-  EXPECT_NE(widgets::entryColour(*w.map(), w.map()->entries[static_cast<size_t>(entries[0])]), widgets::kEmptyEntryColour);
+  EXPECT_NE(widgets::entryColour(*w.document()->map(), w.document()->map()->entries[static_cast<size_t>(entries[0])]), widgets::kEmptyEntryColour);
   // A drag orbits the camera and selects nothing.
   const long kept = sphere->selected();
   Eigen::Vector3d eye0, eye1;
@@ -72,10 +72,10 @@ TEST(ViewSphere3DGui, TheHandsMarkerSitsOnTheDirectionItWasPutOn) {
   w.show();
   test::mugMapWithExemplar(w, "sphere3d-hand");
   widgets::ViewSphere3D* sphere = w.viewSphere3d();
-  const long n = static_cast<long>(w.map()->size());
+  const long n = static_cast<long>(w.document()->map()->size());
   for (const long e : {n / 4, n / 2, 3 * n / 4}) {
     w.snapHandToEntry(e);
-    const Eigen::Vector3d centre = w.object()->mesh.bounds().center();  // the source's: the sphere's centre
+    const Eigen::Vector3d centre = w.session()->object()->mesh.bounds().center();  // the source's: the sphere's centre
     const Eigen::Vector3d marker = sphere->handMarker() - centre, point = sphere->pointOf(e) - centre;
     // The hand is aimed at the box centre along the entry's radius: a few degrees of slack for
     // the start pose's contact move, which keeps the direction.

@@ -36,7 +36,7 @@ TEST(WristDragGui, TheApproachArrowMovesTheHand) {
   widgets::SceneView* view = w.sceneView();
   ASSERT_TRUE(view->wristHandlesVisible()) << "shown by default (View > Wrist handles)";
   view->renderToImage();
-  const Eigen::Isometry3d before = w.handState().wrist;
+  const Eigen::Isometry3d before = w.session()->state().wrist;
   const Eigen::Vector3d axis = before.linear().col(2);  // the approach axis
   const Eigen::Vector3d grab = view->wristHandles().grabPoint(Handle::MoveZ);
   const QPoint from = onScreen(view, grab);
@@ -47,12 +47,12 @@ TEST(WristDragGui, TheApproachArrowMovesTheHand) {
   QTest::mousePress(view, Qt::LeftButton, {}, from);
   for (int k = 1; k <= 4; ++k) QTest::mouseMove(view, from + (to - from) * k / 4);
   QTest::mouseRelease(view, Qt::LeftButton, {}, to);
-  const Eigen::Vector3d moved = w.handState().wrist.translation() - before.translation();
+  const Eigen::Vector3d moved = w.session()->state().wrist.translation() - before.translation();
   EXPECT_NEAR(moved.dot(-axis), 0.02, 0.004) << "along the approach axis, backwards";
   EXPECT_LT((moved - moved.dot(axis) * axis).norm(), 1e-6) << "and nowhere else";
-  EXPECT_TRUE(w.handState().wrist.linear().isApprox(before.linear(), 1e-9)) << "not turned";
-  EXPECT_NEAR(w.handPanel()->wrist().translation().z(), w.handState().wrist.translation().z(), 1e-6) << "the fields follow";
-  EXPECT_TRUE(w.outcome().grasp.contacts.empty()) << "pulled back off the mug, the hand touches nothing";
+  EXPECT_TRUE(w.session()->state().wrist.linear().isApprox(before.linear(), 1e-9)) << "not turned";
+  EXPECT_NEAR(w.handPanel()->wrist().translation().z(), w.session()->state().wrist.translation().z(), 1e-6) << "the fields follow";
+  EXPECT_TRUE(w.session()->outcome().grasp.contacts.empty()) << "pulled back off the mug, the hand touches nothing";
 }
 
 }  // namespace
