@@ -77,6 +77,8 @@ TEST(PlanningSettingsGui, TheTargetYawAndTaskComeBackAfterARestart) {
   // Planned on, it opens from its folder.
   ASSERT_TRUE(third.setPlanTarget(panel->target())) << third.lastError().toStdString();
   EXPECT_EQ(third.planSession()->target()->info.name, "my_mug");
+  // A turned yaw left behind would turn the next window of a run of the whole binary.
+  QSettings().clear();
 }
 
 }  // namespace
