@@ -89,7 +89,10 @@ struct PlannerParams {
   int robustLeaders = 2;              // ... the measured grasps moved in each
   int robustMoves = 6;                // ... the moves of each
   double marginBar = 0.5;             // candidates with at least this margin (of the best predicted to fit) ...
-  double robustnessBar = 0.75;        // ... and this robustness rank first
+  // ... and this robustness rank first: about one standard error of a 16-try figure (0.1 at
+  // 0.8) above the 0.75 that an independent check applies, so that what the planner calls solid
+  // is still solid on the check's own draws (docs/method.md, "The planner's bar").
+  double robustnessBar = 0.85;
   // A grasp about to be returned as solid is first re-executed this many more times (its draws
   // continued), so that one lucky on its first tries does not lead: the best of several noisy
   // figures reads high. At most maxConfirmations grasps per plan. 0: none.
