@@ -172,6 +172,8 @@ std::string describeMethod(const ApproachEvalParams& p, double stepDeg) {
   }
   os << ", k = " << p.estimator.k << ", " << (p.estimator.weightedVote ? "weighted" : "paper") << " vote";
   if (p.estimator.gravityPrior) os << ", gravity prior +-" << p.estimator.latToleranceDeg << " deg";
+  if (p.estimator.gravityPrior && p.estimator.knownElevation) os << ", the elevation known";
+  if (p.estimator.joint == JointScore::Relative && !p.extraViews.empty()) os << ", each view's chi-squared relative to its best";
   if (p.noise.on) os << ", sensor noise " << describeSensorNoise(p.noise);
   return os.str();
 }

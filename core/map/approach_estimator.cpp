@@ -9,31 +9,48 @@
 
 namespace semgrasp {
 
+namespace {
+
+// Each view's distances divided by its best over the entries still admitted (JointScore::Relative).
+void scaleToBest(std::vector<double>& d) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const double x : d) best = std::min(best, x);
+  if (!std::isfinite(best)) return;
+  constexpr double kExactMatch = 1e-9;  // a view identical to an entry: the scale of a float feature's rounding
+  for (double& x : d) x /= std::max(best, kExactMatch);
+}
+
+}  // namespace
+
 ApproachEstimate estimateApproach(const AffordanceMap& map, const std::vector<ViewObservation>& views,
                                   const EstimatorParams& params) {
   if (views.empty()) throw InvalidArgument("no view to estimate from");
   float mass = 0;
   for (const float f : views.front().feature) mass += f;
   if (mass <= 0.0f) throw Error("the object is not in view (the depth image holds no object pixel)");
-  std::vector<double> total = distancesToAll(map, views.front().feature);
-  for (size_t v = 1; v < views.size(); ++v) {
-    const std::vector<double> dv = distancesToAll(map, views[v].feature);
-    for (size_t i = 0; i < map.size(); ++i) {
-      const long j = map.shiftedIndex(i, views[v].dLatSteps, views[v].dLonSteps);
-      total[i] = j < 0 ? std::numeric_limits<double>::infinity() : total[i] + dv[static_cast<size_t>(j)];
-    }
-  }
+  const double inf = std::numeric_limits<double>::infinity();
+  // Which entries are candidates: inside the gravity prior's window, and kept on the map by every
+  // motion.
+  std::vector<bool> admitted(map.size(), true);
   if (params.gravityPrior) {
     // A sensor's elevation falls anywhere, and a coarse map's rings may all lie further from it
     // than the tolerance: the nearest ring is then kept, as the elevation's best reading.
-    double nearestRing = std::numeric_limits<double>::infinity();
+    double nearestRing = inf;
     for (const auto& e : map.entries) nearestRing = std::min(nearestRing, std::abs(e.direction.latDeg - params.knownLatDeg));
     const double window = std::max(params.latToleranceDeg, nearestRing) + 1e-9;
-    for (size_t i = 0; i < map.size(); ++i) {
-      if (std::abs(map.entries[i].direction.latDeg - params.knownLatDeg) > window) {
-        total[i] = std::numeric_limits<double>::infinity();
-      }
-    }
+    for (size_t i = 0; i < map.size(); ++i) admitted[i] = std::abs(map.entries[i].direction.latDeg - params.knownLatDeg) <= window;
+  }
+  for (size_t v = 1; v < views.size(); ++v)
+    for (size_t i = 0; i < map.size(); ++i) admitted[i] = admitted[i] && map.shiftedIndex(i, views[v].dLatSteps, views[v].dLonSteps) >= 0;
+  // View v's distance at entry i is to the entry its motion reaches from i.
+  std::vector<double> total(map.size(), 0.0);
+  for (size_t v = 0; v < views.size(); ++v) {
+    const std::vector<double> dv = distancesToAll(map, views[v].feature);
+    std::vector<double> atEntry(map.size(), inf);
+    for (size_t i = 0; i < map.size(); ++i)
+      if (admitted[i]) atEntry[i] = dv[static_cast<size_t>(map.shiftedIndex(i, views[v].dLatSteps, views[v].dLonSteps))];
+    if (params.joint == JointScore::Relative && views.size() > 1) scaleToBest(atEntry);
+    for (size_t i = 0; i < map.size(); ++i) total[i] += atEntry[i];
   }
   ApproachEstimate est;
   est.neighbours = nearestOf(total, params.k);
@@ -41,6 +58,7 @@ ApproachEstimate estimateApproach(const AffordanceMap& map, const std::vector<Vi
   est.chosen = mostAgreedNeighbour(map, est.neighbours, params.weightedVote);
   est.entry = est.neighbours[est.chosen].entry;
   est.direction = map.entries[est.entry].direction;
+  if (params.gravityPrior && params.knownElevation) est.direction.latDeg = params.knownLatDeg;
   return est;
 }
 

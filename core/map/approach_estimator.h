@@ -23,17 +23,33 @@ struct ViewObservation {
   int dLonSteps = 0;
 };
 
+// How the views of a multi-view estimate are scored together at an entry:
+//  - Summed: the sum of each view's chi-squared to the entry its motion reaches;
+//  - Relative: each view's chi-squared first divided by that view's best over the candidates (the
+//    entries the gravity prior admits, and that the motions keep on the map), so that every view
+//    counts as much as the others whatever its own level of mismatch with the source. A view that
+//    the source matches poorly everywhere (a part the source lacks, such as a drill's side
+//    handle, in sight) has large distances to every entry, and summed it would outweigh the views
+//    that do tell the entries apart.
+enum class JointScore { Summed, Relative };
+
 struct EstimatorParams {
   int k = 5;
   bool weightedVote = false;
   bool gravityPrior = false;
   double knownLatDeg = 0;          // with gravityPrior: the camera's elevation the arm reports
   double latToleranceDeg = 4.0;    // with gravityPrior: entries within this of knownLatDeg (or the nearest ring's, if further)
+  // With gravityPrior: the estimate's latitude is knownLatDeg and the map gives only the heading
+  // (the chosen entry's longitude). The window above still lets neighbouring rings match (a
+  // target whose proportions differ from the source's may look most like the source from a ring
+  // or two away), but the elevation itself is known, and the planner takes only the heading.
+  bool knownElevation = false;
+  JointScore joint = JointScore::Summed;
 };
 
 struct ApproachEstimate {
   ViewDirection direction;  // estimated approach direction of the first view (map frame)
-  size_t entry = 0;         // the map entry chosen
+  size_t entry = 0;         // the map entry chosen: its direction is `direction`'s, but for a known elevation
   std::vector<Neighbour> neighbours;
   size_t chosen = 0;        // position of `entry` in `neighbours`
 };

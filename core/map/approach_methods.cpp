@@ -26,6 +26,8 @@ ApproachMethod approachMethod(const std::string& name, double mapStepDeg) {
     p.extraViews = parseExtraViews(name == "orbit" ? kOrbitMotions : kThreeViewMotions, mapStepDeg);
     p.estimator.gravityPrior = true;
     p.estimator.latToleranceDeg = 8.0;
+    p.estimator.knownElevation = true;
+    if (name == "three-views") p.estimator.joint = JointScore::Relative;
     return p;
   }
   std::string known;

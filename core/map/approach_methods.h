@@ -15,9 +15,12 @@ namespace semgrasp {
 //   "gravity"   one view, candidates restricted to the camera's known elevation (+-4 deg)
 //   "multiview+gravity" both
 //   "three-views" the current view and two after orbiting the hand by 120 and 240 degrees about
-//               the vertical (the fewest views that see every side), gravity prior at +-8 deg
+//               the vertical (the fewest views that see every side), gravity prior at +-8 deg, the
+//               elevation known (the map gives the heading), each view's chi-squared relative to its
+//               best (JointScore::Relative)
 //   "orbit"     a full circle: twelve views 30 degrees apart about the vertical, with the gravity
-//               prior at +-8 deg (the most views and the widest prior: the hand explores)
+//               prior at +-8 deg (the most views and the widest prior: the hand explores), the
+//               elevation known
 // Unknown names throw InvalidArgument listing the known ones.
 constexpr const char* kMultiViewMotions = "lon:-60,-30,30,60";
 constexpr const char* kThreeViewMotions = "lon:120,240";

@@ -34,11 +34,17 @@ TEST(ApproachMethods, PresetsAreWhatTheREADMESays) {
   EXPECT_EQ(three.extraViews[1], std::make_pair(0, 120));
   EXPECT_TRUE(three.estimator.gravityPrior);
   EXPECT_DOUBLE_EQ(three.estimator.latToleranceDeg, 8.0);
+  EXPECT_TRUE(three.estimator.knownElevation);
+  EXPECT_EQ(three.estimator.joint, JointScore::Relative);
 
   const ApproachMethod orbit = approachMethod("orbit", 2.0);
   EXPECT_EQ(orbit.extraViews.size(), 11u);  // twelve views, 30 deg apart, around the object
   EXPECT_TRUE(orbit.estimator.gravityPrior);
   EXPECT_DOUBLE_EQ(orbit.estimator.latToleranceDeg, 8.0);
+  EXPECT_TRUE(orbit.estimator.knownElevation);
+  EXPECT_EQ(orbit.estimator.joint, JointScore::Summed);
+  EXPECT_FALSE(both.estimator.knownElevation);  // one view's gravity methods keep the entry's own direction
+  EXPECT_FALSE(approachMethod("gravity", 2.0).estimator.knownElevation);
 
   for (const auto& name : approachMethodNames()) EXPECT_NO_THROW(approachMethod(name, 2.0)) << name;
 }
