@@ -1,4 +1,5 @@
 // semgrasp eval-approach: the paper's Fig. 12 experiment on one source map and one target.
+#include <cmath>
 #include <cstdio>
 
 #include "app/cli/commands.h"
@@ -33,6 +34,10 @@ int run(const Args& args) {
   const int trials = args.integer("trials", 0);
   if (trials < 0) throw InvalidArgument("--trials must be 0 (all directions) or positive");
   params.maxTrials = static_cast<size_t>(trials);
+  params.farSensor.distanceM = args.number("sensor-distance", 0.0);
+  if (!(params.farSensor.distanceM >= 0)) throw InvalidArgument("--sensor-distance must be 0 (the map's camera) or a distance in metres");
+  params.farSensor.pixelsPerRad = args.number("sensor-fx", kKinectPixelsPerRad);
+  if (params.farSensor.distanceM > 0 && params.noise.on) params.noise.distanceM = params.farSensor.distanceM;
   ApproachEvalResult r;
   {
     ProgressBar bar("eval-approach " + target.info.name);
@@ -41,6 +46,9 @@ int run(const Args& args) {
   std::printf("eval-approach: map %s (source %s) -> target %s, yaw %g deg, %s\n", mapPath.c_str(),
               map.meta.objectName.c_str(), target.info.name.c_str(), params.yawDeg,
               describeMethod(params, map.meta.sphere.stepDeg).c_str());
+  if (params.farSensor.distanceM > 0)
+    std::printf("  views as a sensor %g m from the object's centre sees them (%.0f px per radian), read as estimate --depth reads a frame\n",
+                params.farSensor.distanceM, params.farSensor.pixelsPerRad);
   std::printf("  %zu trials: %.1f %% under 10 deg, %.1f %% under 20 deg, mean error %.1f deg\n", r.trials.size(),
               100 * r.within10, 100 * r.within20, r.meanErrorDeg);
   std::printf("  error histogram (10 deg brackets):");
@@ -69,6 +77,8 @@ int run(const Args& args) {
     j["yaw_deg"] = params.yawDeg;
     j["k"] = params.estimator.k;
     j["method"] = describeMethod(params, map.meta.sphere.stepDeg);
+    j["sensor_distance_m"] = params.farSensor.distanceM;
+    if (params.farSensor.distanceM > 0) j["sensor_px_per_rad"] = params.farSensor.pixelsPerRad;
     writeJson(args.str("json"), j);
   }
   return 0;
@@ -80,6 +90,10 @@ SEMGRASP_COMMAND(CommandInfo{
               {"target", "OBJECT", "", "the object viewed", true},
               {"yaw", "DEG", "0", "turn of the target about +z"}} +
       approachOptions() +
+      Options{{"sensor-distance", "M", "0",
+               "view from a sensor this far from the object's centre, read as estimate --depth reads its frame; "
+               "the noise is read there (0: the map's camera)"},
+              Option("sensor-fx", "PX", numberText(std::round(kKinectPixelsPerRad)) + " (a Kinect v1)", "its focal length in pixels").under("sensor-distance")} +
       Options{{"trials", "N", "0", "this many of the map's directions, spread evenly (0: all)"},
               {"plot", "PNG", "", "the error histogram as a bar chart"},
               {"json", "FILE", "", "write the accuracy and the histogram as JSON"},

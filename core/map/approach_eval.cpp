@@ -95,16 +95,28 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
 
   std::vector<Feature> features(views.size());
   std::vector<double> renderMs(views.size()), featureMs(views.size());
+  // A far sensor's elevation is the one its frame gives (toward the points' centre), as estimate --depth reads it.
+  const bool far = params.farSensor.distanceM > 0;
+  std::vector<double> viewLatDeg(views.size());
+  for (size_t v = 0; v < views.size(); ++v) viewLatDeg[v] = views[v].latDeg;
   parallelFor(
       views.size(), threads,
       [&](size_t v, int worker) {
         auto t0 = Clock::now();
         // The noise of view v draws stream v: the same views, the same faults, whatever the threads.
-        const DepthImage img =
-            withSensorNoise(renderView(*renderers[static_cast<size_t>(worker)], posed, views[v], map.meta.camera), params.noise, v);
-        renderMs[v] = msSince(t0);
-        t0 = Clock::now();
-        features[v] = shapeContext(img, map.meta.feature);
+        DepthRenderer& renderer = *renderers[static_cast<size_t>(worker)];
+        if (far) {
+          const FrameView fv = farSensorView(renderer, posed, views[v], params.farSensor, params.noise, v);
+          renderMs[v] = msSince(t0);
+          t0 = Clock::now();
+          features[v] = shapeContextOfPoints(atMapDistance(fv, map.meta.camera), map.meta.feature);
+          viewLatDeg[v] = fv.direction.latDeg;
+        } else {
+          const DepthImage img = withSensorNoise(renderView(renderer, posed, views[v], map.meta.camera), params.noise, v);
+          renderMs[v] = msSince(t0);
+          t0 = Clock::now();
+          features[v] = shapeContext(img, map.meta.feature);
+        }
         featureMs[v] = msSince(t0);
       },
       phase(0));
@@ -124,7 +136,7 @@ ApproachEvalResult evaluateApproach(const AffordanceMap& map, const ObjectModel&
           ms += featureMs[id];  // a real query encodes each of its views
         }
         EstimatorParams ep = params.estimator;
-        ep.knownLatDeg = dirs[i].latDeg;  // turning the object about +z leaves the elevation unchanged
+        ep.knownLatDeg = viewLatDeg[trialViews[i][0]];  // turning the object about +z leaves the elevation unchanged
         const auto t0 = Clock::now();
         const ApproachEstimate est = estimateApproach(map, obs, ep);
         qms[i] = ms + msSince(t0);

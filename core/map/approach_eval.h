@@ -3,6 +3,7 @@
 // each approach direction with a source map, and measure the angular error against the truth.
 #include <vector>
 
+#include "core/map/far_sensor_view.h"
 #include "core/map/map_builder.h"
 #include "core/map/view_estimate.h"
 
@@ -14,6 +15,7 @@ struct ApproachEvalParams : ApproachMethod {
   double yawDeg = 0;  // the target is turned about +z before viewing; truth is in its own frame
   int threads = 0;
   size_t maxTrials = 0;  // 0: every direction of the map's sampling; else about this many (trialSubset)
+  FarSensor farSensor;   // distance 0: every view from the map's own camera; else as that sensor sees it (far_sensor_view.h)
 };
 
 struct ApproachTrial {
