@@ -31,7 +31,7 @@ TEST(FarSensorView, TheCameraHasTheSensorsFocalLengthAndSeesTheWholeObject) {
     EXPECT_LT(std::abs(cam.fx() * c.x() / c.z()), 0.5 * cam.width) << k;
     EXPECT_LT(std::abs(cam.fy() * c.y() / c.z()), 0.5 * cam.height) << k;
   }
-  // A mug some 10 cm across, 1 m from a Kinect, spans about 60 of its 640 pixels, not 128.
+  // A mug some 10 cm across, 1 m from a Kinect, spans fewer pixels than the 128 of the map's views.
   EXPECT_LT(cam.width, 128);
   EXPECT_THROW(farSensorCamera(box, dir, {.distanceM = 0.01}), InvalidArgument);  // inside the mug's box
   EXPECT_THROW(farSensorCamera(box, dir, {.distanceM = 1.0, .pixelsPerRad = 0.0}), InvalidArgument);
