@@ -17,6 +17,9 @@ constexpr double kRefineShiftM = 0.003;  // the first round's steps (sigma)
 constexpr double kRefineTurnRad = 3.0 * M_PI / 180.0;
 constexpr double kRefinePostureRad = 0.1;
 const SmallMove kClimbStep{0.0015, 1.5 * M_PI / 180.0, 0.05};  // the robustness climb's moves (sigma)
+// The climb looks for this many distinct solid grasps, and the confirmations cover this many of
+// the first, however many results are asked for: so the first grasps do not depend on `top`.
+constexpr size_t kSolidWanted = 2;
 
 // The best grasp of each of the strongest families predicted to fit (grasp_family.h), at most
 // `n`, strongest first; when there are fewer families, the next strongest distinct grasps fill up.
@@ -157,7 +160,7 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
   GraspEvalParams gp = p.grasp;
   gp.quality.computeVolume = false;
   const int threads = resolveThreadCount(p.threads);
-  // Enough grasps a robot can count on: p.top distinct ones that meet both bars.
+  // Enough grasps a robot can count on: kSolidWanted distinct ones that meet both bars.
   auto enoughSolid = [&] {
     std::vector<const PlannedGrasp*> solid;
     for (size_t i : measured)
@@ -165,7 +168,7 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
             return nearlySame(S.hand, *k, grasps[i]);
           }))
         solid.push_back(&grasps[i]);
-    return solid.size() >= static_cast<size_t>(std::max(1, p.top));
+    return solid.size() >= kSolidWanted;
   };
   for (int round = 0; round < p.robustRounds && !work.cancelled() && !enoughSolid(); ++round) {
     // Small moves around the leaders, closed; the strongest of their children that fit are measured.
@@ -248,7 +251,7 @@ std::vector<PlannedGrasp> rankByMargin(const GraspWorld& world, const FitPredict
   // re-executed more, then all rank again, until the top is confirmed or the budget spent.
   const int confirmed = p.robustness.tries + p.confirmTries;
   for (int n = 0; p.confirmTries > 0 && n < p.maxConfirmations; ++n) {
-    const size_t shown = std::min(measured.size(), static_cast<size_t>(std::max(1, p.top)));
+    const size_t shown = std::min(measured.size(), kSolidWanted);
     auto next = std::find_if(measured.begin(), measured.begin() + static_cast<std::ptrdiff_t>(shown), [&](size_t i) {
       return solidGrasp(p, distinct[i]) && distinct[i].robustnessTries < confirmed;
     });

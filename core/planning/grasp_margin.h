@@ -23,8 +23,8 @@ void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarI
                      PlanStats& stats, WorkCounter& work);
 
 // The robustness climb, after the refinement: the robustness of the best grasp of each of the
-// strongest families predicted to fit is measured; then, until p.top distinct grasps meet both
-// bars or p.robustRounds rounds have passed, the
+// strongest families predicted to fit is measured; then, until two distinct grasps meet both
+// bars (whatever p.top asks) or p.robustRounds rounds have passed, the
 // p.robustLeaders best of the measured (ranksFirst) are moved a little (kClimbStep) p.robustMoves
 // times each and closed, and the strongest of their children that fit with margin are measured
 // too. The children join `grasps` (chain -2), judged, with their robustness set.
@@ -36,7 +36,7 @@ RobustnessParams plannerRobustness(const PlannerParams& p);
 
 // `ranked`: every kept grasp in ranksBefore order. Drops near-duplicates, sets each grasp's margin,
 // measures the robustness of up to p.robustCandidates of the strongest predicted to fit, and puts
-// those first by their key. Returns the first p.top.
+// those first by their key; the solid among the first two are confirmed. Returns the first p.top.
 std::vector<PlannedGrasp> rankByMargin(const GraspWorld& world, const FitPrediction& fit, const PlannerParams& p,
                                        std::vector<PlannedGrasp> ranked, PlanStats& stats);
 
