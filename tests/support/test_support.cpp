@@ -1,5 +1,7 @@
 #include "tests/support/test_support.h"
 
+#include "core/geometry/view_sphere.h"
+
 #include <unistd.h>
 
 #include <cstdlib>
@@ -58,6 +60,22 @@ ObjectModel boxObject() {
   box.mesh = boxMesh({-0.04, -0.02, 0}, {0.04, 0.02, 0.1});
   box.contentHash = box.mesh.contentHash();
   return box;
+}
+
+AffordanceMap oneHotMap(double stepDeg, double latMaxDeg) {
+  AffordanceMap m;
+  m.meta.sphere.stepDeg = stepDeg;
+  m.meta.sphere.latMaxDeg = latMaxDeg;
+  m.meta.sphere.lonMaxDeg = 360 - stepDeg;
+  const auto dirs = sampleViewSphere(m.meta.sphere);
+  m.meta.feature = {static_cast<int>(dirs.size()), 1, 1};
+  m.features.assign(dirs.size() * dirs.size(), 0.0f);
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    m.entries.push_back({dirs[i], {}});
+    m.features[i * dirs.size() + i] = 1.0f;
+  }
+  m.prepareSearch();
+  return m;
 }
 
 }  // namespace semgrasp::test

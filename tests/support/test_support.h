@@ -5,6 +5,7 @@
 
 #include "core/contact/auto_grasp.h"
 #include "core/hand/hand_model.h"
+#include "core/map/affordance_map.h"
 #include "core/mesh/object_model.h"
 #include "core/mesh/triangle_mesh.h"
 
@@ -30,5 +31,9 @@ TriangleMesh boxMesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
 
 // An object "box" of class "test": an 8 x 4 x 10 cm box standing on z = 0.
 ObjectModel boxObject();
+
+// A map on a sphere of `stepDeg` rings up to `latMaxDeg`, whose features are one-hot at each
+// entry's own index, so feature distances are known exactly.
+AffordanceMap oneHotMap(double stepDeg, double latMaxDeg);
 
 }  // namespace semgrasp::test

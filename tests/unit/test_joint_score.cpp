@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/map/approach_estimator.h"
+#include "tests/support/test_support.h"
 
 namespace semgrasp {
 namespace {
@@ -50,20 +51,9 @@ TEST(JointScore, RelativeLetsTheViewThatTellsEntriesApartCount) {
 
 TEST(JointScore, AKnownElevationIsTheEstimatesLatitude) {
   // Two rings, 0 and 30 deg; the feature matches the lat-30 entry at lon 60 exactly.
-  AffordanceMap m;
-  m.meta.sphere.stepDeg = 30;
-  m.meta.sphere.latMaxDeg = 30;
-  m.meta.sphere.lonMaxDeg = 330;
-  const auto dirs = sampleViewSphere(m.meta.sphere);
-  m.meta.feature = {static_cast<int>(dirs.size()), 1, 1};
-  m.features.assign(dirs.size() * dirs.size(), 0.0f);
-  for (size_t i = 0; i < dirs.size(); ++i) {
-    m.entries.push_back({dirs[i], {}});
-    m.features[i * dirs.size() + i] = 1.0f;
-  }
-  m.prepareSearch();
+  const AffordanceMap m = test::oneHotMap(30, 30);
   const size_t at30_60 = 12 + 2;
-  Feature f(dirs.size(), 0.0f);
+  Feature f(m.size(), 0.0f);
   f[at30_60] = 1.0f;
   EstimatorParams p;
   p.k = 1;

@@ -8,22 +8,8 @@
 namespace semgrasp {
 namespace {
 
-// A map whose features are one-hot at the entry's own index, so distances are known exactly.
-AffordanceMap syntheticMap(double step = 30) {
-  AffordanceMap m;
-  m.meta.sphere.stepDeg = step;
-  m.meta.sphere.latMaxDeg = 60;
-  m.meta.sphere.lonMaxDeg = 360 - step;
-  const auto dirs = sampleViewSphere(m.meta.sphere);
-  m.meta.feature = {static_cast<int>(dirs.size()), 1, 1};
-  m.features.assign(dirs.size() * dirs.size(), 0.0f);
-  for (size_t i = 0; i < dirs.size(); ++i) {
-    m.entries.push_back({dirs[i], {}});
-    m.features[i * dirs.size() + i] = 1.0f;
-  }
-  m.prepareSearch();
-  return m;
-}
+// One-hot features, so distances are known exactly (test_support.h).
+AffordanceMap syntheticMap(double step = 30) { return test::oneHotMap(step, 60); }
 
 TEST(MapQuery, FastDistanceEqualsTheDefinition) {
   ObjectModel box;

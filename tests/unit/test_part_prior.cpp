@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <tuple>
 
 #include "core/geometry/solid_centroid.h"
@@ -62,6 +63,24 @@ Eigen::AlignedBox3d partBox(const std::vector<PartRegion>& parts, const std::str
     if (r.name == name) return r.box;
   ADD_FAILURE() << "no part " << name;
   return {};
+}
+
+using Target = std::tuple<std::string, TriangleMesh, std::vector<PartRegion>>;
+
+// A generated target, then bundled ones, each with its own labelled parts.
+std::vector<Target> withBundled(Target generated, std::initializer_list<const char*> names) {
+  std::vector<Target> out{std::move(generated)};
+  for (const char* name : names) {
+    const ObjectModel t = loadObject(name, test::modelsDir());
+    out.emplace_back(name, t.mesh, t.info.parts);
+  }
+  return out;
+}
+
+// The prior placed on `mesh` turned by `heading` about +z (the parts come back unturned).
+PlacedParts placedTurned(const PartPrior& prior, const TriangleMesh& mesh, double heading) {
+  const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  return placeParts(prior, shapes::transformed(mesh, pose), heading);
 }
 
 }  // namespace
@@ -195,17 +214,12 @@ TEST(PartPrior, ADrillsGripIsKeptInsideItsWaist) {
   tall.batterySize.z() = 0.075;
   tall.bodyBottomZ = 0.165;
   const auto tallDrill = shapes::buildDrill(tall, "drill_tall", "target", "");
-  std::vector<std::tuple<std::string, TriangleMesh, std::vector<PartRegion>>> targets{{"drill_tall", tallDrill.mesh, tallDrill.parts}};
-  for (const char* name : {"drill_compact", "gazebo_cordless_drill"}) {
-    const ObjectModel t = loadObject(name, test::modelsDir());
-    targets.emplace_back(name, t.mesh, t.info.parts);
-  }
-  for (const auto& [name, mesh, parts] : targets) {
+  for (const auto& [name, mesh, parts] :
+       withBundled({"drill_tall", tallDrill.mesh, tallDrill.parts}, {"drill_compact", "gazebo_cordless_drill"})) {
     const Eigen::AlignedBox3d truth = partBox(parts, "grip");
     const Eigen::AlignedBox3d byProportions = mapBox(partBox(s.info.parts, "grip"), prior.bounds, mesh.bounds());
     for (double heading : {0.0, 200.0}) {
-      const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-      const PlacedParts placed = placeParts(prior, shapes::transformed(mesh, pose), heading);
+      const PlacedParts placed = placedTurned(prior, mesh, heading);
       const size_t i = partIndex(placed.parts, "grip");
       const Eigen::AlignedBox3d got = placed.parts[i].box;
       // Within 5 mm of the labelled start (the check's slack), never longer than by proportions.
@@ -262,17 +276,12 @@ TEST(PartPrior, AHandsetsGripIsKeptInsideItsWaist) {
   longGrip.ear.radius = longGrip.mouth.radius = 0.032;
   longGrip.gripHalfThickness = 0.009;
   const auto generated = shapes::buildPhone(longGrip, "phone_long", "target", "");
-  std::vector<std::tuple<std::string, TriangleMesh, std::vector<PartRegion>>> targets{{"phone_long", generated.mesh, generated.parts}};
-  for (const char* name : {"phone_fat_short", "phone_thin_grip"}) {
-    const ObjectModel t = loadObject(name, test::modelsDir());
-    targets.emplace_back(name, t.mesh, t.info.parts);
-  }
-  for (const auto& [name, mesh, parts] : targets) {
+  for (const auto& [name, mesh, parts] :
+       withBundled({"phone_long", generated.mesh, generated.parts}, {"phone_fat_short", "phone_thin_grip"})) {
     const Eigen::AlignedBox3d truth = partBox(parts, "grip");
     const Eigen::AlignedBox3d byProportions = mapBox(partBox(s.info.parts, "grip"), prior.bounds, mesh.bounds());
     for (double heading : {0.0, 200.0}) {
-      const Eigen::Isometry3d pose(Eigen::AngleAxisd(heading * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-      const PlacedParts placed = placeParts(prior, shapes::transformed(mesh, pose), heading);
+      const PlacedParts placed = placedTurned(prior, mesh, heading);
       const Eigen::AlignedBox3d got = partBox(placed.parts, "grip");
       EXPECT_LE(got.max().x(), truth.max().x() + 0.003) << name << " at " << heading;
       EXPECT_GE(got.min().x(), truth.min().x() - 0.003) << name << " at " << heading;
