@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kSlabs = 160;  // 1.6 mm slabs on a 25 cm drill, 1.3 mm on a 21 cm handset
 
-// Height where the width crosses `level` between the centres of slab `in` (inside the waist) and
+// Where (along the cut) the width crosses `level` between the centres of slab `in` (inside the waist) and
 // slab `out` (beyond it).
 double crossing(const SectionProfile& p, size_t in, size_t out, double level) {
   const double wi = p.widths[in], wo = p.widths[out];
@@ -36,7 +36,7 @@ SectionProfile sectionProfile(const TriangleMesh& mesh, const Eigen::Isometry3d&
     sMax = std::max(sMax, v[i][s]);
   }
   if (!(sMax > sMin)) return p;
-  p.bottom = sMin;
+  p.start = sMin;
   p.slab = (sMax - sMin) / slabs;
   const auto n = static_cast<size_t>(slabs);
   std::vector<Eigen::Vector3d> lo(n, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));

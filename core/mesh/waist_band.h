@@ -28,9 +28,9 @@ struct SectionCut {
 };
 
 struct SectionProfile {
-  double bottom = 0.0, slab = 0.0;  // the first slab's start along `along` and every slab's length, metres
+  double start = 0.0, slab = 0.0;  // where the first slab begins along `along`, and every slab's length, metres
   std::vector<double> widths;       // per slab: the section's measure (0: no surface there)
-  double centre(size_t i) const { return bottom + (static_cast<double>(i) + 0.5) * slab; }
+  double centre(size_t i) const { return start + (static_cast<double>(i) + 0.5) * slab; }
 };
 
 // The section of the surface (each vertex taken as `frame * v`) in `slabs` equal slabs from its
