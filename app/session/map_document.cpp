@@ -23,9 +23,12 @@ MapDocument::MapDocument(QObject* parent) : QObject(parent), undo_(new QUndoStac
   connect(undo_, &QUndoStack::cleanChanged, this, &MapDocument::modifiedChanged);
   autosave_->setSingleShot(true);
   autosave_->setInterval(3000);  // a few seconds after the last edit
-  connect(autosave_, &QTimer::timeout, this, [this] {
-    QString why;
-    if (!writeAutosave(&why)) emit autosaveFailed(why);
+  connect(autosave_, &QTimer::timeout, this, [this] { writeAutosave(); });
+  // Timed once the stack has moved: inside an edit's redo the stack is still clean, so the first
+  // edit after an open or a save would otherwise never be autosaved.
+  connect(undo_, &QUndoStack::indexChanged, this, [this] {
+    if (modified()) autosave_->start();
+    else autosave_->stop();
   });
 }
 
@@ -126,7 +129,9 @@ bool MapDocument::writeAutosave(QString* error) {
   try {
     saveMap(*map_, autosavePath(path_).toStdString());
   } catch (const std::exception& e) {
-    *error = QString::fromStdString(e.what());
+    const QString why = QString::fromStdString(e.what());
+    if (error) *error = why;
+    emit autosaveFailed(why);
     return false;
   }
   return true;
@@ -238,9 +243,6 @@ bool MapDocument::adoptBuilt(MapSource current, QString* error) {
   return true;
 }
 
-void MapDocument::edited() {
-  emit changed();
-  if (modified()) autosave_->start();
-}
+void MapDocument::edited() { emit changed(); }
 
 }  // namespace semgrasp::app

@@ -60,7 +60,10 @@ class MapDocument : public QObject {
   // state and the autosave go. False with `error` set when it cannot be written.
   bool save(QString* error);
   bool saveAs(const QString& path, QString* error);
-  bool writeAutosave(QString* error);  // now; a new map has no file to sit beside, so none
+  // The autosave now (it is also written a few seconds after each edit), atomically as save() is;
+  // a new map has no file to sit beside, so none. A failure is said by autosaveFailed too, however
+  // it was asked for, so a window shows every one the same way.
+  bool writeAutosave(QString* error = nullptr);
 
   // Undoable edits of the grasps (each emits changed()).
   void addGrasp(size_t entry, StoredGrasp grasp);
