@@ -74,7 +74,7 @@ int startFromCommandLine(MainWindow& window, const CommandLine& line) {
   // The box a person would turn: it turns the target beside the source and the plan's target.
   if (line.yawDeg) window.planningPanel()->setYawDeg(*line.yawDeg);
   window.show();
-  if (line.closeHand) window.closeHand();
+  if (line.closeHand) window.session()->close();  // the window says what closed in the status bar
   if (!line.task.isEmpty()) window.startPlanning(line.target, line.task);
   return 0;
 }

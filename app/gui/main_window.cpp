@@ -111,20 +111,13 @@ void MainWindow::showOutcome() {
   const GraspSession& s = *session_;
   scene_->setHandState(s.state());
   scene_->setContacts(s.world() ? s.outcome().grasp.contacts : std::vector<Contact>{}, s.params().friction);
+  if (s.closed()) statusBar()->showMessage(s.closedSummary());  // after Close (the panel's or --close)
   if (s.world()) tactile_->setReadings(s.outcome().tactile);
   handPanel_->setDofs(hand_->dofsOf(s.state()));
   handPanel_->setWrist(s.state().wrist);
   sphere3d_->setHandApproach(s.state().wrist.linear().col(2));  // the wrist's z is the approach axis
   const GraspQuality& q = s.outcome().quality;
   handPanel_->setQuality(q.epsilon, q.volume, QString::fromStdString(q.reason));
-}
-
-void MainWindow::closeHand() {
-  if (!session_->world()) return;
-  session_->close();
-  statusBar()->showMessage(QString("closed: %1 contacts, epsilon %2")
-                               .arg(session_->outcome().grasp.contacts.size())
-                               .arg(session_->outcome().quality.epsilon, 0, 'f', 4));
 }
 
 bool MainWindow::saveScreenshot(const QString& path) { return savePng(grab().toImage(), path); }
@@ -161,7 +154,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to " + name + "?",
                                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Save && doc_->path().isEmpty()) chooseSaveMapAs();
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && (doc_->path().isEmpty() || !saveMapFile()))) {
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && (doc_->path().isEmpty() || !doc_->save(&lastError_)))) {
       event->ignore();
       return;
     }

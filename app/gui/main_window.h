@@ -76,13 +76,12 @@ class MainWindow : public QMainWindow {
   bool saveObjectTo(const QString& modelsDir);  // as modelsDir/objects/<name>/object.json
   // The person's own object's part regions (kept when it is saved); bundled objects refuse.
   bool setObjectParts(const std::vector<PartRegion>& parts);
-  void closeHand();  // auto-grasp from the current state, said in the status bar
 
   // The map (main_window_authoring.cpp) and its file. If an autosave newer than the map exists, it
   // is loaded instead when `recover` (a person is asked unless quiet). Same error rules as openObject.
+  // Saving and the autosave are the document's (MapDocument::save, writeAutosave), closing the hand
+  // the session's (GraspSession::close): the window shows what they say.
   bool openMap(const QString& path, bool quiet = false, bool recover = false);
-  bool saveMapFile();  // atomically over the map's file; clears the modified state and the autosave
-  void writeAutosave();  // now (it also runs a few seconds after each edit)
   // Authors the closed grasp under `label`. False (with lastError) if there is no closed grasp,
   // no map, or the grasp fails its checks; the map is then unchanged.
   bool authorCurrentGrasp(const QString& label);

@@ -69,12 +69,6 @@ void MainWindow::snapHandToEntry(long entry) {
   session_->placeOn(doc_->map()->entries[static_cast<size_t>(entry)].direction);
 }
 
-bool MainWindow::saveMapFile() {
-  if (!doc_->save(&lastError_)) return false;
-  updateTitle();
-  return true;
-}
-
 bool MainWindow::authorCurrentGrasp(const QString& label) {
   const std::optional<size_t> entry = doc_->authorClosedGrasp(*session_, label.toStdString(), &lastError_);
   if (entry) selectEntry(static_cast<long>(*entry));  // where it went: its depth view and feature
@@ -102,11 +96,6 @@ void MainWindow::mapChanged() {
   grasps_->setGrasps(rows);
   refreshMapViews();
   updateTitle();
-}
-
-void MainWindow::writeAutosave() {
-  QString why;
-  if (!doc_->writeAutosave(&why)) statusBar()->showMessage("autosave failed: " + why);
 }
 
 void MainWindow::chooseMap() {

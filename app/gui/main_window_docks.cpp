@@ -173,7 +173,7 @@ void MainWindow::connectDocks() {
     s.wrist = wrist;
     session_->setState(s);
   });
-  connect(handPanel_, &widgets::HandPanel::closeRequested, this, &MainWindow::closeHand);
+  connect(handPanel_, &widgets::HandPanel::closeRequested, session_, &GraspSession::close);
   connect(handPanel_, &widgets::HandPanel::openRequested, session_, &GraspSession::open);
 }
 

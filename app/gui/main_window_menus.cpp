@@ -19,8 +19,8 @@ void MainWindow::buildMenus() {
   recentMenu_ = file->addMenu("Open &recent");
   file->addAction("&Save map", QKeySequence::Save, this, [this] {
     if (doc_->path().isEmpty()) chooseSaveMapAs();
-    else if (!saveMapFile()) QMessageBox::warning(this, "Save map", lastError_);
-  });
+    else if (!doc_->save(&lastError_)) QMessageBox::warning(this, "Save map", lastError_);
+  })->setObjectName("saveMap");
   file->addAction("Save map &as…", QKeySequence::SaveAs, this, &MainWindow::chooseSaveMapAs);
   file->addAction("Save &screenshot…", QKeySequence("Ctrl+Shift+S"), this, [this] { choosePicture(false); });
   file->addAction("Save the 3-D &view as a picture…", QKeySequence("Ctrl+Shift+V"), this, [this] { choosePicture(true); });

@@ -60,8 +60,8 @@ void GraspSession::placeOn(const ViewDirection& dir) {
                                      0.5e-3));
 }
 
-void GraspSession::close() {
-  if (!world_) return;
+bool GraspSession::close() {
+  if (!world_) return false;
   beforeClose_ = state_;
   outcome_ = closeAndEvaluate(*world_, state_, params_);
   state_ = outcome_.grasp.state;
@@ -71,6 +71,12 @@ void GraspSession::close() {
   closed_ = true;
   emit changed();
   emit volumeReady();
+  return true;
+}
+
+QString GraspSession::closedSummary() const {
+  if (!closed_) return {};
+  return QString("closed: %1 contacts, epsilon %2").arg(outcome_.grasp.contacts.size()).arg(outcome_.quality.epsilon, 0, 'f', 4);
 }
 
 void GraspSession::open() { setState(beforeClose_); }

@@ -3,6 +3,7 @@
 // state and its outcome (contacts, tactile readings, epsilon at once and the volume a moment later,
 // off the caller's thread). The main window shows it; tests drive it alone.
 #include <QObject>
+#include <QString>
 #include <memory>
 
 #include "app/session/worker_job.h"
@@ -33,6 +34,7 @@ class GraspSession : public QObject {
   const GraspOutcome& outcome() const { return outcome_; }
   const GraspEvalParams& params() const { return params_; }
   bool closed() const { return closed_; }  // outcome() is a closed grasp: closed, not moved since
+  QString closedSummary() const;  // "closed: 3 contacts, epsilon 0.1234"; empty unless closed()
   bool volumePending() const { return volumePending_; }  // the current state's volume is not in outcome() yet
 
   // The object the hand works on, its hand placed as `semgrasp grasp --approach 20,180 --roll 90`.
@@ -44,7 +46,7 @@ class GraspSession : public QObject {
   void setState(const HandState& state);     // moves the hand and judges it as it stands
   void setPregrasp(const HandState& state);  // as setState, and the state open() returns to
   void placeOn(const ViewDirection& dir);    // fingers open, palm from `dir`, moved in to contact
-  void close();                              // auto-grasp from the current state
+  bool close();                              // auto-grasp from the current state; false without an object
   void open();                               // back to beforeClose()
 
  signals:

@@ -98,9 +98,10 @@ std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, doub
       wristOnViewSphere(*barrett(), w.session()->object()->mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
   approachToContact(world, s, 0.3, 0.5e-3, nullptr);
   w.session()->setState(s);
-  w.closeHand();
+  w.session()->close();
   EXPECT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();
-  EXPECT_TRUE(w.saveMapFile());
+  QString why;
+  EXPECT_TRUE(w.document()->save(&why)) << why.toStdString();
   return path;
 }
 

@@ -3,8 +3,10 @@
 // recover unsaved edits from the autosave.
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QComboBox>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
@@ -62,8 +64,9 @@ TEST(Authoring, SaveUndoRenameDeleteAndReload) {
     EXPECT_FALSE(w.authorCurrentGrasp("pour-water")) << "nothing is closed yet";
     EXPECT_TRUE(w.lastError().contains("close the hand")) << w.lastError().toStdString();
     w.session()->setState(sideWrap(*w.session()->object()));
-    w.closeHand();
+    w.session()->close();
     ASSERT_GT(w.session()->outcome().quality.epsilon, 0.0);
+    EXPECT_EQ(w.statusBar()->currentMessage(), w.session()->closedSummary()) << "the window says what closed";
     QTest::mouseClick(list->addButton(), Qt::LeftButton);  // "Save grasp as" pour-water
     ASSERT_EQ(list->table()->rowCount(), 1);
     EXPECT_EQ(list->table()->item(0, 2)->text(), "pour-water");
@@ -85,8 +88,8 @@ TEST(Authoring, SaveUndoRenameDeleteAndReload) {
     EXPECT_EQ(list->table()->rowCount(), 0);
     w.document()->undoStack()->undo();  // the delete
     ASSERT_EQ(list->table()->rowCount(), 1);
-    ASSERT_TRUE(w.saveMapFile()) << w.lastError().toStdString();
-    EXPECT_FALSE(w.document()->modified());
+    w.findChild<QAction*>("saveMap")->trigger();  // File > Save map
+    EXPECT_FALSE(w.document()->modified()) << w.lastError().toStdString();
     EXPECT_FALSE(w.windowTitle().endsWith("*"));
   }
   // The saved file holds the renamed grasp, with the label inside its record too.
@@ -113,9 +116,9 @@ TEST(Authoring, UnsavedEditsAreRecoveredFromTheAutosave) {
     w.show();
     ASSERT_TRUE(w.openMap(QString::fromStdString(path), true));
     w.session()->setState(sideWrap(*w.session()->object()));
-    w.closeHand();
+    w.session()->close();
     ASSERT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();
-    w.writeAutosave();
+    ASSERT_TRUE(w.document()->writeAutosave());
     // The window goes away without saving, as in a crash.
   }
   ASSERT_TRUE(std::filesystem::exists(app::MapDocument::autosavePath(QString::fromStdString(path)).toStdString()));
@@ -130,7 +133,8 @@ TEST(Authoring, UnsavedEditsAreRecoveredFromTheAutosave) {
   ASSERT_TRUE(w.openMap(QString::fromStdString(path), true, /*recover=*/true));
   EXPECT_EQ(w.graspList()->table()->rowCount(), 1) << "the unsaved grasp is back";
   EXPECT_TRUE(w.document()->modified()) << "and still to be saved";
-  ASSERT_TRUE(w.saveMapFile());
+  QString why;
+  ASSERT_TRUE(w.document()->save(&why)) << why.toStdString();
   EXPECT_FALSE(std::filesystem::exists(app::MapDocument::autosavePath(QString::fromStdString(path)).toStdString()));
 }
 

@@ -46,8 +46,9 @@ TEST(MapBuildGui, BuildsInTheBackgroundAndSavesAs) {
   EXPECT_FALSE(w.viewSphere()->entryPosition(static_cast<long>(w.document()->map()->entries.size()) - 1).isNull()) << "the browser shows the new map";
   EXPECT_TRUE(w.document()->modified()) << "a new map is not on disk yet";
   EXPECT_TRUE(w.windowTitle().contains("new map *")) << w.windowTitle().toStdString();
-  EXPECT_FALSE(w.saveMapFile()) << "no file to save over";
-  EXPECT_TRUE(w.lastError().contains("Save map as")) << w.lastError().toStdString();
+  QString why;
+  EXPECT_FALSE(w.document()->save(&why)) << "no file to save over";
+  EXPECT_TRUE(why.contains("Save map as")) << why.toStdString();
   const QString path = QString::fromStdString(test::tempDir("gui-mapbuild") + "/mug6.sgmap");
   QString saveError;
   ASSERT_TRUE(w.document()->saveAs(path, &saveError)) << saveError.toStdString();

@@ -37,7 +37,8 @@ TEST(PlanningSettingsGui, TheTargetYawAndTaskComeBackAfterARestart) {
     map = test::mugMapWithExemplar(w, "planning-settings");
     // A second label, so the task remembered is not merely the only one offered.
     ASSERT_TRUE(w.authorCurrentGrasp("side-grip")) << w.lastError().toStdString();
-    ASSERT_TRUE(w.saveMapFile());
+    QString why;
+    ASSERT_TRUE(w.document()->save(&why)) << why.toStdString();
     widgets::PlanningPanel* panel = w.planningPanel();
     ASSERT_EQ(panel->taskBox()->count(), 2);
     ASSERT_EQ(panel->taskBox()->itemText(0), "pour-water") << "the remembered task is the other one";
