@@ -174,8 +174,6 @@ void SceneView::setContacts(const std::vector<Contact>& contacts, double mu) {
   if (impl_->contacts) renderer()->RemoveActor(impl_->contacts);
   impl_->contacts = nullptr;
   contactCount_ = contacts.size();
-  // A grasp is what the person looks at now: the handles over it go quiet, so it shows through.
-  impl_->handles->setQuiet(!contacts.empty());
   if (contacts.empty()) {
     requestRender();
     return;
@@ -300,6 +298,13 @@ void SceneView::resizeGL(int w, int h) {
 void SceneView::setWristHandlesVisible(bool visible) {
   impl_->handlesWanted = visible;
   updateWristHandlesVisibility();
+}
+
+void SceneView::setGraspShown(bool shown) {
+  if (shown == impl_->handles->quiet()) return;
+  // A grasp is what the person looks at: the handles over it go quiet, so it shows through.
+  impl_->handles->setQuiet(shown);
+  requestRender();
 }
 
 bool SceneView::wristHandlesVisible() const { return impl_->handles->visible(); }

@@ -48,11 +48,14 @@ class SceneView : public VtkGlWidget {
   // palm); rings turn it about those axes through the wrist origin. Shift snaps to 5 mm or 5
   // degrees; Escape during a drag puts the wrist back. A left press off the handles turns the
   // camera as usual. The view never moves the hand itself: its owner answers wristDragged with
-  // setHandState. The handles are sized from the object (arrows 3 to 6 cm). While contacts are
-  // shown (a closed grasp) they are quiet (WristHandles::setQuiet): translucent but the hovered
+  // setHandState. The handles are sized from the object (arrows 3 to 6 cm). While a grasp is
+  // shown (setGraspShown) they are quiet (WristHandles::setQuiet): translucent but the hovered
   // one, so they do not hide the grasp. The view only draws them: widgets/scene_interaction.h
   // decides what the mouse and keys mean.
   void setWristHandlesVisible(bool visible);
+  // Whether the hand shows a grasp to look at (its owner knows: a hand touching the object while
+  // it is posed shows contacts too, and is not one).
+  void setGraspShown(bool shown);
   bool wristHandlesVisible() const;
   const WristHandles& wristHandles() const;  // pose, picking and grab points (tests, tooltips)
 

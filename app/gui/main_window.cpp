@@ -111,6 +111,7 @@ void MainWindow::showOutcome() {
   const GraspSession& s = *session_;
   scene_->setHandState(s.state());
   scene_->setContacts(s.world() ? s.outcome().grasp.contacts : std::vector<Contact>{}, s.params().friction);
+  scene_->setGraspShown(s.showsGrasp());
   if (s.closed()) statusBar()->showMessage(s.closedSummary());  // after Close (the panel's or --close)
   if (s.world()) tactile_->setReadings(s.outcome().tactile);
   handPanel_->setDofs(hand_->dofsOf(s.state()));

@@ -112,7 +112,7 @@ bool MainWindow::showAuthoredGrasp(int row) {
   try {
     const HandState s = doc_->graspState(static_cast<size_t>(r.entry), static_cast<size_t>(r.index), *hand_);
     if (!sameObject(session_->object(), doc_->source().get())) session_->setObject(doc_->source(), doc_->sourceWorld());
-    session_->setPregrasp(s);
+    session_->showGrasp(s);
     scene_->fitView();
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());

@@ -134,7 +134,7 @@ bool MainWindow::showResult(int rank) {
   // mesh has no name to find it by.
   if (!sameObject(session_->object(), &target)) session_->setObject(plans_->resultPosedTarget());
   const GraspOutcome& g = plans_->report()->result.grasps[static_cast<size_t>(rank)].outcome;  // on the posed target
-  session_->setPregrasp(g.grasp.state);
+  session_->showGrasp(g.grasp.state);
   updateCompare();
   scene_->fitView();
   statusBar()->showMessage(QString("result #%1 on %2%3: epsilon %4, task %5")
@@ -164,7 +164,7 @@ bool MainWindow::previewGrasp(const DbGrasp& g) {
       if (std::shared_ptr<const ObjectModel> held = plans_->heldObject(g.object, g.objectHash)) session_->setObject(std::move(held));
       else if (!openObject(QString::fromStdString(g.object), true)) return false;
     }
-    session_->setPregrasp(s);
+    session_->showGrasp(s);
     scene_->fitView();
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());  // names the grasp and the database

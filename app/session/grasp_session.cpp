@@ -43,12 +43,20 @@ void GraspSession::setParts(const std::vector<PartRegion>& parts) {
 void GraspSession::setState(const HandState& state) {
   state_ = state;
   closed_ = false;
+  graspShown_ = false;
   judge();
 }
 
 void GraspSession::setPregrasp(const HandState& state) {
   beforeClose_ = state;
   setState(state);
+}
+
+void GraspSession::showGrasp(const HandState& state) {
+  beforeClose_ = state_ = state;
+  closed_ = false;
+  graspShown_ = true;  // before judge(): whoever answers changed() sees a grasp shown
+  judge();
 }
 
 void GraspSession::placeOn(const ViewDirection& dir) {

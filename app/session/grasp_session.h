@@ -34,6 +34,10 @@ class GraspSession : public QObject {
   const GraspOutcome& outcome() const { return outcome_; }
   const GraspEvalParams& params() const { return params_; }
   bool closed() const { return closed_; }  // outcome() is a closed grasp: closed, not moved since
+  // A grasp is what the person looks at: one just closed, or one put back by showGrasp (a plan
+  // result, an authored or a stored grasp), the hand not moved since. A hand that merely touches
+  // the object is not one.
+  bool showsGrasp() const { return closed_ || graspShown_; }
   QString closedSummary() const;  // "closed: 3 contacts, epsilon 0.1234"; empty unless closed()
   bool volumePending() const { return volumePending_; }  // the current state's volume is not in outcome() yet
 
@@ -45,6 +49,7 @@ class GraspSession : public QObject {
   void setParts(const std::vector<PartRegion>& parts);
   void setState(const HandState& state);     // moves the hand and judges it as it stands
   void setPregrasp(const HandState& state);  // as setState, and the state open() returns to
+  void showGrasp(const HandState& state);    // as setPregrasp, and showsGrasp() until the hand moves
   void placeOn(const ViewDirection& dir);    // fingers open, palm from `dir`, moved in to contact
   bool close();                              // auto-grasp from the current state; false without an object
   void open();                               // back to beforeClose()
@@ -67,6 +72,7 @@ class GraspSession : public QObject {
   GraspOutcome outcome_;
   GraspEvalParams params_;
   bool closed_ = false;
+  bool graspShown_ = false;  // by showGrasp, until the next move
   // One volume at a time, and only the newest request waits: the hand moves faster than qhull.
   struct VolumeRequest {
     std::shared_ptr<const GraspWorld> world;

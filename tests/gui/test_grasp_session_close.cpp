@@ -1,4 +1,5 @@
-// What GraspSession says of a close, without a window: the window's status bar only shows it.
+// What GraspSession says of a close and of the grasp it shows, without a window: the window's
+// status bar and its quiet wrist handles only draw these.
 #include <QSignalSpy>
 #include <gtest/gtest.h>
 
@@ -38,6 +39,38 @@ TEST(GraspSessionClose, TheSummarySaysTheContactsAndEpsilonOfTheClosedGrasp) {
   EXPECT_EQ(s.closedSummary(), QString("closed: %1 contacts, epsilon %2").arg(o.grasp.contacts.size()).arg(o.quality.epsilon, 0, 'f', 4));
   s.setState(s.state());  // the same pose, now the person's: no longer the close
   EXPECT_TRUE(s.closedSummary().isEmpty());
+}
+
+// The wrist handles go quiet over a grasp to look at; a hand that touches the object while it is
+// posed has contacts too, and is not one.
+TEST(GraspSessionClose, AGraspIsShownWhenClosedOrPutBackNotWhenTheHandMerelyTouches) {
+  app::GraspSession s(test::barrett());
+  s.setObject(loadObject("ycb_025_mug", test::modelsDir()));
+  EXPECT_FALSE(s.showsGrasp()) << "the start pose";
+  closeSideWrap(s);
+  EXPECT_TRUE(s.showsGrasp()) << "just closed";
+  const HandState grasp = s.state();
+
+  s.setState(grasp);  // as a slider or a wrist drag answers: the fingers still on the mug
+  ASSERT_GT(s.outcome().grasp.contacts.size(), 0u) << "the hand touches the mug";
+  EXPECT_FALSE(s.showsGrasp()) << "touching is not a grasp shown";
+
+  // Put back as a plan result or a stored grasp is: shown already when changed() is emitted.
+  bool shownWhenChanged = false;
+  QObject::connect(&s, &app::GraspSession::changed, [&] { shownWhenChanged = s.showsGrasp(); });
+  s.showGrasp(grasp);
+  EXPECT_TRUE(shownWhenChanged);
+  EXPECT_TRUE(s.showsGrasp());
+  EXPECT_FALSE(s.closed()) << "shown, not closed here: it cannot be authored as a new close";
+  EXPECT_TRUE(s.beforeClose().wrist.isApprox(grasp.wrist, 1e-12)) << "Open comes back to it, as after setPregrasp";
+
+  HandState moved = grasp;
+  moved.wrist.translation().z() += 0.0005;
+  s.setState(moved);
+  EXPECT_FALSE(s.showsGrasp()) << "moved: the person's hand now";
+  s.showGrasp(grasp);
+  s.open();
+  EXPECT_FALSE(s.showsGrasp()) << "opened";
 }
 
 }  // namespace
