@@ -1,21 +1,26 @@
 // semgrasp-app's command line (app/gui/command_line.h) on a real window: --yaw DEG turns the
 // planning panel's yaw before --plan plans, so the plan is made on the target turned so, as
-// `semgrasp plan --yaw` is; a --yaw that is no number, or --plan without --target, is refused
-// before any window opens; and --help lists --yaw.
+// `semgrasp plan --yaw` is; a folder or a bare mesh given with --target is planned and accepted;
+// a --yaw that is no number, or --plan without --target, is refused before any window opens; and
+// --help lists --yaw.
 #include <gtest/gtest.h>
 
 #include <QCommandLineParser>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QSettings>
 #include <QTest>
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 #include "app/gui/command_line.h"
 #include "app/gui/main_window.h"
 #include "core/common/atomic_file.h"
+#include "core/database/grasp_database.h"
 #include "core/planning/plan_report.h"
 #include "tests/gui/gui_support.h"
 #include "tests/gui/keep_dri_driver.h"
@@ -64,6 +69,45 @@ TEST(CommandLineGui, YawTurnsThePanelsTargetBeforeThePlan) {
   ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
   EXPECT_EQ(w.planSession()->resultYawDeg(), 90.0) << "planned on the turned target";
   EXPECT_TRUE(panel->summary()->text().contains("on the target turned 90.0°")) << panel->summary()->text().toStdString();
+}
+
+// semgrasp-app MAP --target PATH --plan pour-water, then Accept clicked: a folder and a bare mesh
+// given on the command line are planned, result #1 is shown on the very object, and it goes into
+// the database under the target's own name.
+TEST(CommandLineGui, AFolderAndABareMeshGivenWithTargetArePlannedAndAccepted) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  QSettings().clear();
+  std::string map;
+  {
+    app::MainWindow source(barrett());
+    map = test::mugMapWithExemplar(source, "cli-accept");
+  }
+  const std::string dir = test::tempDir("gui-cli-accept");
+  const std::vector<std::pair<std::string, std::string>> targets = {{test::folderMugTarget(dir), "my_mug"},
+                                                                    {test::bareMugScan(dir), "my_scan"}};
+  for (const auto& [path, name] : targets) {
+    SCOPED_TRACE(path);
+    app::CommandLine line;
+    QString error;
+    ASSERT_TRUE(parse({QString::fromStdString(map), "--target", QString::fromStdString(path), "--plan", "pour-water"}, &line, &error))
+        << error.toStdString();
+    app::MainWindow w(barrett());
+    w.planSession()->setPlannerParams(test::quickPlan());
+    const std::string db = dir + "/" + name + ".db";
+    w.setDatabasePath(QString::fromStdString(db));
+    ASSERT_EQ(app::startFromCommandLine(w, line), 0) << w.lastError().toStdString();
+    ASSERT_TRUE(w.planSession()->running()) << "--plan started it";
+    ASSERT_TRUE(w.planSession()->waitForJob(300000));
+    widgets::PlanningPanel* panel = w.planningPanel();
+    ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
+    ASSERT_EQ(panel->selectedResult(), 0) << "the best result is shown: " << panel->summary()->text().toStdString();
+    ASSERT_NE(w.session()->object(), nullptr);
+    EXPECT_EQ(w.session()->object()->info.name, name) << "shown on the target itself";
+    QTest::mouseClick(panel->acceptButton(), Qt::LeftButton);
+    const auto rows = GraspDatabase(db).find(name, "pour-water");
+    ASSERT_EQ(rows.size(), 1u) << w.lastError().toStdString();
+    EXPECT_DOUBLE_EQ(rows[0].epsilon, w.planSession()->report()->result.grasps[0].outcome.quality.epsilon);
+  }
 }
 
 TEST(CommandLineGui, AYawIsFoldedAsThePanelHoldsItAndANonNumberIsRefused) {
