@@ -15,6 +15,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "widgets/label_colours.h"
 #include "widgets/scene_view.h"
@@ -172,9 +173,9 @@ void ViewSphere3D::setSelected(long entry) {
 void ViewSphere3D::placeGlyph() {
   impl_->glyph->SetVisibility(selected_ >= 0 ? 1 : 0);
   if (selected_ >= 0) {
-    // The glyph's x axis (apex to base) turned onto the inward radius: the camera looks at the centre.
+    // The glyph's -x (apex to base) turned onto the inward radius: the camera looks at the centre.
     const Eigen::Vector3d out = map_->entries[static_cast<size_t>(selected_)].direction.unit();
-    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), -out);
+    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitX(), -out);
     Eigen::Affine3d pose = Eigen::Affine3d::Identity();
     pose.translate(pointOf(selected_));
     pose.rotate(turn);
@@ -185,6 +186,26 @@ void ViewSphere3D::placeGlyph() {
     impl_->glyph->SetUserMatrix(m);
   }
   requestRender();
+}
+
+std::optional<ViewSphere3D::GlyphAxis> ViewSphere3D::cameraGlyph() const {
+  if (!impl_->glyph->GetVisibility()) return std::nullopt;
+  // Read from the drawn geometry, not from the pose it was given: the pyramid's apex is the point
+  // farthest from the mean of its five, and the base centre the mean of the other four.
+  vtkPolyData* poly = vtkPolyData::SafeDownCast(impl_->glyph->GetMapper()->GetInput());
+  std::vector<Eigen::Vector3d> points;
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+    double local[4] = {0.0, 0.0, 0.0, 1.0}, world[4];
+    poly->GetPoint(i, local);
+    impl_->glyph->GetMatrix()->MultiplyPoint(local, world);
+    points.emplace_back(world[0], world[1], world[2]);
+  }
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p / static_cast<double>(points.size());
+  const auto apex = std::max_element(points.begin(), points.end(),
+                                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - mean).norm() < (b - mean).norm(); });
+  const Eigen::Vector3d eye = *apex;
+  return GlyphAxis{eye, (mean * static_cast<double>(points.size()) - eye) / static_cast<double>(points.size() - 1)};
 }
 
 void ViewSphere3D::setHandApproach(const Eigen::Vector3d& approachAxis) {

@@ -39,6 +39,12 @@ class ViewSphere3D : public VtkGlWidget {
   double radius() const { return radius_; }  // metres, from the object's centre
   Eigen::Vector3d pointOf(long entry) const;  // where the entry's point is drawn (object frame)
   Eigen::Vector3d handMarker() const { return handMarker_; }
+  // The selected entry's camera glyph as drawn (object frame): its apex, the eye, and the centre of
+  // its base, the way it looks. None when no entry is selected.
+  struct GlyphAxis {
+    Eigen::Vector3d eye, baseCentre;
+  };
+  std::optional<GlyphAxis> cameraGlyph() const;
   // Widget pixels of an entry's point as the camera sees it; null when it is outside the map or on
   // the far side of the sphere (hidden behind it).
   QPointF entryPosition(long entry) const;

@@ -1,6 +1,7 @@
 // The 3-D view sphere in the main window's View sphere panel: a click on a point selects the same
 // entry as a click on that entry's dot in the 2-D disk (and shows its depth view), a drag orbits
-// without selecting, and the hand's marker sits on the direction the hand was put on.
+// without selecting, the selected entry's camera looks at the object from its point, and the
+// hand's marker sits on the direction the hand was put on.
 #include <gtest/gtest.h>
 
 #include <QDockWidget>
@@ -64,6 +65,37 @@ TEST(ViewSphere3DGui, AClickOnAPointSelectsTheSameEntryAsTheDisk) {
   sphere->renderer()->GetActiveCamera()->GetPosition(eye1.data());
   EXPECT_GT((eye1 - eye0).norm(), 0.1 * sphere->radius()) << "the sphere turned";
   EXPECT_EQ(sphere->selected(), kept);
+}
+
+// The selected entry's camera glyph, read from the geometry drawn: its eye on the entry's point,
+// its base towards the object (the sphere's centre), for entries clicked all round the sphere.
+TEST(ViewSphere3DGui, TheSelectedEntrysCameraSitsOnItsPointAndLooksAtTheObject) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  app::MainWindow w(test::barrett());
+  w.resize(1600, 1000);
+  w.show();
+  test::mugMapWithExemplar(w, "sphere3d-glyph");
+  w.findChild<QDockWidget*>("viewSphere")->raise();
+  widgets::ViewSphere3D* sphere = w.viewSphere3d();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(sphere));
+  QTest::qWait(50);
+  const Eigen::Vector3d centre = w.session()->object()->mesh.bounds().center();
+  std::vector<long> facing;
+  for (size_t e = 0; e < w.document()->map()->size(); ++e)
+    if (!sphere->entryPosition(static_cast<long>(e)).isNull()) facing.push_back(static_cast<long>(e));
+  ASSERT_GE(facing.size(), 5u);
+  for (size_t k = 0; k < 5; ++k) {
+    const long e = facing[k * facing.size() / 5];
+    QTest::mouseClick(sphere, Qt::LeftButton, {}, sphere->entryPosition(e).toPoint());
+    ASSERT_EQ(sphere->selected(), e);
+    const auto glyph = sphere->cameraGlyph();
+    ASSERT_TRUE(glyph.has_value()) << "entry " << e;
+    // Rounding only: the glyph is placed by one rigid transform and a scale.
+    EXPECT_LT((glyph->eye - sphere->pointOf(e)).norm(), 1e-9 * sphere->radius()) << "entry " << e;
+    EXPECT_LT(angleBetweenDeg(glyph->baseCentre - glyph->eye, centre - glyph->eye), 0.01) << "entry " << e << ": it looks at the object";
+  }
+  sphere->setSelected(-1);
+  EXPECT_FALSE(sphere->cameraGlyph().has_value()) << "no entry, no camera";
 }
 
 TEST(ViewSphere3DGui, TheHandsMarkerSitsOnTheDirectionItWasPutOn) {
