@@ -202,9 +202,8 @@ std::optional<ViewSphere3D::GlyphAxis> ViewSphere3D::cameraGlyph() const {
   }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : points) mean += p / static_cast<double>(points.size());
-  const auto apex = std::max_element(points.begin(), points.end(),
-                                     [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - mean).norm() < (b - mean).norm(); });
-  const Eigen::Vector3d eye = *apex;
+  const auto closerToMean = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - mean).norm() < (b - mean).norm(); };
+  const Eigen::Vector3d eye = *std::max_element(points.begin(), points.end(), closerToMean);
   return GlyphAxis{eye, (mean * static_cast<double>(points.size()) - eye) / static_cast<double>(points.size() - 1)};
 }
 
