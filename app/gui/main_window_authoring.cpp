@@ -69,12 +69,6 @@ void MainWindow::snapHandToEntry(long entry) {
   session_->placeOn(doc_->map()->entries[static_cast<size_t>(entry)].direction);
 }
 
-bool MainWindow::saveMapFile() {
-  if (!doc_->save(&lastError_)) return false;
-  updateTitle();
-  return true;
-}
-
 bool MainWindow::authorCurrentGrasp(const QString& label) {
   const std::optional<size_t> entry = doc_->authorClosedGrasp(*session_, label.toStdString(), &lastError_);
   if (entry) selectEntry(static_cast<long>(*entry));  // where it went: its depth view and feature
@@ -104,11 +98,6 @@ void MainWindow::mapChanged() {
   updateTitle();
 }
 
-void MainWindow::writeAutosave() {
-  QString why;
-  if (!doc_->writeAutosave(&why)) statusBar()->showMessage("autosave failed: " + why);
-}
-
 void MainWindow::chooseMap() {
   const QString file = QFileDialog::getOpenFileName(this, "Open a map", dialogDir(), "SemGrasp maps (*.sgmap);;All files (*)");
   if (file.isEmpty()) return;
@@ -123,7 +112,7 @@ bool MainWindow::showAuthoredGrasp(int row) {
   try {
     const HandState s = doc_->graspState(static_cast<size_t>(r.entry), static_cast<size_t>(r.index), *hand_);
     if (!sameObject(session_->object(), doc_->source().get())) session_->setObject(doc_->source(), doc_->sourceWorld());
-    session_->setPregrasp(s);
+    session_->showGrasp(s);
     scene_->fitView();
   } catch (const std::exception& e) {
     lastError_ = QString::fromStdString(e.what());

@@ -43,12 +43,20 @@ void GraspSession::setParts(const std::vector<PartRegion>& parts) {
 void GraspSession::setState(const HandState& state) {
   state_ = state;
   closed_ = false;
+  graspShown_ = false;
   judge();
 }
 
 void GraspSession::setPregrasp(const HandState& state) {
   beforeClose_ = state;
   setState(state);
+}
+
+void GraspSession::showGrasp(const HandState& state) {
+  beforeClose_ = state_ = state;
+  closed_ = false;
+  graspShown_ = true;  // before judge(): whoever answers changed() sees a grasp shown
+  judge();
 }
 
 void GraspSession::placeOn(const ViewDirection& dir) {
@@ -60,8 +68,8 @@ void GraspSession::placeOn(const ViewDirection& dir) {
                                      0.5e-3));
 }
 
-void GraspSession::close() {
-  if (!world_) return;
+bool GraspSession::close() {
+  if (!world_) return false;
   beforeClose_ = state_;
   outcome_ = closeAndEvaluate(*world_, state_, params_);
   state_ = outcome_.grasp.state;
@@ -71,6 +79,12 @@ void GraspSession::close() {
   closed_ = true;
   emit changed();
   emit volumeReady();
+  return true;
+}
+
+QString GraspSession::closedSummary() const {
+  if (!closed_) return {};
+  return QString("closed: %1 contacts, epsilon %2").arg(outcome_.grasp.contacts.size()).arg(outcome_.quality.epsilon, 0, 'f', 4);
 }
 
 void GraspSession::open() { setState(beforeClose_); }
