@@ -24,7 +24,7 @@ namespace semgrasp::widgets {
 
 namespace {
 
-enum Column { kRank, kEpsilon, kRobustness, kVolume, kDistance, kTask };
+enum Column { kRank, kEpsilon, kRobustness, kPlanned, kVolume, kDistance, kTask };
 constexpr int kRankRole = Qt::UserRole + 1;  // on the rank cell: the row's rank - 1, whatever the sort
 
 }  // namespace
@@ -71,10 +71,14 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   progress_->setObjectName("planProgress");
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);
-  table_ = makeRowTable(this, "planResults", {"rank", "ε", "robustness", "volume", "eq. 1 distance", "task"});
+  table_ = makeRowTable(this, "planResults", {"rank", "ε", "robustness", "planned", "volume", "eq. 1", "task"});
+  // Short headers, so every column fits the dock's default width; the tooltips say them in full.
+  table_->horizontalHeaderItem(kPlanned)->setToolTip("the planner's own robustness, by the parts it placed: the figure it ranked on");
+  table_->horizontalHeaderItem(kDistance)->setToolTip("eq. 1 distance to the exemplar (tactile contacts and joints)");
   table_->horizontalHeader()->setSortIndicator(kRank, Qt::AscendingOrder);
   table_->setSortingEnabled(true);
   table_->setColumnHidden(kRobustness, true);  // until a result has it
+  table_->setColumnHidden(kPlanned, true);     // until a result has both figures
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   auto* targetRow = new QHBoxLayout;
@@ -188,8 +192,16 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
     table_->setItem(r, kEpsilon, sortableItem(QString::number(p.epsilon, 'f', 4), p.epsilon));
     // Robustness: the share of re-executions under pose error that held and fit.
     QTableWidgetItem* robust = sortableItem(p.robustness >= 0.0 ? QString::number(p.robustness, 'f', 2) : QString("–"), p.robustness);
-    robust->setToolTip("re-executions with the wrist moved by a seeded pose error that stayed stable and fitting");
+    robust->setToolTip(p.plannedRobustness >= 0.0
+                           ? "re-executions with the wrist moved by a seeded pose error that stayed stable and fitting, judged by the target's own parts"
+                           : "re-executions with the wrist moved by a seeded pose error that stayed stable and fitting");
     table_->setItem(r, kRobustness, robust);
+    // The planner ranked on its own figure (the parts it placed): without it a rank could look
+    // out of order beside the robustness judged by the target's parts.
+    QTableWidgetItem* planned =
+        sortableItem(p.plannedRobustness >= 0.0 ? QString::number(p.plannedRobustness, 'f', 2) : QString("–"), p.plannedRobustness);
+    planned->setToolTip("the planner's own robustness, judged by the parts it placed on the target: the figure it ranked on");
+    table_->setItem(r, kPlanned, planned);
     table_->setItem(r, kVolume, sortableItem(QString::number(p.volume, 'g', 4), p.volume));
     const bool finite = p.hasDistance && std::isfinite(p.distance);
     QTableWidgetItem* distance = sortableItem(!p.hasDistance ? QString("—") : finite ? QString::number(p.distance, 'f', 4) : QString("∞"),
@@ -203,6 +215,7 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
   }
   table_->setSortingEnabled(true);
   table_->setColumnHidden(kRobustness, std::none_of(rows.begin(), rows.end(), [](const PlanRow& p) { return p.robustness >= 0.0; }));
+  table_->setColumnHidden(kPlanned, std::none_of(rows.begin(), rows.end(), [](const PlanRow& p) { return p.plannedRobustness >= 0.0; }));
   table_->clearSelection();
   summary_->setText(summary);
   searchInstead_->hide();

@@ -28,6 +28,9 @@ struct PlanRow {
   double epsilon = 0.0, volume = 0.0, distance = 0.0;
   bool hasDistance = true;   // false for a search's grasp: it has no exemplar ("—")
   double robustness = -1.0;  // -1: not measured
+  // The planner's own figure, by the parts it placed, which the rank followed; -1 when the
+  // robustness above is already it (no target parts to judge by).
+  double plannedRobustness = -1.0;
   bool constraintOk = false;
   bool checkable = true;     // false on a target without the task's parts: neither holds nor fails
   QString constraint;

@@ -32,6 +32,7 @@ std::vector<widgets::PlanRow> rowsOf(const PlanReport& report) {
     // The figure judged by the target's own parts where it has them, else the planner's.
     const double checked = i < report.checkedRobustness.size() ? report.checkedRobustness[i] : -1.0;
     row.robustness = checked >= 0.0 ? checked : r.grasps[i].robustness;
+    if (checked >= 0.0) row.plannedRobustness = r.grasps[i].robustness;
     row.constraintOk = report.checks[i].ok;
     row.checkable = report.checkable;
     row.constraint = QString::fromStdString(report.checks[i].detail);

@@ -62,8 +62,8 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   EXPECT_TRUE(w.planSession()->report()->search);
   ASSERT_GE(panel->results()->rowCount(), 1) << panel->summary()->text().toStdString();
   EXPECT_EQ(panel->progressBar()->value(), 0);
-  const int distance = 4;
-  EXPECT_EQ(panel->results()->horizontalHeaderItem(distance)->text(), "eq. 1 distance");
+  const int distance = 5;  // rank, ε, robustness, planned, volume, eq. 1 (distance)
+  EXPECT_EQ(panel->results()->horizontalHeaderItem(distance)->text(), "eq. 1");
   for (int r = 0; r < panel->results()->rowCount(); ++r) EXPECT_EQ(panel->results()->item(r, distance)->text(), "—") << r;
   EXPECT_EQ(w.session()->object()->info.name, "mug_wide");
   EXPECT_TRUE(w.compareCaption().startsWith("Source ycb_025_mug")) << "the source stays beside a search's grasp: "

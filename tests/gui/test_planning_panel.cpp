@@ -27,7 +27,7 @@ PlanRow row(double epsilon, double distance, double robustness = -1.0) {
   return r;
 }
 
-enum { kRank, kEpsilon, kRobustness, kVolume, kDistance };
+enum { kRank, kEpsilon, kRobustness, kPlanned, kVolume, kDistance };
 
 void clickHeader(QTableWidget* table, int column) {
   QHeaderView* header = table->horizontalHeader();
@@ -60,6 +60,25 @@ TEST(PlanningPanel, ASearchRowHasNoEqOneDistanceAndRobustnessShowsOnlyWhenMeasur
   EXPECT_EQ(panel.results()->item(0, kDistance)->text(), "—") << "a search's grasp has no exemplar";
   EXPECT_FALSE(panel.results()->isColumnHidden(kRobustness));
   EXPECT_EQ(panel.results()->item(0, kRobustness)->text(), "0.75");
+}
+
+TEST(PlanningPanel, ThePlannersOwnRobustnessShowsBesideTheCheckedOne) {
+  widgets::PlanningPanel panel;
+  panel.setChoices({"mujoco_mug"}, {"pour-water"});
+  panel.setResults({row(0.02, 0.1, 0.81), row(0.01, 0.2, 0.94)}, "planned on a bare mesh");
+  EXPECT_TRUE(panel.results()->isColumnHidden(kPlanned)) << "no target parts: the one figure is the planner's";
+  // Ranked on the planner's 0.62 and 0.69 (with margin), the checked 0.44 then 0.81 would read
+  // out of order without the figure the rank followed.
+  PlanRow a = row(0.011, 0.26, 0.44), b = row(0.009, 0.23, 0.81);
+  a.plannedRobustness = 0.62;
+  b.plannedRobustness = 0.69;
+  panel.setResults({a, b}, "planned on a labelled folder");
+  ASSERT_FALSE(panel.results()->isColumnHidden(kPlanned));
+  EXPECT_EQ(panel.results()->horizontalHeaderItem(kPlanned)->text(), "planned");
+  EXPECT_EQ(panel.results()->item(0, kRobustness)->text(), "0.44");
+  EXPECT_EQ(panel.results()->item(0, kPlanned)->text(), "0.62");
+  EXPECT_EQ(panel.results()->item(1, kPlanned)->text(), "0.69");
+  EXPECT_EQ(panel.results()->item(0, kVolume)->column(), kVolume);
 }
 
 TEST(PlanningPanel, ColumnsSortByValueAndTheSelectionKeepsItsRank) {
