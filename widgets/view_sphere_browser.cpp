@@ -157,14 +157,12 @@ void ViewSphereBrowser::paintEvent(QPaintEvent*) {
   label.setAlpha(150);
   const QFontMetricsF fm(font());
 
-  // Latitude rings every 30 degrees (lat 0 is the outer circle), labelled between two spokes.
+  // Latitude rings every 30 degrees (lat 0 is the outer circle); their labels come last, over the dots.
   for (int lat = 0; lat < 90; lat += 30) {
     const double rho = r * (90 - lat) / 90.0;
     painter.setPen(QPen(grid, 1));
     painter.setBrush(Qt::NoBrush);
     painter.drawEllipse(c, rho, rho);
-    painter.setPen(label);
-    painter.drawText(project(lat, 22.5) + QPointF(2, -2), QString("lat %1").arg(lat));
   }
   // Longitude spokes every 45 degrees, labelled outside the horizon.
   for (int lon = 0; lon < 360; lon += 45) {
@@ -195,6 +193,24 @@ void ViewSphereBrowser::paintEvent(QPaintEvent*) {
   for (size_t i = 0; i < map_->size(); ++i)
     if (map_->entries[i].grasps.empty())
       painter.drawEllipse(entryPosition(static_cast<long>(i)), kEmptyDot, kEmptyDot);
+  // Each ring's label just inside it, between two spokes, on a plate of the base colour, over the
+  // empty dots and under those with grasps: drawn under all the dots it was hidden, and outside
+  // the horizon "lat 0" ran into the "0°" label.
+  for (int lat = 0; lat < 90; lat += 30) {
+    const QString text = QString("lat %1").arg(lat);
+    const double w = fm.horizontalAdvance(text) + 4, h = fm.height();
+    // Its centre inside the ring by half the plate's diagonal, so no corner crosses the ring.
+    const double rho = r * (90 - lat) / 90.0 - 0.5 * std::hypot(w, h) - 2;
+    const QPointF at(c.x() + rho * std::cos(22.5 * kDeg), c.y() - rho * std::sin(22.5 * kDeg));
+    const QRectF box(at.x() - w / 2, at.y() - h / 2, w, h);
+    QColor plate = palette().color(QPalette::Base);
+    plate.setAlpha(200);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(plate);
+    painter.drawRoundedRect(box, 3, 3);
+    painter.setPen(label);
+    painter.drawText(box, Qt::AlignCenter, text);
+  }
   for (size_t i = 0; i < map_->size(); ++i)
     if (!map_->entries[i].grasps.empty()) {
       const QColor colour = entryColour(*map_, map_->entries[i]);  // by label, as the 3-D sphere
