@@ -26,6 +26,8 @@ namespace {
 
 enum Column { kRank, kEpsilon, kRobustness, kPlanned, kVolume, kDistance, kTask };
 constexpr int kRankRole = Qt::UserRole + 1;  // on the rank cell: the row's rank - 1, whatever the sort
+const char* const kRobustnessTip = "re-executions with the wrist moved by a seeded pose error that stayed stable and fitting";
+const char* const kPlannedTip = "the planner's own robustness, judged by the parts it placed on the target: the figure it ranked on";
 
 }  // namespace
 
@@ -73,7 +75,7 @@ PlanningPanel::PlanningPanel(QWidget* parent) : QWidget(parent) {
   progress_->setTextVisible(false);
   table_ = makeRowTable(this, "planResults", {"rank", "ε", "robustness", "planned", "volume", "eq. 1", "task"});
   // Short headers, so every column fits the dock's default width; the tooltips say them in full.
-  table_->horizontalHeaderItem(kPlanned)->setToolTip("the planner's own robustness, by the parts it placed: the figure it ranked on");
+  table_->horizontalHeaderItem(kPlanned)->setToolTip(kPlannedTip);
   table_->horizontalHeaderItem(kDistance)->setToolTip("eq. 1 distance to the exemplar (tactile contacts and joints)");
   table_->horizontalHeader()->setSortIndicator(kRank, Qt::AscendingOrder);
   table_->setSortingEnabled(true);
@@ -192,15 +194,13 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
     table_->setItem(r, kEpsilon, sortableItem(QString::number(p.epsilon, 'f', 4), p.epsilon));
     // Robustness: the share of re-executions under pose error that held and fit.
     QTableWidgetItem* robust = sortableItem(p.robustness >= 0.0 ? QString::number(p.robustness, 'f', 2) : QString("–"), p.robustness);
-    robust->setToolTip(p.plannedRobustness >= 0.0
-                           ? "re-executions with the wrist moved by a seeded pose error that stayed stable and fitting, judged by the target's own parts"
-                           : "re-executions with the wrist moved by a seeded pose error that stayed stable and fitting");
+    robust->setToolTip(QString(kRobustnessTip) + (p.plannedRobustness >= 0.0 ? ", judged by the target's own parts" : ""));
     table_->setItem(r, kRobustness, robust);
     // The planner ranked on its own figure (the parts it placed): without it a rank could look
     // out of order beside the robustness judged by the target's parts.
     QTableWidgetItem* planned =
         sortableItem(p.plannedRobustness >= 0.0 ? QString::number(p.plannedRobustness, 'f', 2) : QString("–"), p.plannedRobustness);
-    planned->setToolTip("the planner's own robustness, judged by the parts it placed on the target: the figure it ranked on");
+    planned->setToolTip(kPlannedTip);
     table_->setItem(r, kPlanned, planned);
     table_->setItem(r, kVolume, sortableItem(QString::number(p.volume, 'g', 4), p.volume));
     const bool finite = p.hasDistance && std::isfinite(p.distance);

@@ -1,5 +1,7 @@
 #include "tests/gui/gui_support.h"
 
+#include <QTest>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +21,12 @@
 #include "tests/support/test_support.h"
 
 namespace semgrasp::test {
+
+void showAtDefaultSize(QWidget& w) {
+  w.resize(1600, 1000);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+}
 
 MapBuildParams coarseMapParams(double stepDeg, int pixels) {
   MapBuildParams p;

@@ -2,6 +2,7 @@
 // Helpers for the GUI tests: the platform check for tests with a 3-D view, and image measures.
 #include <QGuiApplication>
 #include <QImage>
+#include <QWidget>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -24,6 +25,9 @@ class MainWindow;
   } while (false)
 
 namespace semgrasp::test {
+
+// `w` at the app's default 1600 x 1000, shown and exposed (call inside ASSERT_NO_FATAL_FAILURE).
+void showAtDefaultSize(QWidget& w);
 
 // Fraction of pixels whose colour differs by more than `tol` (0-255, any channel) between two
 // images of the same size (1 if the sizes differ).

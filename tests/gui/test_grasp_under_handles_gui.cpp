@@ -43,9 +43,7 @@ TEST(GraspUnderHandlesGui, TheClosedGraspShowsThroughTheWristHandles) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   test::mugMapWithExemplar(w, "handles-quiet");  // the exemplar closed on the source, as the authoring shot
   w.fitView();
   QTest::qWait(50);

@@ -31,9 +31,7 @@ TEST(HandlesOverAGraspGui, QuietOverAGraspShownNotOverAHandThatTouches) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   test::mugMapWithExemplar(w, "handles-over-a-grasp");  // the exemplar closed on the source
   const widgets::SceneView& view = *w.sceneView();
   ASSERT_TRUE(view.wristHandlesVisible());

@@ -44,9 +44,7 @@ TEST(LayoutGui, TheThreeDViewsTakeMostOfTheWidthAndComparingSplitsThem) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   test::mugMapWithExemplar(w, "layout");  // every panel filled, as a person works
   QTest::qWait(50);
   ASSERT_EQ(w.width(), 1600);
@@ -65,9 +63,7 @@ TEST(LayoutGui, PanelsCollapseComeBackAndTheDefaultLayoutIsRestoredAndRemembered
   QSettings().clear();
   {
     app::MainWindow w(test::barrett());
-    w.resize(1600, 1000);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
     auto* tactile = w.findChild<QDockWidget*>("tactile");
     auto* hand = w.findChild<QDockWidget*>("hand");
     tactile->hide();  // the person closed one panel
@@ -104,9 +100,7 @@ TEST(LayoutGui, APlanResultAndFitViewKeepTheWholeHandInThePicture) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   test::mugMapWithExemplar(w, "fit");
   w.planSession()->setPlannerParams(test::quickPlan());
   w.planningPanel()->targetBox()->setCurrentText("mujoco_mug");
