@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace semgrasp {
 
@@ -14,38 +15,41 @@ namespace {
 // (within 25 degrees of the group's nearest point), and each group is kept as at most 4 points
 // spread by farthest-point sampling: the corners that span its patch, which is what the grasp
 // wrench space needs, at a cost that does not grow with the patch's area.
-std::vector<Contact> reduceContacts(std::vector<Contact> cand, const AutoGraspParams& p) {
-  std::stable_sort(cand.begin(), cand.end(), [](const Contact& a, const Contact& b) { return a.gap < b.gap; });
+std::vector<Contact> reduceContacts(const std::vector<Contact>& cand, const AutoGraspParams& p) {
+  // Indices are sorted, not the contacts themselves: a Contact is large, and a face touch gives hundreds.
+  std::vector<size_t> order(cand.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cand[a].gap < cand[b].gap; });
   const double cosGroup = std::cos(25.0 * M_PI / 180.0);
-  std::vector<std::vector<Contact>> groups;
-  for (const Contact& c : cand) {
+  std::vector<std::vector<size_t>> groups;
+  for (size_t i : order) {
     bool placed = false;
     for (auto& g : groups)
-      if (g.front().normal.dot(c.normal) >= cosGroup) {
-        g.push_back(c);
+      if (cand[g.front()].normal.dot(cand[i].normal) >= cosGroup) {
+        g.push_back(i);
         placed = true;
         break;
       }
-    if (!placed) groups.push_back({c});
+    if (!placed) groups.push_back({i});
   }
   std::vector<Contact> out;
   for (const auto& g : groups) {
-    std::vector<const Contact*> chosen{&g.front()};
+    std::vector<size_t> chosen{g.front()};
     while (chosen.size() < 4) {
-      const Contact* far = nullptr;
+      size_t far = cand.size();
       double farDist = p.clusterRadius;
-      for (const Contact& c : g) {
+      for (size_t c : g) {
         double d = std::numeric_limits<double>::infinity();
-        for (const Contact* k : chosen) d = std::min(d, (k->position - c.position).norm());
+        for (size_t k : chosen) d = std::min(d, (cand[k].position - cand[c].position).norm());
         if (d > farDist) {
           farDist = d;
-          far = &c;
+          far = c;
         }
       }
-      if (far == nullptr) break;
+      if (far == cand.size()) break;
       chosen.push_back(far);
     }
-    for (const Contact* k : chosen) out.push_back(*k);
+    for (size_t k : chosen) out.push_back(cand[k]);
   }
   return out;
 }
