@@ -5,16 +5,17 @@
 #include "app/cli/output.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/database/grasp_database.h"
 
 namespace semgrasp::cli {
 namespace {
 
 void printRow(const DbGrasp& g) {
-  char robust[16] = "-";
-  if (g.robustness >= 0.0) std::snprintf(robust, sizeof robust, "%.2f", g.robustness);
-  std::printf("  id %-5lld %-22s %-15s rank %d  epsilon %.4f  robustness %s  volume %.4g  distance %.4f  plan %lld  %s\n",
-              static_cast<long long>(g.id), g.object.c_str(), g.label.c_str(), g.rank, g.epsilon, robust, g.volume, g.distance,
+  const std::string robust = g.robustness >= 0.0 ? fixedFigure(g.robustness, 2) : "-";
+  std::printf("  id %-5lld %-22s %-15s rank %d  epsilon %s  robustness %s  volume %.4g  distance %.4f  plan %lld  %s\n",
+              static_cast<long long>(g.id), g.object.c_str(), g.label.c_str(), g.rank, fixedFigure(g.epsilon, 4).c_str(),
+              robust.c_str(), g.volume, g.distance,
               static_cast<long long>(g.planId), g.createdUtc.c_str());
 }
 

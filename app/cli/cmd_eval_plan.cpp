@@ -10,6 +10,7 @@
 #include "app/cli/plan_table.h"
 #include "app/cli/sweep_io.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/map/approach_methods.h"
 
 namespace semgrasp::cli {
@@ -81,8 +82,8 @@ int run(const Args& args) {
   if (tp.ceiling) {
     std::printf("%d of the %d rows whose ceiling holds at least 2 fitting grasps meet that bar (planning %.0f s, ceilings %.0f s)\n",
                 t.servedRows, t.servableRows, t.planSeconds, t.ceilingSeconds);
-    std::printf("%d of %d rows also have both top grasps at %.0f %% or more of the ceiling's best epsilon and robustness %.2f or more\n",
-                t.strongRows, t.totalRows, 100.0 * tp.marginBar, tp.robustnessBar);
+    std::printf("%d of %d rows also have both top grasps at %.0f %% or more of the ceiling's best epsilon and robustness %s or more\n",
+                t.strongRows, t.totalRows, 100.0 * tp.marginBar, fixedFigure(tp.robustnessBar, 2).c_str());
   }
   if (args.has("json"))
     writeJson(args.str("json"), {{"rows", t.rows},

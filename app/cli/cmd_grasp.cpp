@@ -8,6 +8,7 @@
 #include "app/cli/output.h"
 #include "app/cli/robustness_io.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/grasp/task_constraints.h"
 #include "core/planning/plan_report.h"
 
@@ -53,12 +54,14 @@ int run(const Args& args) {
         saveGraspImage(world, o, dir + name);
         std::string why = eps > 0.0 ? "stable" : "not stable";
         if (args.has("task")) why += "; " + checkTaskConstraint(args.str("task"), object, *hand, tried.state, tried.contacts).detail;
-        std::printf("  try %2d: %s, epsilon %.4f (%s) -> %s%s\n", i, held ? "held" : "failed", eps, why.c_str(), dir.c_str(), name);
+        std::printf("  try %2d: %s, epsilon %s (%s) -> %s%s\n", i, held ? "held" : "failed", fixedFigure(eps, 4).c_str(), why.c_str(),
+                    dir.c_str(), name);
       };
     }
     const Robustness r = measureRobustness(world, g.grasp.state, hand->dofsOf(pre.state), params, rp, fits, picture);
-    std::printf("robustness %.2f: %d of %d re-executions held (%s), %d stable, mean epsilon %.4f; %s\n", r.fraction(), r.held,
-                r.tries, args.has("task") ? "stable and fitting the task" : "stable", r.stable, r.meanEpsilon,
+    std::printf("robustness %s: %d of %d re-executions held (%s), %d stable, mean epsilon %s; %s\n",
+                fixedFigure(r.fraction(), 2).c_str(), r.held, r.tries, args.has("task") ? "stable and fitting the task" : "stable",
+                r.stable, fixedFigure(r.meanEpsilon, 4).c_str(),
                 describeRobustness(rp).c_str());
     j["robustness"] = {{"fraction", r.fraction()}, {"held", r.held}, {"stable", r.stable}, {"tries", r.tries},
                        {"mean_epsilon", r.meanEpsilon}, {"model", nlohmann::json::parse(robustnessModelJson(rp))}};

@@ -4,6 +4,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/map/map_io.h"
 #include "core/semantic/semantic_grasp.h"
 
@@ -19,8 +20,8 @@ int show(const Args& args, const std::string& path) {
     const MapEntry& e = map.entries[i];
     for (size_t k = 0; k < e.grasps.size(); ++k) {
       const SemanticGrasp sg = fromRecord(e.grasps[k].record, path);
-      std::printf("  entry %5zu (lat %4g, lon %5g) #%zu  %-16s epsilon %.4f  volume %.4g  %zu tactile contacts\n", i,
-                  e.direction.latDeg, e.direction.lonDeg, k, sg.label.c_str(), sg.epsilon, sg.volume,
+      std::printf("  entry %5zu (lat %4g, lon %5g) #%zu  %-16s epsilon %s  volume %.4g  %zu tactile contacts\n", i,
+                  e.direction.latDeg, e.direction.lonDeg, k, sg.label.c_str(), fixedFigure(sg.epsilon, 4).c_str(), sg.volume,
                   sg.tactileContacts.size());
       nlohmann::json joints = nlohmann::json::object();
       for (size_t j = 0; j < sg.joints.size(); ++j) joints[sg.jointNames[j]] = sg.joints[j];

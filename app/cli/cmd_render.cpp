@@ -7,6 +7,7 @@
 #include "app/cli/output.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/features/feature_chart.h"
 #include "core/grasp/grasp_record.h"
 #include "core/render/depth_frame.h"
@@ -47,8 +48,8 @@ int renderGrasp(const Args& args) {
     throw UsageError("--size takes WIDTHxHEIGHT, e.g. 900x700");
   const std::string out = args.required("output");
   saveGraspImage(world, g, out, w, h);
-  std::printf("%s grasp (%zu contacts, epsilon %.4f) -> %s\n", object.info.name.c_str(), g.grasp.contacts.size(),
-              g.quality.epsilon, out.c_str());
+  std::printf("%s grasp (%zu contacts, epsilon %s) -> %s\n", object.info.name.c_str(), g.grasp.contacts.size(),
+              fixedFigure(g.quality.epsilon, 4).c_str(), out.c_str());
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include "app/cli/output.h"
 #include "app/cli/sweep_io.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -39,18 +40,19 @@ int run(const Args& args) {
   const TaskSweep& t = r.tasks.front();
   std::printf("%s%ld of %ld closed, %ld stable (epsilon > 0), ", r.cancelled ? "interrupted: " : "", r.closed, r.total, r.stable);
   if (t.checkable)
-    std::printf("%ld stable and fitting %s; refinement: %ld more of %ld closes; best epsilon %.4f (the grid alone %.4f), "
-                "best robustness %.2f; %.1f s\n",
-                t.fitting, task.c_str(), t.refinedFitting, t.refined, t.bestEpsilon(), t.gridBestEpsilon, t.bestRobustness(), r.seconds);
+    std::printf("%ld stable and fitting %s; refinement: %ld more of %ld closes; best epsilon %s (the grid alone %s), "
+                "best robustness %s; %.1f s\n",
+                t.fitting, task.c_str(), t.refinedFitting, t.refined, fixedFigure(t.bestEpsilon(), 4).c_str(),
+                fixedFigure(t.gridBestEpsilon, 4).c_str(), fixedFigure(t.bestRobustness(), 2).c_str(), r.seconds);
   else
     std::printf("fit not checkable (%s has no part regions for %s); %.1f s\n", object.info.name.c_str(), task.c_str(), r.seconds);
   for (size_t i = 0; i < t.best.size(); ++i) {
     const SweptGrasp& g = t.best[i];
-    char rob[32] = "-";
-    if (g.robustness >= 0.0) std::snprintf(rob, sizeof rob, "%.2f", g.robustness);
+    const std::string rob = g.robustness >= 0.0 ? fixedFigure(g.robustness, 2) : "-";
+    const std::string eps = fixedFigure(g.outcome.quality.epsilon, 4);
     if (g.foundBy == "grid") {
-      std::printf("  #%zu epsilon %.4f  robustness %s  --approach %.1f,%.1f --roll %.1f --spread %.2f --flex %.2f --aim %.4f,%.4f,%.4f  (%s)\n",
-                  i + 1, g.outcome.quality.epsilon, rob, g.pose.direction.latDeg, g.pose.direction.lonDeg, g.pose.rollDeg,
+      std::printf("  #%zu epsilon %s  robustness %s  --approach %.1f,%.1f --roll %.1f --spread %.2f --flex %.2f --aim %.4f,%.4f,%.4f  (%s)\n",
+                  i + 1, eps.c_str(), rob.c_str(), g.pose.direction.latDeg, g.pose.direction.lonDeg, g.pose.rollDeg,
                   g.pose.spreadRad, g.pose.flexRad, g.pose.aim.x(), g.pose.aim.y(), g.pose.aim.z(), g.constraint.c_str());
       continue;
     }
@@ -63,8 +65,8 @@ int run(const Args& args) {
       std::snprintf(b, sizeof b, "%s%.4f", joints.empty() ? "" : ",", g.start.joints[hand->joints()[static_cast<size_t>(ji)].stateIndex]);
       joints += b;
     }
-    std::printf("  #%zu epsilon %.4f  robustness %s  (%s) --pose %.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f --joints %s  (%s)\n", i + 1,
-                g.outcome.quality.epsilon, rob, g.foundBy.c_str(), w.x(), w.y(), w.z(), q.w(), q.x(), q.y(), q.z(), joints.c_str(),
+    std::printf("  #%zu epsilon %s  robustness %s  (%s) --pose %.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f --joints %s  (%s)\n", i + 1,
+                eps.c_str(), rob.c_str(), g.foundBy.c_str(), w.x(), w.y(), w.z(), q.w(), q.x(), q.y(), q.z(), joints.c_str(),
                 g.constraint.c_str());
   }
   WorldOptions wo;

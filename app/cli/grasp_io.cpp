@@ -7,6 +7,7 @@
 #include "app/cli/output.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/contact/grasp_placement.h"
 #include "core/contact/view_sphere_approach.h"
 #include "core/grasp/grasp_record.h"
@@ -162,7 +163,7 @@ void printGrasp(const GraspWorld& world, const GraspOutcome& g) {
     }
     std::printf("tactile %-12s %2d of %d cells active, %.2f N\n", p.name.c_str(), active, p.cellCount, total);
   }
-  std::printf("epsilon %.6f  volume %.6g%s%s\n", g.quality.epsilon, g.quality.volume, g.quality.reason.empty() ? "" : "  -- ",
+  std::printf("epsilon %s  volume %.6g%s%s\n", fixedFigure(g.quality.epsilon, 6).c_str(), g.quality.volume, g.quality.reason.empty() ? "" : "  -- ",
               g.quality.reason.c_str());
   std::printf("time %.1f ms (auto-grasp %.1f, tactile %.2f, quality %.2f)\n", g.seconds * 1e3, g.graspSeconds * 1e3,
               g.tactileSeconds * 1e3, g.qualitySeconds * 1e3);

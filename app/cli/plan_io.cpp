@@ -5,6 +5,7 @@
 
 #include "app/cli/robustness_io.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/geometry/view_sphere.h"
 
 namespace semgrasp::cli {
@@ -34,9 +35,9 @@ void readMarginOptions(const Args& args, PlannerParams& p) {
 
 void printPlan(const PlanReport& rep, const ObjectModel& target, const std::string& task, double yaw, const PlannerParams& p) {
   const PlanResult& r = rep.result;
-  std::printf("%s on %s (yaw %g): %zu exemplar(s); the best grasp's is at entry %zu (lat %g, lon %g), epsilon %.4f\n",
+  std::printf("%s on %s (yaw %g): %zu exemplar(s); the best grasp's is at entry %zu (lat %g, lon %g), epsilon %s\n",
               task.c_str(), target.info.name.c_str(), yaw, r.exemplars.size(), r.exemplarEntry, r.exemplar.direction.latDeg,
-              r.exemplar.direction.lonDeg, r.exemplar.epsilon);
+              r.exemplar.direction.lonDeg, fixedFigure(r.exemplar.epsilon, 4).c_str());
   std::printf("  from lat %.1f lon %.1f the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %.1f\n",
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);
@@ -48,17 +49,13 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
   const nlohmann::json doc = nlohmann::json::parse(rep.json);
   const std::string mode = doc.at("part_prior").at("mode").get<std::string>();
   std::printf("  part prior: %s (%s)\n", mode.c_str(), doc.at("part_prior").at("note").get<std::string>().c_str());
-  auto fraction = [](double v) {
-    char buf[16];
-    if (v < 0.0) return std::string("-");
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return std::string(buf);
-  };
+  auto fraction = [](double v) { return v < 0.0 ? std::string("-") : fixedFigure(v, 2); };
   for (size_t i = 0; i < r.grasps.size(); ++i) {
     const PlannedGrasp& g = r.grasps[i];
     const double checked = i < rep.checkedRobustness.size() ? rep.checkedRobustness[i] : -1.0;
-    std::printf("  #%zu epsilon %.4f  volume %.4g  distance %.4f  eps/best %.2f  robustness %s (by its own parts %s)  task %s (%s)\n",
-                i + 1, g.outcome.quality.epsilon, g.outcome.quality.volume, g.distance, g.margin, fraction(g.robustness).c_str(),
+    std::printf("  #%zu epsilon %s  volume %.4g  distance %.4f  eps/best %s  robustness %s (by its own parts %s)  task %s (%s)\n",
+                i + 1, fixedFigure(g.outcome.quality.epsilon, 4).c_str(), g.outcome.quality.volume, g.distance,
+                fixedFigure(g.margin, 2).c_str(), fraction(g.robustness).c_str(),
                 fraction(checked).c_str(), rep.verdict(i),
                 rep.checks[i].detail.c_str());
   }

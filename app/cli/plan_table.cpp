@@ -9,6 +9,7 @@
 
 #include "app/cli/plan_io.h"
 #include "core/common/error.h"
+#include "core/common/figures.h"
 #include "core/map/approach_methods.h"
 #include "core/map/map_io.h"
 #include "core/grasp/task_constraints.h"
@@ -157,10 +158,10 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
               ok = ok && g.outcome.quality.epsilon > 0 && rep.checks[i].ok;
               strong = strong && margin >= tp.marginBar && rob >= tp.robustnessBar;
               char buf[72], pct[16] = "-", rb[16] = "-";
-              if (cs && best > 0.0) std::snprintf(pct, sizeof pct, "%3.0f%%", 100.0 * margin);
-              if (rob >= 0.0) std::snprintf(rb, sizeof rb, "%.2f", rob);
-              std::snprintf(buf, sizeof buf, "%.4f %4s r%s / %.3f / %s", g.outcome.quality.epsilon, pct, rb, g.distance,
-                            rep.checks[i].ok ? "ok" : "FAIL");
+              if (cs && best > 0.0) std::snprintf(pct, sizeof pct, "%3s%%", fixedFigure(100.0 * margin, 0).c_str());
+              if (rob >= 0.0) std::snprintf(rb, sizeof rb, "%s", fixedFigure(rob, 2).c_str());
+              std::snprintf(buf, sizeof buf, "%s %4s r%s / %.3f / %s", fixedFigure(g.outcome.quality.epsilon, 4).c_str(), pct, rb,
+                            g.distance, rep.checks[i].ok ? "ok" : "FAIL");
               cells[i] = buf;
             }
             ok = ok && rep.result.seconds < tp.barSeconds;
@@ -181,8 +182,9 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
             if (rep.result.grasps.empty()) row["reason"] = rep.result.reason;
             char ceilingCell[120] = "";
             if (cs)
-              std::snprintf(ceilingCell, sizeof ceilingCell, "%ld+%ld / %ld / %ld, best %.4f r%.2f, solid %d", cs->fitting, cs->refinedFitting,
-                            ceiling.stable, ceiling.closed, best, cs->bestRobustness(), solid);
+              std::snprintf(ceilingCell, sizeof ceilingCell, "%ld+%ld / %ld / %ld, best %s r%s, solid %d", cs->fitting, cs->refinedFitting,
+                            ceiling.stable, ceiling.closed, fixedFigure(best, 4).c_str(), fixedFigure(cs->bestRobustness(), 2).c_str(),
+                            solid);
             std::snprintf(line, sizeof line, "%-22s %-15s %5g | %-36s | %-36s | %6.1f | %s", target.c_str(), task.c_str(), yaw,
                           cells[0].empty() ? "none" : cells[0].c_str(), cells[1].empty() ? "none" : cells[1].c_str(),
                           rep.result.seconds, ceilingCell);

@@ -9,6 +9,7 @@
 
 #include "app/gui/main_window.h"
 #include "app/session/object_loading.h"
+#include "core/common/figures.h"
 #include "core/grasp/grasp_record.h"
 #include "core/planning/plan_report.h"
 #include "widgets/database_panel.h"
@@ -141,7 +142,7 @@ bool MainWindow::showResult(int rank) {
   statusBar()->showMessage(QString("result #%1 on %2%3: epsilon %4, task %5")
                                .arg(rank + 1)
                                .arg(QString::fromStdString(target.info.name), turnedWords(plans_->resultYawDeg()))
-                               .arg(g.quality.epsilon, 0, 'f', 4)
+                               .arg(QString::fromStdString(fixedFigure(g.quality.epsilon, 4)))
                                .arg(plans_->report()->verdict(static_cast<size_t>(rank))));
   return true;
 }

@@ -2,6 +2,7 @@
 
 #include <QMetaObject>
 
+#include "core/common/figures.h"
 #include "core/contact/view_sphere_approach.h"
 
 namespace semgrasp::app {
@@ -84,7 +85,9 @@ bool GraspSession::close() {
 
 QString GraspSession::closedSummary() const {
   if (!closed_) return {};
-  return QString("closed: %1 contacts, epsilon %2").arg(outcome_.grasp.contacts.size()).arg(outcome_.quality.epsilon, 0, 'f', 4);
+  return QString("closed: %1 contacts, epsilon %2")
+      .arg(outcome_.grasp.contacts.size())
+      .arg(QString::fromStdString(fixedFigure(outcome_.quality.epsilon, 4)));
 }
 
 void GraspSession::open() { setState(beforeClose_); }

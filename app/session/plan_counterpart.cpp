@@ -4,6 +4,7 @@
 #include "app/session/map_document.h"
 #include "app/session/object_loading.h"
 #include "app/session/plan_session.h"
+#include "core/common/figures.h"
 
 namespace semgrasp::app {
 namespace {
@@ -15,7 +16,7 @@ QString resultCaption(const PlanSession& plans, const ObjectModel& target, int r
   return QString("Target %1%2: result #%3, ε %4, task %5")
       .arg(nameOf(target), turnedWords(plans.resultYawDeg()))
       .arg(rank + 1)
-      .arg(pg.outcome.quality.epsilon, 0, 'f', 3)
+      .arg(QString::fromStdString(fixedFigure(pg.outcome.quality.epsilon, 3)))
       .arg(plans.report()->verdict(static_cast<size_t>(rank)));
 }
 
@@ -46,7 +47,7 @@ Counterpart counterpartOf(const GraspSession& session, const MapDocument& doc, c
                       .arg(nameOf(*source), QString::fromStdString(exemplar->grasp.label))
                       .arg(exemplar->direction.latDeg)
                       .arg(exemplar->direction.lonDeg)
-                      .arg(o.quality.epsilon, 0, 'f', 3);
+                      .arg(QString::fromStdString(fixedFigure(o.quality.epsilon, 3)));
       c.sessionCaption = resultCaption(plans, *resultTarget, shown);
     } else if (onResultTarget && source) {
       c.object = source;  // a search's grasp has no exemplar, but the source stays in sight

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/common/figures.h"
 #include "core/grasp/grasp_scene.h"
 
 namespace semgrasp {
@@ -11,7 +12,7 @@ void saveGraspImage(const GraspWorld& world, const GraspOutcome& g, const std::s
   const Camera cam = frameScene(scene, graspViewDirection(scene), width, height);
   RgbImage img = renderScene(scene, cam);
   char line[160];
-  std::snprintf(line, sizeof line, "EPS %.4f  VOL %.3g  CONTACTS %zu", g.quality.epsilon, g.quality.volume,
+  std::snprintf(line, sizeof line, "EPS %s  VOL %.3g  CONTACTS %zu", fixedFigure(g.quality.epsilon, 4).c_str(), g.quality.volume,
                 g.grasp.contacts.size());
   img.drawText(10, 10, line, 2, 20, 20, 20);
   img.savePng(path);
