@@ -22,6 +22,7 @@ constexpr double kPickRadius = 6.0; // px: a press this close to a dot hits it
 const QColor kSelected(0, 120, 215);
 const QColor kMarked(255, 140, 0);  // the frame picture's orange (core/render/frame_picture.cpp)
 constexpr double kMarkArm = 9.0;    // px: half the mark's cross
+constexpr double kLabelGap = 3.0;   // px of air between the disk's rim and a longitude label
 
 QString degrees(double d) { return QString::number(d, 'g', 6); }
 
@@ -68,9 +69,25 @@ bool ViewSphereBrowser::valid(long entry) const {
 QPointF ViewSphereBrowser::centre() const { return QRectF(rect()).center(); }
 
 double ViewSphereBrowser::horizonRadius() const {
-  // Room outside the horizon for the longitude labels, the widest of which is "315°".
-  const double margin = QFontMetricsF(font()).horizontalAdvance("315°") + 8;
+  // Room for what lies past the horizon: the rim (rimRadius(0) is its reach past the horizon),
+  // the gap, the widest longitude label ("315°"), and 2 px to the widget's edge.
+  const double margin = rimRadius(0.0) + kLabelGap + QFontMetricsF(font()).horizontalAdvance("315°") + 2;
   return std::max(10.0, std::min(width(), height()) / 2.0 - margin);
+}
+
+double ViewSphereBrowser::rimRadius() const { return rimRadius(horizonRadius()); }
+
+// An entry on the horizon (lat 0) is drawn past it: its dot, and when selected its ring with half
+// the ring's 2 px pen. That is the disk's edge as a person sees it.
+double ViewSphereBrowser::rimRadius(double horizon) { return horizon + kRing + 1.0; }
+
+QRectF ViewSphereBrowser::longitudeLabelRect(int lonDeg) const {
+  const QFontMetricsF fm(font());
+  const double w = fm.horizontalAdvance(QString("%1°").arg(lonDeg)), h = fm.height(), a = lonDeg * kDeg;
+  // Clear of the rim, moved out by the label's half-extent along the spoke.
+  const double out = rimRadius() + kLabelGap + 0.5 * (w * std::abs(std::cos(a)) + h * std::abs(std::sin(a)));
+  const QPointF c = centre();
+  return {c.x() + out * std::cos(a) - w / 2, c.y() - out * std::sin(a) - h / 2, w, h};
 }
 
 QPointF ViewSphereBrowser::project(double latDeg, double lonDeg) const {
@@ -164,17 +181,12 @@ void ViewSphereBrowser::paintEvent(QPaintEvent*) {
     painter.setBrush(Qt::NoBrush);
     painter.drawEllipse(c, rho, rho);
   }
-  // Longitude spokes every 45 degrees, labelled outside the horizon.
+  // Longitude spokes every 45 degrees, labelled outside the rim.
   for (int lon = 0; lon < 360; lon += 45) {
     painter.setPen(QPen(grid, 1));
     painter.drawLine(c, project(0, lon));
-    const QString text = QString("%1°").arg(lon);
-    const double w = fm.horizontalAdvance(text), h = fm.height(), a = lon * kDeg;
-    // Just outside the horizon, moved out by the label's half-extent along the spoke.
-    const double out = r + 3 + 0.5 * (w * std::abs(std::cos(a)) + h * std::abs(std::sin(a)));
-    const QRectF box(c.x() + out * std::cos(a) - w / 2, c.y() - out * std::sin(a) - h / 2, w, h);
     painter.setPen(label);
-    painter.drawText(box, Qt::AlignCenter, text);
+    painter.drawText(longitudeLabelRect(lon), Qt::AlignCenter, QString("%1°").arg(lon));
   }
 
   if (!map_) {

@@ -41,6 +41,8 @@ class ViewSphereBrowser : public QWidget {
   long entryAt(const QPointF& p) const;     // nearest entry within a few pixels, else -1
   QPointF centre() const;                   // where lat 90 lies
   double horizonRadius() const;             // pixels from the centre to lat 0
+  double rimRadius() const;                 // pixels from the centre to the disk's drawn edge
+  QRectF longitudeLabelRect(int lonDeg) const;  // where "lonDeg°" is drawn, outside the rim
   // "entry 123: lat 30, lon 45, 2 grasps (pour-water, ...)", the hover tooltip; empty if invalid.
   QString entryText(long entry) const;
 
@@ -59,6 +61,7 @@ class ViewSphereBrowser : public QWidget {
   void mousePressEvent(QMouseEvent* event) override;
 
  private:
+  static double rimRadius(double horizon);
   QPointF project(double latDeg, double lonDeg) const;
   bool valid(long entry) const;
 

@@ -4,6 +4,7 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 
 #include "core/map/map_builder.h"
@@ -163,6 +164,39 @@ TEST(ViewSphereBrowser, DrawsARingOnTheSelectedEntry) {
   const QColor after = b.grab().toImage().pixelColor(ring);
   EXPECT_NE(before, after);
   EXPECT_GT(after.blue(), after.red() + 60) << "the ring is blue";
+}
+
+// The longitude labels stand clear of the disk: no label's box comes within 2 px of its rim (the
+// horizon with a selected entry's ring on it), square or not, down to the smallest size, and none
+// leaves the widget. In pixels: with the entry at lat 0, lon 0 selected, the "0°" box holds the
+// label's text and none of the ring's blue.
+TEST(ViewSphereBrowser, LongitudeLabelsStandClearOfTheDisk) {
+  for (const QSize size : {QSize(360, 360), QSize(250, 300), QSize(500, 300), QSize(160, 160)}) {
+    SCOPED_TRACE(size.width());
+    ViewSphereBrowser b;
+    b.resize(size);
+    b.setMap(mugMap());
+    EXPECT_GE(b.rimRadius(), b.horizonRadius() + 9.0) << "the selection ring (8 px) and half its pen";
+    const QPointF c = b.centre();
+    for (int lon = 0; lon < 360; lon += 45) {
+      const QRectF box = b.longitudeLabelRect(lon);
+      const QPointF nearest(std::clamp(c.x(), box.left(), box.right()), std::clamp(c.y(), box.top(), box.bottom()));
+      EXPECT_GT(distance(nearest, c), b.rimRadius() + 2.0) << lon << "° touches the disk";
+      EXPECT_TRUE(QRectF(b.rect()).contains(box)) << lon << "° leaves the widget";
+    }
+    b.setSelected(entryOf(*mugMap(), 0, 0));
+    const QImage image = b.grab().toImage();
+    const QRect zero = b.longitudeLabelRect(0).toAlignedRect();
+    int blue = 0, text = 0;
+    for (int y = zero.top(); y <= zero.bottom(); ++y)
+      for (int x = zero.left(); x <= zero.right(); ++x) {
+        const QColor p = image.pixelColor(x, y);
+        blue += p.blue() > p.red() + 60;
+        text += p.lightness() < 200;
+      }
+    EXPECT_EQ(blue, 0) << "the ring runs into the 0° label";
+    EXPECT_GT(text, 5) << "the label is drawn there";
+  }
 }
 
 }  // namespace
