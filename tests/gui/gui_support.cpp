@@ -11,6 +11,7 @@
 
 #include "app/gui/main_window.h"
 #include "app/session/grasp_session.h"
+#include "app/session/plan_session.h"
 #include "core/common/atomic_file.h"
 #include "core/semantic/grasp_authoring.h"
 #include "core/contact/grasp_placement.h"
@@ -22,11 +23,13 @@
 
 namespace semgrasp::test {
 
-void showAtDefaultSize(QWidget& w) {
-  w.resize(1600, 1000);
+void showAtSize(QWidget& w, int width, int height) {
+  w.resize(width, height);
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
 }
+
+void showAtDefaultSize(QWidget& w) { showAtSize(w, 1600, 1000); }
 
 MapBuildParams coarseMapParams(double stepDeg, int pixels) {
   MapBuildParams p;
@@ -95,11 +98,8 @@ std::string lyingBoxObj(const std::string& dir) {
 }
 
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg, int pixels) {
-  MapBuildParams p;
-  p.sphere.stepDeg = stepDeg;
-  p.camera.width = p.camera.height = pixels;
   const std::string path = tempDir("gui-plan-" + name) + "/mug.sgmap";
-  saveMap(buildMap(loadObject("ycb_025_mug", modelsDir()), p), path);
+  saveMap(buildMap(loadObject("ycb_025_mug", modelsDir()), coarseMapParams(stepDeg, pixels)), path);
   EXPECT_TRUE(w.openMap(QString::fromStdString(path), true)) << w.lastError().toStdString();
   const GraspWorld world(barrett(), w.session()->object()->mesh, {true, 0.0});
   HandState s = barrett()->stateFromDofs(
@@ -111,6 +111,18 @@ std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, doub
   QString why;
   EXPECT_TRUE(w.document()->save(&why)) << why.toStdString();
   return path;
+}
+
+std::string openMugMapToPlan(app::MainWindow& w, const std::string& name) {
+  showAtDefaultSize(w);
+  const std::string path = mugMapWithExemplar(w, name);
+  w.planSession()->setPlannerParams(quickPlan());
+  return path;
+}
+
+std::string savedMugMapWithExemplar(const std::string& name) {
+  app::MainWindow source(barrett());
+  return mugMapWithExemplar(source, name);
 }
 
 double changedFraction(const QImage& a, const QImage& b, int tol) {
@@ -188,6 +200,23 @@ PlannerParams quickPlan() {
   p.samples = 800;
   p.iterations = 800;
   p.robustCandidates = 2;
+  return p;
+}
+
+PlannerParams withoutStepThree(PlannerParams p) {
+  p.samples = 0;
+  p.iterations = 1;
+  p.chains = 1;
+  return p;
+}
+
+SweepParams sideSearch() {
+  SweepParams p;
+  p.grid.latDeg = {15.0};
+  p.grid.lonStepDeg = 90.0;
+  p.grid.rollDeg = {90.0, 270.0};
+  p.grid.spreadRad = {0.0};
+  p.grid.flexRad = {0.0, 0.6};
   return p;
 }
 

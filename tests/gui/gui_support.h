@@ -10,6 +10,7 @@
 #include "core/map/affordance_map.h"
 #include "core/map/frame_source.h"
 #include "core/map/map_builder.h"
+#include "core/planning/grasp_sweep.h"
 #include "core/planning/semantic_planner.h"
 
 namespace semgrasp::app {
@@ -26,7 +27,9 @@ class MainWindow;
 
 namespace semgrasp::test {
 
-// `w` at the app's default 1600 x 1000, shown and exposed (call inside ASSERT_NO_FATAL_FAILURE).
+// `w` at `width` x `height`, shown and exposed (call inside ASSERT_NO_FATAL_FAILURE).
+void showAtSize(QWidget& w, int width, int height);
+// The same at the app's default 1600 x 1000.
 void showAtDefaultSize(QWidget& w);
 
 // Fraction of pixels whose colour differs by more than `tol` (0-255, any channel) between two
@@ -36,6 +39,12 @@ double changedFraction(const QImage& a, const QImage& b, int tol = 24);
 // A map of the source mug (coarse by default, fast to build) holding the bundled pour-water
 // exemplar (approach 5, 270, roll 90), authored in the window and saved; returns its path.
 std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, double stepDeg = 10.0, int pixels = 64);
+// The set-up of a test that plans in the window: `w` shown at its default size, that map opened
+// in it, and the planner on quickPlan()'s budget. Returns the map's path.
+std::string openMugMapToPlan(app::MainWindow& w, const std::string& name);
+// The same map made in a window of its own that is closed again, for tests that start the app
+// from a command line on it. Returns its path.
+std::string savedMugMapWithExemplar(const std::string& name);
 
 // Map-building parameters for a coarse, fast map: a sphere at `stepDeg`, views of `pixels` square.
 MapBuildParams coarseMapParams(double stepDeg, int pixels);
@@ -78,5 +87,11 @@ std::string untimedRecord(const std::string& record);
 // A smaller planner budget than Table 1's, enough for stable pour-water grasps on the mugs: the
 // GUI tests are about the app and its sessions, not the planner's reach.
 PlannerParams quickPlan();
+// `p` with step 3 kept to nothing (no samples, one annealing step in one chain): no hand closes,
+// for tests of step 2 or of a plan that finds nothing.
+PlannerParams withoutStepThree(PlannerParams p = {});
+// A search of a few side approaches (lat 15°, every 90° of longitude, rolls 90 and 270°, flex 0
+// and 0.6): small enough for a test, and it finds fitting pour-water grasps on the mugs.
+SweepParams sideSearch();
 
 }  // namespace semgrasp::test

@@ -85,9 +85,7 @@ void planShowAndAccept(app::MainWindow& w, const std::string& targetName, const 
 TEST(AnyTargetGui, AnObjectFolderOpenedFromThePanelIsPlannedAndAccepted) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
-  w.show();
-  test::mugMapWithExemplar(w, "folder-target");
-  w.planSession()->setPlannerParams(test::quickPlan());
+  test::openMugMapToPlan(w, "folder-target");
   const std::string dir = test::tempDir("gui-folder-target");
   const QString folder = QString::fromStdString(test::folderMugTarget(dir));
   answerFileDialog(folder);
@@ -99,9 +97,7 @@ TEST(AnyTargetGui, AnObjectFolderOpenedFromThePanelIsPlannedAndAccepted) {
 TEST(AnyTargetGui, ABareMeshOpenedFromThePanelIsPlannedAndAccepted) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
-  w.show();
-  test::mugMapWithExemplar(w, "scan-target");
-  w.planSession()->setPlannerParams(test::quickPlan());
+  test::openMugMapToPlan(w, "scan-target");
   const std::string dir = test::tempDir("gui-scan-target");
   answerFileDialog(QString::fromStdString(test::bareMugScan(dir)));
   QTest::mouseClick(w.planningPanel()->openTargetButton(), Qt::LeftButton);
@@ -127,9 +123,7 @@ TEST(AnyTargetGui, ABareMeshOpenedFromThePanelIsPlannedAndAccepted) {
 TEST(AnyTargetGui, ABareMeshInMillimetresOpenedFromThePanelIsPlannedAndAccepted) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
-  w.show();
-  test::mugMapWithExemplar(w, "mm-target");
-  w.planSession()->setPlannerParams(test::quickPlan());
+  test::openMugMapToPlan(w, "mm-target");
   const std::string dir = test::tempDir("gui-mm-target");
   answerFileDialog(QString::fromStdString(test::bareMugScanInMillimetres(dir)));
   QTest::mouseClick(w.planningPanel()->openTargetButton(), Qt::LeftButton);
@@ -143,11 +137,7 @@ TEST(AnyTargetGui, ABareMeshInMillimetresOpenedFromThePanelIsPlannedAndAccepted)
 // the scan (the run fails, and says why, when it cannot be).
 TEST(AnyTargetGui, AFolderAndABareMeshGivenWithTargetArePlannedFromTheCommandLine) {
   SEMGRASP_NEED_GL_PLATFORM();
-  std::string map;
-  {
-    app::MainWindow w(barrett());
-    map = test::mugMapWithExemplar(w, "cli-target");
-  }
+  const std::string map = test::savedMugMapWithExemplar("cli-target");
   const std::string dir = test::tempDir("gui-cli-target");
   for (const std::string& target : {test::folderMugTarget(dir), test::bareMugScan(dir)}) {
     const std::string png = target + ".png", log = target + ".log";

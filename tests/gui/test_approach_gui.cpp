@@ -22,17 +22,12 @@ namespace {
 TEST(ApproachGui, StepTwoShowsTheLiveFeatureBesideTheChosenEntrysWithTheirChiSquare) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   test::mugMapWithExemplar(w, "approach");
   widgets::PlanningPanel* panel = w.planningPanel();
   EXPECT_FALSE(panel->approachButton()->isEnabled()) << "no plan yet";
   // Step 3 kept to nothing: this is about step 2, which runs whatever step 3 finds.
-  PlannerParams quick;
-  quick.samples = 0;
-  quick.iterations = 1;
-  quick.chains = 1;
-  w.planSession()->setPlannerParams(quick);
+  w.planSession()->setPlannerParams(test::withoutStepThree());
   panel->targetBox()->setCurrentText("mujoco_mug");
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
   EXPECT_FALSE(panel->approachButton()->isEnabled()) << "not while planning";
@@ -105,14 +100,9 @@ TEST(ApproachGui, StepTwoShowsTheLiveFeatureBesideTheChosenEntrysWithTheirChiSqu
 TEST(ApproachGui, StepTwoPagesThroughEveryViewOfTheEstimate) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   test::mugMapWithExemplar(w, "approach-pages");
-  PlannerParams quick;  // step 3 kept to nothing, as above
-  quick.samples = 0;
-  quick.iterations = 1;
-  quick.chains = 1;
-  w.planSession()->setPlannerParams(quick);
+  w.planSession()->setPlannerParams(test::withoutStepThree());  // as above
   widgets::PlanningPanel* panel = w.planningPanel();
   panel->targetBox()->setCurrentText("mujoco_mug");
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);

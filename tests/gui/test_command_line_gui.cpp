@@ -46,11 +46,7 @@ bool parse(const QStringList& arguments, app::CommandLine* line, QString* error)
 TEST(CommandLineGui, YawTurnsThePanelsTargetBeforeThePlan) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
-  std::string map;
-  {
-    app::MainWindow source(barrett());
-    map = test::mugMapWithExemplar(source, "cli-yaw");
-  }
+  const std::string map = test::savedMugMapWithExemplar("cli-yaw");
   app::CommandLine line;
   QString error;
   ASSERT_TRUE(parse({QString::fromStdString(map), "--target", "mujoco_mug", "--yaw", "90", "--plan", "pour-water"}, &line, &error))
@@ -77,11 +73,7 @@ TEST(CommandLineGui, YawTurnsThePanelsTargetBeforeThePlan) {
 TEST(CommandLineGui, AFolderAndABareMeshGivenWithTargetArePlannedAndAccepted) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
-  std::string map;
-  {
-    app::MainWindow source(barrett());
-    map = test::mugMapWithExemplar(source, "cli-accept");
-  }
+  const std::string map = test::savedMugMapWithExemplar("cli-accept");
   const std::string dir = test::tempDir("gui-cli-accept");
   const std::vector<std::pair<std::string, std::string>> targets = {{test::folderMugTarget(dir), "my_mug"},
                                                                     {test::bareMugScan(dir), "my_scan"}};

@@ -187,9 +187,7 @@ TEST(FrameEstimateGui, ABadFrameIsSaidNamingItsFileAndNothingIsLost) {
 TEST(FrameEstimateGui, PlanFromThisFramePlansOnTheTargetTurnedByTheFramesHeading) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
-  w.show();
-  test::mugMapWithExemplar(w, "frame-plan");
-  w.planSession()->setPlannerParams(test::quickPlan());
+  test::openMugMapToPlan(w, "frame-plan");
   ASSERT_TRUE(w.setPlanTarget("mujoco_mug")) << w.lastError().toStdString();
   widgets::FrameEstimateWindow* fw = openFrameWindow(w);
   pickShippedFrame(fw->inputs());

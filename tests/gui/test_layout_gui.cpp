@@ -100,9 +100,7 @@ TEST(LayoutGui, APlanResultAndFitViewKeepTheWholeHandInThePicture) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
   app::MainWindow w(test::barrett());
-  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
-  test::mugMapWithExemplar(w, "fit");
-  w.planSession()->setPlannerParams(test::quickPlan());
+  ASSERT_NO_FATAL_FAILURE(test::openMugMapToPlan(w, "fit"));
   w.planningPanel()->targetBox()->setCurrentText("mujoco_mug");
   w.findChild<QDockWidget*>("hand")->raise();
   EXPECT_TRUE(w.planningPanel()->visibleRegion().isEmpty()) << "a tab behind the hand's panel";

@@ -120,13 +120,8 @@ TEST(PlanSession, SearchesAFolderTargetAndAcceptsWhatItFinds) {
   app::PlanSession s(test::barrett());
   QString error;
   ASSERT_TRUE(s.openTarget(QString::fromStdString(test::folderMugTarget(test::tempDir("plan-session-search"))), &mugMap(), &error));
-  SweepParams small;  // a few side approaches, as the window's search test uses
-  small.grid.latDeg = {15.0};
-  small.grid.lonStepDeg = 90.0;
-  small.grid.rollDeg = {90.0, 270.0};
-  small.grid.spreadRad = {0.0};
-  small.grid.flexRad = {0.0, 0.6};
-  ASSERT_TRUE(s.startSearch("pour-water", small, &error)) << error.toStdString();
+  // A few side approaches, as the window's search test uses.
+  ASSERT_TRUE(s.startSearch("pour-water", test::sideSearch(), &error)) << error.toStdString();
   ASSERT_TRUE(s.waitForJob(300000));
   ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
   ASSERT_GE(s.resultCount(), 1) << s.status().toStdString();
@@ -157,11 +152,7 @@ TEST(PlanSession, CancelLeavesNoReportAndAnEmptyPlanSaysWhy) {
   EXPECT_EQ(s.status(), "cancelled");
   EXPECT_FALSE(s.show(0));
   // No samples and one annealing step (too few to close the hand): no grasp, and the report says why.
-  PlannerParams none = test::quickPlan();
-  none.samples = 0;
-  none.iterations = 1;
-  none.chains = 1;
-  s.setPlannerParams(none);
+  s.setPlannerParams(test::withoutStepThree(test::quickPlan()));
   ASSERT_TRUE(s.startPlan(map, "", "pour-water", &error)) << error.toStdString();
   ASSERT_TRUE(s.waitForJob(120000));
   ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
@@ -177,10 +168,7 @@ TEST(PlanSession, CancelLeavesNoReportAndAnEmptyPlanSaysWhy) {
 // estimator's score of the chosen entry.
 TEST(PlanSession, KeepsEachOfStepTwosViewsAndItsChiSquareToItsEntry) {
   app::PlanSession s(test::barrett());
-  PlannerParams none = test::quickPlan();  // step 3 does nothing: this is about step 2
-  none.samples = 0;
-  none.iterations = 1;
-  none.chains = 1;
+  const PlannerParams none = test::withoutStepThree(test::quickPlan());  // step 3 does nothing: this is about step 2
   s.setPlannerParams(none);
   QString error;
   auto map = std::make_shared<const AffordanceMap>(mugMap());
@@ -310,12 +298,7 @@ TEST(PlanSession, SearchesATurnedTargetUnturnedAndTurnsItsGrasps) {
   app::PlanSession s(test::barrett());
   QString error;
   ASSERT_TRUE(s.openTarget("mug_wide", &mugMap(), &error)) << error.toStdString();
-  SweepParams small;  // a few side approaches, as the search test above
-  small.grid.latDeg = {15.0};
-  small.grid.lonStepDeg = 90.0;
-  small.grid.rollDeg = {90.0, 270.0};
-  small.grid.spreadRad = {0.0};
-  small.grid.flexRad = {0.0, 0.6};
+  const SweepParams small = test::sideSearch();  // as the search test above
   s.setTargetYawDeg(200.0);
   ASSERT_TRUE(s.startSearch("pour-water", small, &error)) << error.toStdString();
   ASSERT_TRUE(s.waitForJob(300000));

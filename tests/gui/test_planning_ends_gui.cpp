@@ -35,11 +35,7 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   EXPECT_EQ(panel->progressBar()->value(), 0);
   EXPECT_TRUE(panel->searchInsteadButton()->isHidden()) << "a cancel is not an empty result";
   // Empty: one annealing step and no samples close no hand.
-  PlannerParams none;
-  none.samples = 0;
-  none.iterations = 1;
-  none.chains = 1;
-  w.planSession()->setPlannerParams(none);
+  w.planSession()->setPlannerParams(test::withoutStepThree());
   QTest::mouseClick(panel->planButton(), Qt::LeftButton);
   ASSERT_TRUE(w.planSession()->waitForJob(120000));
   ASSERT_NE(w.planSession()->report(), nullptr) << panel->summary()->text().toStdString();
@@ -48,13 +44,7 @@ TEST(PlanningEndsGui, TheBarEmptiesAndAnEmptyPlanOffersSearch) {
   EXPECT_FALSE(panel->summary()->text().isEmpty());
   ASSERT_FALSE(panel->searchInsteadButton()->isHidden()) << "the next step is offered";
   // The offer taken: the ceiling on the same target; its rows have no eq. 1 distance.
-  SweepParams small;
-  small.grid.latDeg = {15.0};
-  small.grid.lonStepDeg = 90.0;
-  small.grid.rollDeg = {90.0, 270.0};
-  small.grid.spreadRad = {0.0};
-  small.grid.flexRad = {0.0, 0.6};
-  w.planSession()->setSearchParams(small);
+  w.planSession()->setSearchParams(test::sideSearch());
   QTest::mouseClick(panel->searchInsteadButton(), Qt::LeftButton);
   ASSERT_TRUE(w.planSession()->running());
   ASSERT_TRUE(w.planSession()->waitForJob(120000));

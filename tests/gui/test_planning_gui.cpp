@@ -136,13 +136,7 @@ TEST(PlanningGui, SearchFindsFittingGraspsThatAreReviewedAndAcceptedLikePlannedO
   w.show();
   mugMapWithExemplar(w, "search");
   widgets::PlanningPanel* panel = w.planningPanel();
-  SweepParams small;  // a few side approaches, as the search CLI test uses
-  small.grid.latDeg = {15.0};
-  small.grid.lonStepDeg = 90.0;
-  small.grid.rollDeg = {90.0, 270.0};
-  small.grid.spreadRad = {0.0};
-  small.grid.flexRad = {0.0, 0.6};
-  w.planSession()->setSearchParams(small);
+  w.planSession()->setSearchParams(test::sideSearch());  // a few side approaches, as the search CLI test uses
   panel->targetBox()->setCurrentText("mug_wide");
   ASSERT_TRUE(panel->searchButton()->isEnabled());
   // Cancel stops it and leaves no result.

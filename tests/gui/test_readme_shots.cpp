@@ -58,8 +58,7 @@ TEST(ReadmeShots, EachMainView) {
   SEMGRASP_NEED_GL_PLATFORM();
   QSettings().clear();
   app::MainWindow w(barrett());
-  w.resize(1600, 1000);
-  w.show();
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
   // The full 8100-view map a person would use, with the bundled pour-water exemplar authored.
   test::mugMapWithExemplar(w, "readme", 2.0, 128);
   ASSERT_NE(w.document()->map(), nullptr);

@@ -19,9 +19,7 @@ namespace {
 TEST(SceneView, DrawsObjectTableAndHand) {
   SEMGRASP_NEED_GL_PLATFORM();
   widgets::SceneView view;
-  view.resize(640, 480);
-  view.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  ASSERT_NO_FATAL_FAILURE(test::showAtSize(view, 640, 480));
   const QImage empty = view.renderToImage();
   const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
   view.setObject(mug);
@@ -48,9 +46,7 @@ TEST(SceneView, DrawsObjectTableAndHand) {
 TEST(SceneView, MouseDragTurnsTheCamera) {
   SEMGRASP_NEED_GL_PLATFORM();
   widgets::SceneView view;
-  view.resize(400, 300);
-  view.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  ASSERT_NO_FATAL_FAILURE(test::showAtSize(view, 400, 300));
   view.setObject(loadObject("ycb_025_mug", test::modelsDir()));
   view.renderToImage();
   double before[3], after[3];

@@ -28,9 +28,7 @@ using test::barrett;
 TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(barrett());
-  w.show();
-  const std::string mapPath = test::mugMapWithExemplar(w, "yaw-db");
-  w.planSession()->setPlannerParams(test::quickPlan());
+  const std::string mapPath = test::openMugMapToPlan(w, "yaw-db");
   widgets::PlanningPanel* panel = w.planningPanel();
   ASSERT_TRUE(w.setPlanTarget("mujoco_mug")) << w.lastError().toStdString();
   EXPECT_EQ(panel->yawDeg(), 0.0) << "unturned by default";

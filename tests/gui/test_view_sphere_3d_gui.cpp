@@ -21,16 +21,21 @@
 namespace semgrasp {
 namespace {
 
+// The window on the mug's coarse map with its exemplar, the View sphere tab in front and its 3-D
+// sphere drawn.
+void showTheSphere(app::MainWindow& w, const std::string& name) {
+  ASSERT_NO_FATAL_FAILURE(test::showAtDefaultSize(w));
+  test::mugMapWithExemplar(w, name);
+  w.findChild<QDockWidget*>("viewSphere")->raise();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(w.viewSphere3d()));
+  QTest::qWait(50);
+}
+
 TEST(ViewSphere3DGui, AClickOnAPointSelectsTheSameEntryAsTheDisk) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
-  test::mugMapWithExemplar(w, "sphere3d");
-  w.findChild<QDockWidget*>("viewSphere")->raise();
+  ASSERT_NO_FATAL_FAILURE(showTheSphere(w, "sphere3d"));
   widgets::ViewSphere3D* sphere = w.viewSphere3d();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(sphere));
-  QTest::qWait(50);
   ASSERT_EQ(sphere->selected(), w.viewSphere()->selected()) << "both start on the authored grasp's entry";
   // Entries spread over the visible side: the authored one, and others the camera faces.
   std::vector<long> entries;
@@ -72,13 +77,8 @@ TEST(ViewSphere3DGui, AClickOnAPointSelectsTheSameEntryAsTheDisk) {
 TEST(ViewSphere3DGui, TheSelectedEntrysCameraSitsOnItsPointAndLooksAtTheObject) {
   SEMGRASP_NEED_GL_PLATFORM();
   app::MainWindow w(test::barrett());
-  w.resize(1600, 1000);
-  w.show();
-  test::mugMapWithExemplar(w, "sphere3d-glyph");
-  w.findChild<QDockWidget*>("viewSphere")->raise();
+  ASSERT_NO_FATAL_FAILURE(showTheSphere(w, "sphere3d-glyph"));
   widgets::ViewSphere3D* sphere = w.viewSphere3d();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(sphere));
-  QTest::qWait(50);
   const Eigen::Vector3d centre = w.session()->object()->mesh.bounds().center();
   std::vector<long> facing;
   for (size_t e = 0; e < w.document()->map()->size(); ++e)

@@ -29,9 +29,7 @@ class WristHandles : public ::testing::Test {
   void SetUp() override {
     SEMGRASP_NEED_GL_PLATFORM();
     view = std::make_unique<widgets::SceneView>();
-    view->resize(640, 480);
-    view->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(view.get()));
+    ASSERT_NO_FATAL_FAILURE(test::showAtSize(*view, 640, 480));
     mug = loadObject("ycb_025_mug", test::modelsDir());
     view->setObject(mug);
     hand = test::barrett();
