@@ -46,9 +46,9 @@ void SceneInteraction::handlesHiding() {
 }
 
 Eigen::Vector2d SceneInteraction::displayOf(const QPointF& p) const {
-  // As VtkGlWidget hands positions to the interactor: device pixels, y up from the bottom row.
-  const double dpr = view_.devicePixelRatioF();
-  return {std::round(p.x() * dpr), view_.interactor()->GetSize()[1] - std::round(p.y() * dpr) - 1.0};
+  // As VtkGlWidget hands positions to the interactor: VTK's pixels, y up from the bottom row.
+  const double ratio = view_.renderPixelRatio();
+  return {std::round(p.x() * ratio), view_.interactor()->GetSize()[1] - std::round(p.y() * ratio) - 1.0};
 }
 
 bool SceneInteraction::beginDrag(QMouseEvent* e) {

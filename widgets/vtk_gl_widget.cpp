@@ -6,6 +6,8 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLState.h>
@@ -83,11 +85,23 @@ void VtkGlWidget::initializeGL() {
 }
 
 void VtkGlWidget::resizeGL(int w, int h) {
-  const double dpr = devicePixelRatioF();
-  const int pw = static_cast<int>(w * dpr + 0.5), ph = static_cast<int>(h * dpr + 0.5);
+  const double ratio = renderPixelRatio();
+  const int pw = std::max(1, static_cast<int>(w * ratio + 0.5)), ph = std::max(1, static_cast<int>(h * ratio + 0.5));
   window_->SetSize(pw, ph);
   interactor_->SetSize(pw, ph);
   interactor_->ConfigureEvent();
+}
+
+void VtkGlWidget::setRenderScale(double scale) {
+  renderScale_ = std::clamp(scale, 0.1, 1.0);
+  // At 1 VTK blits its frame itself; below 1 paintGL blits it, scaled up to the widget.
+  if (renderScale_ == 1.0) {
+    window_->SetFrameBlitModeToBlitToCurrent();
+  } else {
+    window_->SetFrameBlitModeToNoBlit();
+  }
+  resizeGL(width(), height());
+  update();
 }
 
 void VtkGlWidget::paintGL() {
@@ -99,11 +113,18 @@ void VtkGlWidget::paintGL() {
   vtkOpenGLState* state = window_->GetState();
   state->Reset();  // Qt changed GL state since the last frame: re-read it
   state->Push();
-  window_->Render();  // into VTK's framebuffer, then blitted to the bound defaultFramebufferObject()
+  window_->Render();  // into VTK's framebuffer; at scale 1 VTK blits it to the bound defaultFramebufferObject()
+  QOpenGLFunctions* f = context()->functions();
+  if (renderScale_ != 1.0) {  // the smaller frame, scaled up with linear filtering
+    f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    const int* size = window_->GetSize();
+    const double dpr = devicePixelRatioF();
+    window_->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, static_cast<int>(std::lround(width() * dpr)),
+                                    static_cast<int>(std::lround(height() * dpr)), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  }
   state->Pop();
   window_->SetReadyForRendering(false);
   // VTK leaves alpha as it rendered it; Qt would composite a translucent widget.
-  QOpenGLFunctions* f = context()->functions();
   f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   f->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   f->glClear(GL_COLOR_BUFFER_BIT);
@@ -117,8 +138,8 @@ void VtkGlWidget::paintGL() {
 QImage VtkGlWidget::renderToImage() { return grabFramebuffer(); }
 
 void VtkGlWidget::setEventPosition(const QPointF& p, Qt::KeyboardModifiers m) {
-  const double dpr = devicePixelRatioF();
-  interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * dpr + 0.5), static_cast<int>(p.y() * dpr + 0.5),
+  const double ratio = renderPixelRatio();
+  interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * ratio + 0.5), static_cast<int>(p.y() * ratio + 0.5),
                                         (m & Qt::ControlModifier) ? 1 : 0, (m & Qt::ShiftModifier) ? 1 : 0);
   interactor_->SetAltKey((m & Qt::AltModifier) ? 1 : 0);
 }

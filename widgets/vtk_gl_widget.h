@@ -8,6 +8,8 @@
 //    behind VTK's back.
 //  - VTK's GL state cache is reset and pushed/popped around Render(), the frame is blitted into
 //    defaultFramebufferObject(), and alpha is cleared to 1 so Qt composites it opaque.
+//  - VTK may render fewer pixels than the widget has (setRenderScale): its frame is then scaled up
+//    in that blit, and event positions are handed to the interactor in its pixels.
 // Needs a real GL platform (xcb): QOpenGLWidget crashes on Qt's offscreen and minimal platforms.
 #include <QOpenGLWidget>
 #include <vtkCallbackCommand.h>
@@ -34,6 +36,13 @@ class VtkGlWidget : public QOpenGLWidget {
   // Renders now and returns the frame as it would appear on screen.
   QImage renderToImage();
   int framesRendered() const { return frames_; }
+  // Pixels VTK renders per device pixel along each axis: 1 (the default) or less, e.g. 0.5 for a
+  // quarter of the pixels. The bench measures a drag at 0.5 (docs/app.md, Responsiveness).
+  void setRenderScale(double scale);
+  double renderScale() const { return renderScale_; }
+  // VTK's pixels per widget unit (the device pixel ratio times the render scale): what event
+  // positions are multiplied by before they reach the interactor.
+  double renderPixelRatio() const { return devicePixelRatioF() * renderScale_; }
   double lastFrameMs() const { return lastFrameMs_; }  // CPU time of the last paintGL
 
  signals:
@@ -66,6 +75,7 @@ class VtkGlWidget : public QOpenGLWidget {
   bool glReady_ = false;
   int frames_ = 0;
   double lastFrameMs_ = 0.0;
+  double renderScale_ = 1.0;
 };
 
 }  // namespace semgrasp::widgets

@@ -1,5 +1,6 @@
 // The app's responsiveness: one hand-slider move in the real main window, until the 3-D view,
-// contacts, tactile panel and epsilon all show the new state (evaluation + one rendered frame).
+// contacts, tactile panel and epsilon all show the new state (evaluation + one rendered frame),
+// at full and at half resolution. Cases run in the order they are registered: the floors last.
 // Needs an X display: run by hand as
 //   xvfb-run -a -s "-screen 0 1920x1200x24" build/release/tests/bench/semgrasp_gui_bench
 #include <benchmark/benchmark.h>
@@ -65,6 +66,16 @@ void BM_SliderToFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_SliderToFrame)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
 
+// The same sweep with VTK rendering half the pixels per axis (a quarter of them), its frame scaled
+// up to the view: what a lower-resolution render while dragging would give.
+void BM_HalfPixels(benchmark::State& state) {
+  app::MainWindow& w = window();
+  w.sceneView()->setRenderScale(0.5);
+  BM_SliderToFrame(state);
+  w.sceneView()->setRenderScale(1.0);
+}
+BENCHMARK(BM_HalfPixels)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
+
 // The floor under the figures above: the same slider move with nothing drawn but the table (no
 // object, hand or handles). What is left is the evaluation, VTK's fixed cost per frame and Qt's
 // composition of the window, none of which the scene's content can remove.
@@ -76,6 +87,11 @@ void BM_FrameFloor(benchmark::State& state) {
   BM_SliderToFrame(state);
 }
 BENCHMARK(BM_FrameFloor)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
+
+// The floor at half the pixels per axis: what no resolution can take away (runs after the floor,
+// whose scene it keeps).
+void BM_HalfPixelsFloor(benchmark::State& state) { BM_HalfPixels(state); }
+BENCHMARK(BM_HalfPixelsFloor)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(200);
 
 }  // namespace
 }  // namespace semgrasp

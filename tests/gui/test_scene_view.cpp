@@ -4,7 +4,9 @@
 
 #include <QGuiApplication>
 #include <QTest>
+#include <cmath>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include "core/contact/grasp_placement.h"
@@ -56,6 +58,29 @@ TEST(SceneView, MouseDragTurnsTheCamera) {
   QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(260, 150));
   view.renderer()->GetActiveCamera()->GetPosition(after);
   EXPECT_GT(std::hypot(after[0] - before[0], after[1] - before[1]), 0.01) << "a drag to the right orbits the camera";
+}
+
+// Half the pixels per axis (the bench's lower-resolution case): VTK renders a quarter of the
+// pixels and the frame is scaled up to fill the whole view, the same picture with softer edges
+// and lines twice as thick. Back at 1 it is the same frame to the pixel.
+TEST(SceneView, AHalfResolutionFrameFillsTheView) {
+  SEMGRASP_NEED_GL_PLATFORM();
+  widgets::SceneView view;
+  ASSERT_NO_FATAL_FAILURE(test::showAtSize(view, 640, 480));
+  view.setObject(loadObject("ycb_025_mug", test::modelsDir()));
+  const QImage full = view.renderToImage();
+  view.setRenderScale(0.5);
+  EXPECT_EQ(view.renderWindow()->GetSize()[0], static_cast<int>(std::lround(320 * view.devicePixelRatioF())));
+  const QImage half = view.renderToImage();
+  ASSERT_EQ(half.size(), full.size());
+  // Compared in blocks of 8 x 8 pixels (the thicker lines and softer edges average out, within
+  // test::changedFraction's default 24 of 255): the two pictures agree nearly everywhere. The
+  // frame left in one quarter, or stretched wrong, would not.
+  auto blocks = [](const QImage& i) { return i.scaled(80, 60, Qt::IgnoreAspectRatio, Qt::SmoothTransformation); };
+  const double moved = test::changedFraction(blocks(full), blocks(half));
+  EXPECT_LT(moved, 0.05);
+  view.setRenderScale(1.0);
+  EXPECT_EQ(test::changedFraction(full, view.renderToImage(), 0), 0.0);
 }
 
 }  // namespace
