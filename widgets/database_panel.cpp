@@ -13,7 +13,6 @@
 #include <set>
 
 #include "core/common/atomic_file.h"
-#include "core/common/figures.h"
 #include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
@@ -112,10 +111,9 @@ void DatabasePanel::filter() {
     table_->setItem(r, 1, new QTableWidgetItem(QString::fromStdString(g.object)));
     table_->setItem(r, 2, new QTableWidgetItem(QString::fromStdString(g.label)));
     table_->setItem(r, 3, new QTableWidgetItem(QString::number(g.rank)));
-    table_->setItem(r, 4, new QTableWidgetItem(QString::fromStdString(fixedFigure(g.epsilon, 4))));
+    table_->setItem(r, 4, new QTableWidgetItem(figureText(g.epsilon, 4)));
     table_->setItem(r, 5, new QTableWidgetItem(QString::number(g.distance, 'f', 4)));
-    const QString robust = g.robustness >= 0.0 ? QString::fromStdString(fixedFigure(g.robustness, 2)) : QString("–");
-    table_->setItem(r, 6, new QTableWidgetItem(robust));
+    table_->setItem(r, 6, new QTableWidgetItem(measuredText(g.robustness, 2)));
   }
 }
 

@@ -6,8 +6,6 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
-
-#include "core/common/figures.h"
 #include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
@@ -61,7 +59,7 @@ void GraspListPanel::setGrasps(const std::vector<GraspRow>& rows) {
     table_->setItem(r, 0, new QTableWidgetItem(QString::number(g.entry)));
     table_->setItem(r, 1, new QTableWidgetItem(QString("%1, %2").arg(g.latDeg, 0, 'g', 4).arg(g.lonDeg, 0, 'g', 4)));
     table_->setItem(r, 2, new QTableWidgetItem(g.label));
-    table_->setItem(r, 3, new QTableWidgetItem(QString::fromStdString(fixedFigure(g.epsilon, 4))));
+    table_->setItem(r, 3, new QTableWidgetItem(figureText(g.epsilon, 4)));
   }
   table_->clearSelection();
   if (keep >= 0 && keep < table_->rowCount()) table_->selectRow(keep);

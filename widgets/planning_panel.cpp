@@ -17,7 +17,6 @@
 #include <cmath>
 #include <limits>
 
-#include "core/common/figures.h"
 #include "widgets/row_table.h"
 #include "widgets/yaw_box.h"
 
@@ -28,8 +27,6 @@ namespace {
 enum Column { kRank, kEpsilon, kRobustness, kPlanned, kVolume, kDistance, kTask };
 constexpr int kRankRole = Qt::UserRole + 1;  // on the rank cell: the row's rank - 1, whatever the sort
 const char* const kRobustnessTip = "re-executions with the wrist moved by a seeded pose error that stayed stable and fitting";
-// A robustness figure, as the CLI prints it; "–" when it was not measured (negative).
-QString fraction(double v) { return v >= 0.0 ? QString::fromStdString(fixedFigure(v, 2)) : QString("–"); }
 const char* const kPlannedTip = "the planner's own robustness, judged by the parts it placed on the target: the figure it ranked on";
 
 }  // namespace
@@ -194,14 +191,14 @@ void PlanningPanel::setResults(const std::vector<PlanRow>& rows, const QString& 
     QTableWidgetItem* rank = sortableItem(QString::number(r + 1), r);
     rank->setData(kRankRole, r);
     table_->setItem(r, kRank, rank);
-    table_->setItem(r, kEpsilon, sortableItem(QString::fromStdString(fixedFigure(p.epsilon, 4)), p.epsilon));
+    table_->setItem(r, kEpsilon, sortableItem(figureText(p.epsilon, 4), p.epsilon));
     // Robustness: the share of re-executions under pose error that held and fit.
-    QTableWidgetItem* robust = sortableItem(fraction(p.robustness), p.robustness);
+    QTableWidgetItem* robust = sortableItem(measuredText(p.robustness, 2), p.robustness);
     robust->setToolTip(QString(kRobustnessTip) + (p.plannedRobustness >= 0.0 ? ", judged by the target's own parts" : ""));
     table_->setItem(r, kRobustness, robust);
     // The planner ranked on its own figure (the parts it placed): without it a rank could look
     // out of order beside the robustness judged by the target's parts.
-    QTableWidgetItem* planned = sortableItem(fraction(p.plannedRobustness), p.plannedRobustness);
+    QTableWidgetItem* planned = sortableItem(measuredText(p.plannedRobustness, 2), p.plannedRobustness);
     planned->setToolTip(kPlannedTip);
     table_->setItem(r, kPlanned, planned);
     table_->setItem(r, kVolume, sortableItem(QString::number(p.volume, 'g', 4), p.volume));

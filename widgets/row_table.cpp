@@ -3,6 +3,8 @@
 #include <QHeaderView>
 #include <QTableWidget>
 
+#include "core/common/figures.h"
+
 namespace semgrasp::widgets {
 
 QTableWidget* makeRowTable(QWidget* parent, const QString& objectName, const QStringList& headers) {
@@ -37,5 +39,9 @@ int selectedRowOf(const QTableWidget* table) {
   const auto rows = table->selectionModel()->selectedRows();
   return rows.isEmpty() ? -1 : rows.front().row();
 }
+
+QString figureText(double value, int decimals) { return QString::fromStdString(fixedFigure(value, decimals)); }
+
+QString measuredText(double value, int decimals) { return QString::fromStdString(measuredFigure(value, decimals, "–")); }
 
 }  // namespace semgrasp::widgets

@@ -12,7 +12,7 @@ namespace semgrasp::cli {
 namespace {
 
 void printRow(const DbGrasp& g) {
-  const std::string robust = g.robustness >= 0.0 ? fixedFigure(g.robustness, 2) : "-";
+  const std::string robust = measuredFigure(g.robustness, 2);
   std::printf("  id %-5lld %-22s %-15s rank %d  epsilon %s  robustness %s  volume %.4g  distance %.4f  plan %lld  %s\n",
               static_cast<long long>(g.id), g.object.c_str(), g.label.c_str(), g.rank, fixedFigure(g.epsilon, 4).c_str(),
               robust.c_str(), g.volume, g.distance,

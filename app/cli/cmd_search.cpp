@@ -48,7 +48,7 @@ int run(const Args& args) {
     std::printf("fit not checkable (%s has no part regions for %s); %.1f s\n", object.info.name.c_str(), task.c_str(), r.seconds);
   for (size_t i = 0; i < t.best.size(); ++i) {
     const SweptGrasp& g = t.best[i];
-    const std::string rob = g.robustness >= 0.0 ? fixedFigure(g.robustness, 2) : "-";
+    const std::string rob = measuredFigure(g.robustness, 2);
     const std::string eps = fixedFigure(g.outcome.quality.epsilon, 4);
     if (g.foundBy == "grid") {
       std::printf("  #%zu epsilon %s  robustness %s  --approach %.1f,%.1f --roll %.1f --spread %.2f --flex %.2f --aim %.4f,%.4f,%.4f  (%s)\n",

@@ -49,14 +49,13 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
   const nlohmann::json doc = nlohmann::json::parse(rep.json);
   const std::string mode = doc.at("part_prior").at("mode").get<std::string>();
   std::printf("  part prior: %s (%s)\n", mode.c_str(), doc.at("part_prior").at("note").get<std::string>().c_str());
-  auto fraction = [](double v) { return v < 0.0 ? std::string("-") : fixedFigure(v, 2); };
   for (size_t i = 0; i < r.grasps.size(); ++i) {
     const PlannedGrasp& g = r.grasps[i];
     const double checked = i < rep.checkedRobustness.size() ? rep.checkedRobustness[i] : -1.0;
     std::printf("  #%zu epsilon %s  volume %.4g  distance %.4f  eps/best %s  robustness %s (by its own parts %s)  task %s (%s)\n",
                 i + 1, fixedFigure(g.outcome.quality.epsilon, 4).c_str(), g.outcome.quality.volume, g.distance,
-                fixedFigure(g.margin, 2).c_str(), fraction(g.robustness).c_str(),
-                fraction(checked).c_str(), rep.verdict(i),
+                fixedFigure(g.margin, 2).c_str(), measuredFigure(g.robustness, 2).c_str(),
+                measuredFigure(checked, 2).c_str(), rep.verdict(i),
                 rep.checks[i].detail.c_str());
   }
   if (r.grasps.empty()) std::printf("  %s\n", r.reason.c_str());

@@ -157,11 +157,10 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
               if (i >= 2) continue;
               ok = ok && g.outcome.quality.epsilon > 0 && rep.checks[i].ok;
               strong = strong && margin >= tp.marginBar && rob >= tp.robustnessBar;
-              char buf[72], pct[16] = "-", rb[16] = "-";
+              char buf[72], pct[16] = "-";
               if (cs && best > 0.0) std::snprintf(pct, sizeof pct, "%3s%%", fixedFigure(100.0 * margin, 0).c_str());
-              if (rob >= 0.0) std::snprintf(rb, sizeof rb, "%s", fixedFigure(rob, 2).c_str());
-              std::snprintf(buf, sizeof buf, "%s %4s r%s / %.3f / %s", fixedFigure(g.outcome.quality.epsilon, 4).c_str(), pct, rb,
-                            g.distance, rep.checks[i].ok ? "ok" : "FAIL");
+              std::snprintf(buf, sizeof buf, "%s %4s r%s / %.3f / %s", fixedFigure(g.outcome.quality.epsilon, 4).c_str(), pct,
+                            measuredFigure(rob, 2).c_str(), g.distance, rep.checks[i].ok ? "ok" : "FAIL");
               cells[i] = buf;
             }
             ok = ok && rep.result.seconds < tp.barSeconds;

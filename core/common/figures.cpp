@@ -30,4 +30,8 @@ std::string fixedFigure(double value, int decimals) {
   return buf;
 }
 
+std::string measuredFigure(double value, int decimals, const char* none) {
+  return value >= 0.0 ? fixedFigure(value, decimals) : std::string(none);
+}
+
 }  // namespace semgrasp

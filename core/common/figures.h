@@ -11,4 +11,7 @@ namespace semgrasp {
 // on the value as stored, exactly. Non-finite values print as printf prints them.
 std::string fixedFigure(double value, int decimals);
 
+// A figure that may not have been measured (a robustness of -1): fixedFigure, or `none`.
+std::string measuredFigure(double value, int decimals, const char* none = "-");
+
 }  // namespace semgrasp
