@@ -15,6 +15,7 @@
 #include <numbers>
 
 #include "core/mesh/object_model.h"
+#include "widgets/row_table.h"
 
 namespace semgrasp::widgets {
 namespace {
@@ -160,8 +161,11 @@ void HandPanel::setWrist(const Eigen::Isometry3d& wrist) {
 }
 
 void HandPanel::setQuality(double epsilon, double volume, const QString& reason) {
-  auto show = [](double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QString("–"); };
-  QString text = QString("epsilon %1   volume %2").arg(show(epsilon), show(volume));
+  // ε with the planning table's digits (figureText), so a grasp reads the same in both; the
+  // volume is tiny (1e-3 to 1e-6), so it keeps four significant figures.
+  const QString eps = std::isfinite(epsilon) ? figureText(epsilon, 4) : QString("–");
+  const QString vol = std::isfinite(volume) ? QString::number(volume, 'g', 4) : QString("–");
+  QString text = QString("epsilon %1   volume %2").arg(eps, vol);
   if (!reason.isEmpty()) text += "   (" + reason + ")";
   quality_->setText(text);
 }

@@ -141,6 +141,9 @@ TEST(HandPanel, QualityLabelShowsEpsilonVolumeAndReason) {
   HandPanel panel(barrett());
   panel.setQuality(0.1234, 0.005678);
   EXPECT_EQ(panel.qualityLabel()->text(), "epsilon 0.1234   volume 0.005678");
+  // The planning table's digits: four places, ties away from zero (0.03125 is exact in binary).
+  panel.setQuality(0.03125, 0.0001234);
+  EXPECT_EQ(panel.qualityLabel()->text(), "epsilon 0.0313   volume 0.0001234");
   panel.setQuality(0.0, 0.0, "no force closure");
   EXPECT_TRUE(panel.qualityLabel()->text().endsWith("(no force closure)"))
       << panel.qualityLabel()->text().toStdString();
