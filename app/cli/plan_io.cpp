@@ -42,9 +42,10 @@ void printPlan(const PlanReport& rep, const ObjectModel& target, const std::stri
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);
   std::printf("  %ld sampled pre-grasps, %ld annealing states (%ld collided, %ld backed off free); %ld closed, %ld with contacts, "
-              "%ld stable, %ld predicted to fit; %ld refinement closes, %ld re-executions; %.1f s\n",
+              "%ld stable, %ld predicted to fit; %ld refinement closes, %ld re-executions%s; %.1f s\n",
               r.stats.samples, r.stats.states, r.stats.collisions, r.stats.backedOff, r.stats.closed, r.stats.withContacts,
-              r.stats.stable, r.stats.predictedFit, r.stats.refined, r.stats.reexecuted, r.seconds);
+              r.stats.stable, r.stats.predictedFit, r.stats.refined, r.stats.reexecuted,
+              r.stats.restarts > 0 ? "; searched again from another stream (fewer than two solid grasps)" : "", r.seconds);
   if (p.robustness.tries > 0) std::printf("  robustness: %s\n", describeRobustness(seededRobustness(p.robustness, p.seed)).c_str());
   const nlohmann::json doc = nlohmann::json::parse(rep.json);
   const std::string mode = doc.at("part_prior").at("mode").get<std::string>();

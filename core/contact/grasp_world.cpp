@@ -3,9 +3,12 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/traversal/collision/mesh_collision_traversal_node.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -129,6 +132,7 @@ struct GraspWorld::Fcl {
   std::shared_ptr<const HandSide> hand;  // keeps the HandModel's entry alive with this world
   std::vector<std::shared_ptr<Bvh>> links;
   std::shared_ptr<Bvh> object;
+  mutable std::atomic<uint64_t> work{0};  // collisionWork()
 };
 
 Eigen::Vector3d meshCentroid(const TriangleMesh& mesh) {
@@ -200,6 +204,8 @@ bool GraspWorld::belowTable(int link, const Eigen::Isometry3d& pose) const {
   return false;
 }
 
+uint64_t GraspWorld::collisionWork() const { return fcl_->work.load(std::memory_order_relaxed); }
+
 LinkDistance GraspWorld::linkDistance(int link, const Eigen::Isometry3d& pose) const {
   LinkDistance out;
   const auto& bvh = fcl_->links[static_cast<size_t>(link)];
@@ -267,7 +273,14 @@ bool GraspWorld::linkTouches(int link, const Eigen::Isometry3d& pose) const {
   if (options_.table && belowTable(link, pose)) return true;
   fcl::CollisionRequestd req;
   fcl::CollisionResultd res;
-  fcl::collide(bvh.get(), pose, fcl_->object.get(), Eigen::Isometry3d::Identity(), req, res);
+  // FCL's own mesh-mesh traversal (what fcl::collide runs for two OBBRSS meshes), called directly
+  // for its counts of tests: the same answer, and the work it took (collisionWork).
+  fcl::detail::MeshCollisionTraversalNodeOBBRSS<double> node;
+  fcl::detail::initialize(node, *bvh, fcl::Transform3d(pose.matrix()), *fcl_->object, fcl::Transform3d::Identity(), req, res);
+  node.enable_statistics = true;
+  fcl::detail::collide(&node);
+  fcl_->work.fetch_add(static_cast<uint64_t>(node.num_bv_tests) + static_cast<uint64_t>(node.num_leaf_tests),
+                       std::memory_order_relaxed);
   return res.isCollision();
 }
 

@@ -3,6 +3,7 @@
 // with FCL mesh BVHs built once. A GraspWorld is immutable and shared by threads; all queries are
 // const. Distances are metres in the object frame.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,12 @@ class GraspWorld {
   bool linkBelowTable(int link, const Eigen::Isometry3d& pose) const;
   // Names of colliding links for a whole hand state.
   std::vector<std::string> collidingLinks(const HandState& state) const;
+  // The work of every FCL mesh test made in this world so far: its bounding-volume and
+  // triangle-pair tests, summed over threads. Each test's count follows from its poses alone, so
+  // the sum is the same for the same queries whatever the threads and the machine, and it tracks
+  // the time: most of a search's is in these tests (docs/benchmarks.md). The planner budgets its
+  // restart by it (semantic_planner.h).
+  uint64_t collisionWork() const;
 
   // Per link: bounding sphere (link frame) and surface samples with outward normals (link frame).
   struct LinkSamples {

@@ -12,7 +12,7 @@
 namespace semgrasp::planner {
 
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
-                                    const SemanticGrasp& exemplar, size_t exemplarIndex, ExemplarUse use, double headingDeg,
+                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg,
                                     const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
                                     const PartPrior& prior, WorkCounter& work) {
   ExemplarSearch out;
@@ -37,10 +37,11 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   S.range = {p.spreadRangeRad, p.flexRangeRad, p.maxTurnRad, p.maxTurnRad, p.maxTurnRad, p.maxShiftM, p.maxShiftM, p.maxShiftM};
   // Part 1: the sampled pre-grasps, in rounds.
   const SampleCentre first = sampleCentre(S, placedPalm, fit, placed, prior, box);
-  std::optional<std::vector<ChainOutput>> sampled = sampleInRounds(S, first, fit, exemplarIndex, budget.samples, work);
+  std::optional<std::vector<ChainOutput>> sampled = sampleInRounds(S, first, fit, budget.stream, budget.samples, work);
   if (!sampled) return out;
   // Part 2: the annealing chains; each chain is one task, whatever the thread count.
-  std::vector<ChainOutput> chains = anneal(S, resolveThreadCount(p.threads), work);
+  std::vector<ChainOutput> chains;
+  if (budget.iterations > 0) chains = anneal(S, resolveThreadCount(p.threads), work);
   for (auto* list : {&*sampled, &chains})
     for (auto& o : *list) {
       out.stats.add(o.stats);
@@ -50,9 +51,9 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
       }
     }
   // Part 3: small moves around the strongest grasps predicted to fit.
-  refineStrongest(S, fit, exemplarIndex, out.grasps, out.stats, work);
+  refineStrongest(S, fit, budget.stream, out.grasps, out.stats, work);
   // Part 4: the robustness of the strongest, and small moves around the most robust.
-  climbRobustness(S, fit, exemplarIndex, out.grasps, out.stats, work);
+  climbRobustness(S, fit, budget.stream, out.grasps, out.stats, work);
   out.use = use;
   return out;
 }

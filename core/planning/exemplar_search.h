@@ -18,14 +18,15 @@ struct ExemplarSearch {
 };
 
 struct Budget {
-  int samples = 0, iterations = 0;  // per exemplar
+  int samples = 0, iterations = 0;  // per exemplar; no annealing at 0 iterations
+  size_t stream = 0;                // the seeds' stream: the exemplar's index, another for its restart
 };
 
 // `use` names the exemplar in the map; `headingDeg` is the target's estimated heading. Samples
 // and iterations are counted into `work`; when it is cancelled the search stops early and what it
 // returns is incomplete (the caller throws).
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
-                                    const SemanticGrasp& exemplar, size_t exemplarIndex, ExemplarUse use, double headingDeg,
+                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg,
                                     const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
                                     const PartPrior& prior, WorkCounter& work);
 

@@ -201,6 +201,15 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
   }
 }
 
+size_t solidCount(const HandModel& hand, const PlannerParams& p, const std::vector<PlannedGrasp>& grasps) {
+  std::vector<const PlannedGrasp*> solid;
+  for (const auto& g : grasps)
+    if (g.robustness >= 0.0 && solidGrasp(p, g) &&
+        std::none_of(solid.begin(), solid.end(), [&](const PlannedGrasp* k) { return nearlySame(hand, *k, g); }))
+      solid.push_back(&g);
+  return solid.size();
+}
+
 RobustnessParams plannerRobustness(const PlannerParams& p) {
   RobustnessParams r = seededRobustness(p.robustness, p.seed);
   r.threads = p.threads;

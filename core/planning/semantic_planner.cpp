@@ -74,14 +74,38 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   const GraspWorld world(handPtr, posedTarget, wo);
   // Step 3 around each exemplar in turn; the samples and the annealing are shared between them.
   // Every sample closed and every annealing iteration counts into one progress.
+  // A restart's samples and refinement are counted in too; a search not restarted completes them.
   const int n = static_cast<int>(exemplars.size());
-  const Budget budget{p.samples / n, std::max(1, p.iterations / n)};
+  const Budget budget{p.samples / n, std::max(1, p.iterations / n), 0};
   const long refine = static_cast<long>(std::max(0, p.refineRounds)) * std::max(0, p.refineSize);
-  WorkCounter work(static_cast<size_t>((static_cast<long>(p.chains) * budget.iterations + budget.samples + refine) * n), progress);
+  const size_t restartCount = static_cast<size_t>(budget.samples + refine);
+  WorkCounter work(static_cast<size_t>((static_cast<long>(p.chains) * budget.iterations + budget.samples + refine) * n) +
+                       (p.restartWork > 0 ? restartCount * static_cast<size_t>(n) : 0),
+                   progress);
   std::vector<ExemplarSearch> searches;
-  for (size_t e = 0; e < exemplars.size() && !work.cancelled(); ++e)
-    searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], e, {ex[e].first, ex[e].second, {}, {}},
-                                            r.headingDeg, p, budget, fit, r.parts, prior, work));
+  for (size_t e = 0; e < exemplars.size() && !work.cancelled(); ++e) {
+    const ExemplarUse use{ex[e].first, ex[e].second, {}, {}};
+    Budget b = budget;
+    b.stream = e;
+    const uint64_t before = world.collisionWork();
+    searches.push_back(searchAroundExemplar(world, hand, posedTarget, exemplars[e], use, r.headingDeg, p, b, fit, r.parts, prior, work));
+    ExemplarSearch& s = searches.back();
+    s.stats.collisionWork = world.collisionWork() - before;
+    if (p.restartWork == 0 || work.cancelled()) continue;
+    if (solidCount(hand, p, s.grasps) >= 2 || s.stats.collisionWork > p.restartWork) {
+      work.add(restartCount);
+      continue;
+    }
+    // Another stream (indices past the exemplars'), no annealing: it never led a Table 1 result.
+    Budget again{budget.samples, 0, exemplars.size() + e};
+    const uint64_t restartBefore = world.collisionWork();
+    ExemplarSearch more = searchAroundExemplar(world, hand, posedTarget, exemplars[e], use, r.headingDeg, p, again, fit, r.parts,
+                                               prior, work);
+    more.stats.collisionWork = world.collisionWork() - restartBefore;
+    more.stats.restarts = 1;
+    s.stats.add(more.stats);
+    for (auto& g : more.grasps) s.grasps.push_back(std::move(g));
+  }
   work.throwIfCancelled();
   // Judge, score and merge in a fixed order; drop near-duplicates.
   std::vector<PlannedGrasp> all;

@@ -28,6 +28,7 @@
 // The planner's coordinate frames: everything in the posed target's world frame (z up, table
 // z = 0); the palm's approach axis is its +z (see hand_model.h).
 #include <atomic>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,6 +99,13 @@ struct PlannerParams {
   // figures reads high. At most maxConfirmations grasps per plan. 0: none.
   int confirmTries = 16;
   int maxConfirmations = 6;
+  // The restart: a search around an exemplar that ends with fewer than two distinct solid grasps
+  // settled in too few basins, so it runs once more from another stream (its samples, moves and
+  // climb; no annealing; the same pose errors) and the two are merged. Only when the first cost
+  // at most this much collision work (GraspWorld::collisionWork, FCL's tests): the restart costs
+  // about as much again, and at about 60-80 ns a test on 2 cores this keeps a restarted plan
+  // within about 10 s (docs/method.md, "The restart"). 0: never.
+  uint64_t restartWork = 60'000'000;
 };
 
 struct PlannedGrasp {
@@ -131,6 +139,8 @@ struct PlanStats {
   long predictedFit = 0;     // stable grasps the part prior predicts to fit
   long refined = 0;          // refinement samples closed
   long reexecuted = 0;       // robustness re-executions
+  long restarts = 0;         // searches run again (PlannerParams::restartWork)
+  uint64_t collisionWork = 0;  // GraspWorld::collisionWork of the search
 
   void add(const PlanStats& o) {
     states += o.states;
@@ -143,6 +153,8 @@ struct PlanStats {
     predictedFit += o.predictedFit;
     refined += o.refined;
     reexecuted += o.reexecuted;
+    restarts += o.restarts;
+    collisionWork += o.collisionWork;
   }
 };
 

@@ -5,6 +5,7 @@
 // MuJoCo mug with the source's parts carried over, as Table 1 is.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <functional>
 
 #include "app/cli/commands.h"
@@ -142,6 +143,7 @@ TEST_F(PlannerCore, TheSameSeedGivesTheSameGraspsWithOneAndTwoThreads) {
 TEST_F(PlannerCore, ADifferentSeedGivesADifferentSearch) {
   PlannerParams p = small();
   p.top = 6;
+  p.restartWork = 0;  // one seed may search again and the other not: then their budgets differ
   const auto [a, b] = twoPlans(p, [](PlannerParams& q) { q.seed = 2; });
   ASSERT_GE(a.grasps.size(), 1u) << a.reason;
   ASSERT_GE(b.grasps.size(), 1u) << b.reason;
@@ -150,6 +152,55 @@ TEST_F(PlannerCore, ADifferentSeedGivesADifferentSearch) {
   bool differ = a.grasps.size() != b.grasps.size() || a.stats.stable != b.stats.stable;
   for (size_t i = 0; !differ && i < a.grasps.size(); ++i) differ = !sameGrasp(a.grasps[i], b.grasps[i]);
   EXPECT_TRUE(differ) << "seed 1 and seed 2 found the same " << a.grasps.size() << " grasps";
+}
+
+TEST_F(PlannerCore, ASearchWithoutTwoSolidGraspsRunsAgainWithinItsWorkBudget) {
+  // A robustness bar above 1 leaves every search without a solid grasp, so it runs again: its
+  // samples once more from another stream, no annealing, and every report's count reaches the
+  // total, which counted the restart in.
+  PlannerParams p = small();
+  p.robustnessBar = 1.01;
+  p.restartWork = UINT64_MAX;  // whatever the first search cost
+  size_t last = 0, total = 0;
+  const PlanResult again = plan(p, [&](size_t done, size_t all) {
+    last = done;
+    total = all;
+    return true;
+  });
+  EXPECT_EQ(again.stats.restarts, 1);
+  EXPECT_EQ(last, total);
+  EXPECT_GT(again.stats.collisionWork, 0u);
+  // The same plan with the restart off, or with a budget below what the first search cost.
+  p.restartWork = 0;
+  const PlanResult once = plan(p);
+  EXPECT_EQ(once.stats.restarts, 0);
+  EXPECT_EQ(again.stats.samples, 2 * once.stats.samples);
+  EXPECT_EQ(again.stats.states, once.stats.states) << "the restart anneals no more";
+  EXPECT_GT(again.stats.collisionWork, once.stats.collisionWork);
+  p.restartWork = once.stats.collisionWork - 1;
+  EXPECT_EQ(plan(p).stats.restarts, 0);
+  p.restartWork = once.stats.collisionWork;
+  EXPECT_EQ(plan(p).stats.restarts, 1);
+  // Bars every measured grasp meets: two solid ones, so no restart.
+  p = small();
+  p.restartWork = UINT64_MAX;
+  p.robustnessBar = 0.0;
+  p.marginBar = 0.0;
+  EXPECT_EQ(plan(p).stats.restarts, 0);
+}
+
+TEST_F(PlannerCore, TheRestartAndItsWorkAreTheSameWithOneAndTwoThreads) {
+  // The work meter sums FCL's tests: each follows from its poses alone, so the budget decides the
+  // same way whatever the thread count.
+  PlannerParams p = small();
+  p.robustnessBar = 1.01;
+  p.restartWork = UINT64_MAX;
+  p.threads = 1;
+  const auto [a, b] = twoPlans(p, [](PlannerParams& q) { q.threads = 2; });
+  EXPECT_EQ(a.stats.restarts, 1);
+  EXPECT_EQ(a.stats.collisionWork, b.stats.collisionWork);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t i = 0; i < a.grasps.size(); ++i) EXPECT_TRUE(sameGrasp(a.grasps[i], b.grasps[i])) << i;
 }
 
 }  // namespace semgrasp

@@ -129,6 +129,30 @@ TEST(AutoGrasp, DistanceHintsAndTheEarlyStopKeepTheBound) {
   EXPECT_GT(nearZero, 0);
 }
 
+TEST(AutoGrasp, TheWorldCountsTheWorkOfItsCollisionTests) {
+  // collisionWork, which budgets the planner's restart: none before a test, the same again for
+  // the same test, and more for a link near the surface (FCL descends its hierarchy there) than
+  // for one far off, where the roots' boxes are already apart.
+  const GraspWorld w(barrett(), test::boxMesh({-0.03, -0.03, 0}, {0.03, 0.03, 0.16}));
+  EXPECT_EQ(w.collisionWork(), 0u);
+  const HandState s = fromAbove(w);
+  const int palm = barrett()->linkIndex("bh_base_link");
+  ASSERT_GE(palm, 0);
+  const Eigen::Isometry3d near = barrett()->linkPoses(s)[static_cast<size_t>(palm)];
+  Eigen::Isometry3d far = near;
+  far.translation().z() += 1.0;
+  const uint64_t start = w.collisionWork();
+  w.linkTouches(palm, near);
+  const uint64_t nearWork = w.collisionWork() - start;
+  w.linkTouches(palm, near);
+  EXPECT_EQ(w.collisionWork() - start, 2 * nearWork);
+  const uint64_t before = w.collisionWork();
+  w.linkTouches(palm, far);
+  const uint64_t farWork = w.collisionWork() - before;
+  EXPECT_GE(farWork, 1u);
+  EXPECT_GT(nearWork, farWork);
+}
+
 TEST(AutoGrasp, StartCollisionsAreReportedNotFixed) {
   const GraspWorld w(barrett(), test::boxMesh({-0.03, -0.03, 0}, {0.03, 0.03, 0.06}), {true, 0.0});
   const HandModel& h = *barrett();
