@@ -77,6 +77,7 @@ std::string yawTag(double yaw) {
 PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::string& modelsDir,
                        const std::shared_ptr<const HandModel>& hand, const PlanTableParams& tp) {
   PlanTable table;
+  std::set<std::string> warned;  // maps whose source was not found
   for (const std::string& path : mapPaths) {
     const AffordanceMap map = loadMap(path);
     PlannerParams planner = tp.planner;
@@ -99,6 +100,11 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
         const std::string task = tasksOfClass(obj.info.objectClass)[ti];
         TaskSweep* cs = tp.ceiling ? &ceiling.tasks[ti] : nullptr;
         const PriorChoice prior = partPriorFor(map, obj, 0.0, tp.partsMode, modelsDir);
+        // Without its source the map's parts cannot be carried over, and every row would rank by
+        // eq. 1 alone: say so where the table is read, once per map.
+        if (tp.partsMode == "source" && prior.prior.empty() && warned.insert(path).second)
+          std::fprintf(stderr, "semgrasp eval-plan: warning: %s: %s (is %s in --models %s?)\n", path.c_str(), prior.note.c_str(),
+                       map.meta.objectName.c_str(), modelsDir.c_str());
         // Every yaw is planned first, so that the ceiling can be refined around any planner
         // grasp that beats it before the rows are judged against it.
         std::vector<std::optional<PlanReport>> reports;
