@@ -1,5 +1,6 @@
 #include "app/cli/plan_io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -18,7 +19,10 @@ Options marginOptions() {
                   "the strongest grasps predicted to fit whose robustness is measured and ranked on"},
                  {"similarity-weight", "W", numberText(p.similarityWeight),
                   "ranking: margin x robustness units per metre of eq. 1 + part term"},
-                 {"no-margin-centres", "", "", "centre the sampled rounds by eq. 1, not by epsilon"}} +
+                 {"no-margin-centres", "", "", "centre the sampled rounds by eq. 1, not by epsilon"},
+                 {"restart-work", "N", std::to_string(p.restartWork),
+                  "a search ending with fewer than two solid grasps runs again from another stream when it cost at most N "
+                  "tests of collision work (FCL's); 0: never"}} +
          robustnessOptions(p.robustness.tries);
 }
 
@@ -28,8 +32,11 @@ void readMarginOptions(const Args& args, PlannerParams& p) {
   p.robustCandidates = args.integer("robust-candidates", p.robustCandidates);
   p.similarityWeight = args.number("similarity-weight", p.similarityWeight);
   p.centreOnMargin = !args.flag("no-margin-centres");
-  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustCandidates < 0)
-    throw UsageError("--refine-rounds, --refine-size and --robust-candidates must not be negative");
+  const double restart = args.number("restart-work", static_cast<double>(p.restartWork));
+  if (p.refineRounds < 0 || p.refineSize < 0 || p.robustCandidates < 0 || !(restart >= 0.0) || restart > 1e15 ||
+      restart != std::floor(restart))
+    throw UsageError("--refine-rounds, --refine-size, --robust-candidates and --restart-work must be whole numbers, not negative");
+  p.restartWork = static_cast<uint64_t>(restart);
   p.robustness = robustnessParams(args, p.robustness.tries);
 }
 

@@ -9,7 +9,7 @@
 namespace semgrasp::cli {
 
 // The planner's margin options, shared by plan and eval-plan: --refine-rounds, --refine-size,
-// --robust-candidates, --similarity-weight, --no-margin-centres, and robustnessOptions.
+// --robust-candidates, --similarity-weight, --no-margin-centres, --restart-work, and robustnessOptions.
 Options marginOptions();
 void readMarginOptions(const Args& args, PlannerParams& p);
 

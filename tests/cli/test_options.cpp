@@ -163,6 +163,10 @@ TEST(CommandOptions, RequiredOptionsAndGroupsAreCheckedFromTheTable) {
   EXPECT_TRUE(test::refused({"map", "remove-grasp", "x.sgmap"}, cli::kExitUsage, "missing required option --entry"));
   EXPECT_TRUE(test::refused({"eval-plan", "--target-parts", "--no-parts"}, cli::kExitUsage,
                             "give at most one of --target-parts and --no-parts"));
+  for (const char* bad : {"-1", "2.5"})
+    EXPECT_TRUE(test::refused({"eval-plan", "--no-ceiling", "--restart-work", bad}, cli::kExitUsage,
+                              "and --restart-work must be whole numbers, not negative"))
+        << bad;
   EXPECT_TRUE(test::refused({"db", "lst", "x.db"}, cli::kExitUsage, "unknown db subcommand 'lst' (list, show, export)"));
   EXPECT_TRUE(test::refused({"map", "shw", "x.sgmap"}, cli::kExitUsage, "unknown map subcommand 'shw' (show, remove-grasp)"));
   EXPECT_TRUE(test::refused({"grasp", "--object", "ycb_025_mug", "--no-table=yes", "--approach", "1,2"}, cli::kExitUsage,
