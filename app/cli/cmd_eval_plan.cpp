@@ -40,7 +40,6 @@ Options ceilingOptions() {
 }
 
 int run(const Args& args) {
-  const auto maps = mapsIn(args.str("maps", "build/maps"));
   PlanTableParams tp;
   tp.yaws = parseYawList(args.str("yaws", "0,90,200"));
   if (args.has("targets")) {
@@ -74,6 +73,8 @@ int run(const Args& args) {
     }
     tp.sweep = sweepParams(Args(sweepArgv, sweepOptions()), tableCeilingSweep());
   }
+  // Every option is read before any file: a bad one is a usage error wherever it is run.
+  const auto maps = mapsIn(args.str("maps", "build/maps"));
   const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   std::printf("%s\n", planTableHeader().c_str());
   const PlanTable t = runPlanTable(maps, modelsDirFrom(args), hand, tp);
