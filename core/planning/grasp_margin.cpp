@@ -114,6 +114,16 @@ bool ranksFirst(const PlannerParams& p, const PlannedGrasp& a, const PlannedGras
   return rankKey(p, a) > rankKey(p, b);
 }
 
+// How many of `in`, taken in order, meet both bars and are not a near-copy of an earlier one.
+size_t distinctSolid(const HandModel& hand, const PlannerParams& p, const std::vector<const PlannedGrasp*>& in) {
+  std::vector<const PlannedGrasp*> solid;
+  for (const PlannedGrasp* g : in)
+    if (g->robustness >= 0.0 && solidGrasp(p, *g) &&
+        std::none_of(solid.begin(), solid.end(), [&](const PlannedGrasp* k) { return nearlySame(hand, *k, *g); }))
+      solid.push_back(g);
+  return solid.size();
+}
+
 FitTest predictedFits(const FitPrediction& fit) {
   return [&fit](const HandState& s, const std::vector<Contact>& c) {
     const FitVerdict v = fit.judge(s, c);
@@ -161,16 +171,12 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
   gp.quality.computeVolume = false;
   const int threads = resolveThreadCount(p.threads);
   // Enough grasps a robot can count on: kSolidWanted distinct ones that meet both bars.
-  auto enoughSolid = [&] {
-    std::vector<const PlannedGrasp*> solid;
-    for (size_t i : measured)
-      if (solidGrasp(p, grasps[i]) && std::none_of(solid.begin(), solid.end(), [&](const PlannedGrasp* k) {
-            return nearlySame(S.hand, *k, grasps[i]);
-          }))
-        solid.push_back(&grasps[i]);
-    return solid.size() >= kSolidWanted;
+  auto enough = [&] {
+    std::vector<const PlannedGrasp*> in;
+    for (size_t i : measured) in.push_back(&grasps[i]);
+    return distinctSolid(S.hand, p, in) >= kSolidWanted;
   };
-  for (int round = 0; round < p.robustRounds && !work.cancelled() && !enoughSolid(); ++round) {
+  for (int round = 0; round < p.robustRounds && !work.cancelled() && !enough(); ++round) {
     // Small moves around the leaders, closed; the strongest of their children that fit are measured.
     std::sort(measured.begin(), measured.end(), [&](size_t a, size_t b) { return ranksFirst(p, grasps[a], grasps[b]); });
     const size_t leaders = std::min<size_t>(measured.size(), static_cast<size_t>(p.robustLeaders));
@@ -201,13 +207,10 @@ void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarI
   }
 }
 
-size_t solidCount(const HandModel& hand, const PlannerParams& p, const std::vector<PlannedGrasp>& grasps) {
-  std::vector<const PlannedGrasp*> solid;
-  for (const auto& g : grasps)
-    if (g.robustness >= 0.0 && solidGrasp(p, g) &&
-        std::none_of(solid.begin(), solid.end(), [&](const PlannedGrasp* k) { return nearlySame(hand, *k, g); }))
-      solid.push_back(&g);
-  return solid.size();
+bool enoughSolid(const HandModel& hand, const PlannerParams& p, const std::vector<PlannedGrasp>& grasps) {
+  std::vector<const PlannedGrasp*> in;
+  for (const auto& g : grasps) in.push_back(&g);
+  return distinctSolid(hand, p, in) >= kSolidWanted;
 }
 
 RobustnessParams plannerRobustness(const PlannerParams& p) {

@@ -31,9 +31,9 @@ void refineStrongest(const Search& S, const FitPrediction& fit, size_t exemplarI
 void climbRobustness(const Search& S, const FitPrediction& fit, size_t exemplarIndex, std::vector<PlannedGrasp>& grasps,
                      PlanStats& stats, WorkCounter& work);
 
-// How many distinct grasps of `grasps` meet both of the planner's bars, on the margins and
-// robustness the climb set (the restart's test, semantic_planner.cpp).
-size_t solidCount(const HandModel& hand, const PlannerParams& p, const std::vector<PlannedGrasp>& grasps);
+// Whether `grasps` hold as many distinct grasps meeting both of the planner's bars as the climb
+// looks for, on the margins and robustness it set (the restart's test, semantic_planner.cpp).
+bool enoughSolid(const HandModel& hand, const PlannerParams& p, const std::vector<PlannedGrasp>& grasps);
 
 // The robustness seed the planner uses (the same errors for every candidate of a plan).
 RobustnessParams plannerRobustness(const PlannerParams& p);

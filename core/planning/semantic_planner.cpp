@@ -92,7 +92,7 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
     ExemplarSearch& s = searches.back();
     s.stats.collisionWork = world.collisionWork() - before;
     if (p.restartWork == 0 || work.cancelled()) continue;
-    if (solidCount(hand, p, s.grasps) >= 2 || s.stats.collisionWork > p.restartWork) {
+    if (enoughSolid(hand, p, s.grasps) || s.stats.collisionWork > p.restartWork) {
       work.add(restartCount);
       continue;
     }
