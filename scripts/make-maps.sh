@@ -9,20 +9,13 @@ bin=${SEMGRASP:-build/release/app/semgrasp}
 out=${1:-build/maps}
 mkdir -p "$out"
 map() { "$bin" build-map "$1" -o "$out/$1.sgmap" | tail -1; }
-author() {  # map label grasp options...
-  local m=$1 label=$2
-  shift 2
-  echo "== $m: semgrasp author --label $label $*"
-  "$bin" author --map "$out/$m.sgmap" --label "$label" "$@" | grep -E "^epsilon|^task|^authored"
-}
-# Every source object; the exemplars are the lines of its models/objects/NAME/exemplars.txt.
-for dir in models/objects/*/; do
-  name=$(basename "$dir")
-  grep -q '"role": "source"' "$dir/object.json" || continue
+# Every source object, asked of the tool (nothing here reads object.json or exemplars.txt); its
+# exemplars are the recipes of its models/objects/NAME/exemplars.txt, authored by the tool's own
+# parser of that file.
+sources=$("$bin" objects --role source --names)
+for name in $sources; do
   map "$name"
-  [ -f "$dir/exemplars.txt" ] || continue
-  while read -r label opts; do
-    # shellcheck disable=SC2086  # the options are words by design
-    author "$name" "$label" $opts
-  done < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$dir/exemplars.txt")
+  recipes=models/objects/$name/exemplars.txt
+  [ -f "$recipes" ] || continue
+  "$bin" author --map "$out/$name.sgmap" --recipes "$recipes" | grep -E "^==|^epsilon|^task|^authored|now holds"
 done

@@ -20,15 +20,13 @@ grasp handle_unstable gazebo_door_handle 60,0 0
 grasp drill_stable ycb_035_power_drill 30,270 90
 grasp drill_unstable ycb_035_power_drill 30,90 90
 
-# The bundled exemplars, closed on their source objects from the recipes in exemplars.txt.
-for file in models/objects/*/exemplars.txt; do
-  name=$(basename "$(dirname "$file")")
-  while read -r label opts; do
-    echo "== exemplar $name $label: semgrasp grasp --object $name $opts"
-    # shellcheck disable=SC2086  # the options are words by design
-    "$bin" grasp --object "$name" $opts --image "$out/exemplar_${name}_${label}.png" --size 480x370 | grep -E "^epsilon"
-  done < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$file")
-done
+# The bundled exemplars, closed on their source objects from the recipes in exemplars.txt, as the
+# tool reads them (one NAME LABEL OPTIONS... line each).
+while read -r name label opts; do
+  echo "== exemplar $name $label: semgrasp grasp --object $name $opts"
+  # shellcheck disable=SC2086  # the options are words by design
+  "$bin" grasp --object "$name" $opts --image "$out/exemplar_${name}_${label}.png" --size 480x370 | grep -E "^epsilon"
+done < <("$bin" objects --role source --recipes)
 
 # Two planned grasps of Table 1 (needs the maps of scripts/make-maps.sh in build/maps).
 plan() {  # name map target task yaw

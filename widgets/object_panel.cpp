@@ -15,6 +15,8 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "core/vocabulary/task_vocabulary.h"
+
 namespace semgrasp::widgets {
 namespace {
 
@@ -58,7 +60,7 @@ ObjectPanel::ObjectPanel(QWidget* parent) : QWidget(parent) {
   class_ = new QComboBox;
   class_->setObjectName("classCombo");
   class_->addItem("(none)", QString());
-  for (const auto& c : knownObjectClasses()) class_->addItem(QString::fromStdString(c), QString::fromStdString(c));
+  for (const auto& c : taskClasses()) class_->addItem(QString::fromStdString(c), QString::fromStdString(c));
 
   scaleField_ = makeField(1e-6, 1000.0, 7, " m per unit", "scaleField");
   scaleField_->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
@@ -93,6 +95,10 @@ ObjectPanel::ObjectPanel(QWidget* parent) : QWidget(parent) {
   mode_ = new QLabel("No object");
   mode_->setObjectName("modeLabel");
   mode_->setWordWrap(true);
+  tasks_ = new QLabel;
+  tasks_->setObjectName("tasksLabel");
+  tasks_->setWordWrap(true);
+  tasks_->setTextFormat(Qt::PlainText);
 
   auto* form = new QFormLayout;
   form->addRow("Name", name_);
@@ -100,6 +106,7 @@ ObjectPanel::ObjectPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("Scale", scaleRow);
   form->addRow("Triangles", triangles_);
   form->addRow("Size", size_);
+  form->addRow("Tasks", tasks_);
 
   apply_ = makeButton("Apply", "applyButton");
   save_ = makeButton("Save as object…", "saveButton");
@@ -117,10 +124,23 @@ ObjectPanel::ObjectPanel(QWidget* parent) : QWidget(parent) {
   connect(scaleField_, &QDoubleSpinBox::valueChanged, this, &ObjectPanel::onScale);
   connect(unit_, &QComboBox::activated, this, &ObjectPanel::onUnit);
   connect(name_, &QLineEdit::textChanged, this, [this] { updateEnabled(); });
+  connect(class_, &QComboBox::currentIndexChanged, this, [this] { showTasks(); });
   connect(apply_, &QPushButton::clicked, this, &ObjectPanel::onApply);
   connect(save_, &QPushButton::clicked, this, &ObjectPanel::saveRequested);
   showSetup();
+  showTasks();
   updateEnabled();
+}
+
+void ObjectPanel::showTasks() {
+  QStringList lines;
+  for (const TaskEntry& e : taskVocabulary()) {
+    if (e.objectClass != class_->currentData().toString().toStdString()) continue;
+    QString parts;
+    for (const auto& p : e.parts) parts += (parts.isEmpty() ? "" : ", ") + QString::fromStdString(p);
+    lines << QString("%1: %2 (parts: %3)").arg(QString::fromStdString(e.task), QString::fromStdString(e.sentence), parts);
+  }
+  tasks_->setText(lines.isEmpty() ? QString("none: grasps take free-form labels, checked for stability only") : lines.join("\n"));
 }
 
 void ObjectPanel::setObject(const ObjectModel& object, bool editable) {
@@ -140,6 +160,7 @@ void ObjectPanel::setObject(const ObjectModel& object, bool editable) {
     class_->setCurrentIndex(class_->findData(cls));
   }
   showSetup();
+  showTasks();
   triangles_->setText(QString::number(object.mesh.triangles.size()));
   const Eigen::Vector3d s = object.mesh.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(object.mesh.bounds().sizes() * 1000.0);
   size_->setText(QString("%1 × %2 × %3 mm").arg(s.x(), 0, 'f', 1).arg(s.y(), 0, 'f', 1).arg(s.z(), 0, 'f', 1));

@@ -45,6 +45,7 @@ class ObjectPanel : public QWidget {
   void turn(int axis);  // +90 degrees about canonical x, y or z, applied after the current rotation
   void showSetup();     // fields from scale_ and rpy_, without signals
   void updateEnabled();
+  void showTasks();     // the chosen class's tasks, as the vocabulary states them
 
   bool editable_ = false;
   bool hasObject_ = false;
@@ -59,6 +60,7 @@ class ObjectPanel : public QWidget {
   QLabel* triangles_ = nullptr;
   QLabel* size_ = nullptr;
   QLabel* mode_ = nullptr;
+  QLabel* tasks_ = nullptr;
   QPushButton* apply_ = nullptr;
   QPushButton* save_ = nullptr;
 };

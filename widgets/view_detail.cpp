@@ -10,6 +10,7 @@
 #include "core/render/depth_image.h"
 #include "core/render/depth_renderer.h"
 #include "core/geometry/view_sphere.h"
+#include "core/map/map_source.h"
 #include "widgets/feature_charts.h"
 
 namespace semgrasp::widgets {
@@ -52,11 +53,8 @@ bool ViewDetail::setSource(std::shared_ptr<const AffordanceMap> map, std::shared
     error_ = "a view needs both a map and its source object";
     return false;
   }
-  const std::string hash = object->mesh.contentHash();
-  if (map->meta.objectHash != hash) {
-    error_ = QString("the map of %1 was built from the mesh with hash %2, but %3 has hash %4: not the map's source")
-                 .arg(QString::fromStdString(map->meta.objectName), QString::fromStdString(map->meta.objectHash),
-                      QString::fromStdString(object->info.name), QString::fromStdString(hash));
+  if (const std::string why = notBuiltOn(map->meta, *object); !why.empty()) {
+    error_ = QString::fromStdString("the map " + why);
     return false;
   }
   renderer_ = makeEmbreeRenderer(object->mesh);

@@ -24,7 +24,7 @@ int run(const Args& args) {
   saveMap(map, out);
   const int threads = resolveThreadCount(params.threads);
   std::printf("built map of %s (class %s, mesh %s, %zu triangles)\n", object.info.name.c_str(),
-              object.info.objectClass.empty() ? "unknown" : object.info.objectClass.c_str(), object.contentHash.c_str(),
+              object.info.objectClass.empty() ? "unknown" : object.info.objectClass.c_str(), object.contentHash().c_str(),
               object.mesh.triangles.size());
   std::printf("  %zu views (lat %g..%g, lon %g..%g, step %g deg), %dx%d px, fov %gx%g deg, %s renderer, %d threads\n",
               map.size(), params.sphere.latMinDeg, params.sphere.latMaxDeg, params.sphere.lonMinDeg, params.sphere.lonMaxDeg,

@@ -31,9 +31,9 @@ int renderGrasp(const Args& args) {
   const GraspRecord stored = readGraspRecord(readFileBytes(path), path);
   const HandState state = recordState(stored, *hand, path);
   const ObjectModel object = loadObject(graspObject(stored), modelsDirFrom(args));
-  if (!stored.objectHash.empty() && object.contentHash != stored.objectHash)
+  if (!stored.objectHash.empty() && object.contentHash() != stored.objectHash)
     throw FileError(path, "was made on another mesh of " + stored.object + " (hash " + stored.objectHash + "); " +
-                              object.info.source + " now has hash " + object.contentHash);
+                              object.info.source + " now has hash " + object.contentHash());
   WorldOptions opts;
   opts.table = stored.table;
   const GraspWorld world(hand, object.mesh, opts);

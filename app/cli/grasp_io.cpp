@@ -9,7 +9,7 @@
 #include "core/common/error.h"
 #include "core/common/figures.h"
 #include "core/contact/grasp_placement.h"
-#include "core/contact/view_sphere_approach.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/grasp/grasp_record.h"
 
 namespace semgrasp::cli {
@@ -93,9 +93,9 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
     const double distance = args.number("distance", approachStartDistance(box, aim));
     if (!(distance > 0) || !std::isfinite(distance)) throw InvalidArgument("--distance must be a positive number of metres");
     const double rollDeg = args.number("roll", 0.0);
-    wrist = wristOnViewSphere(hand, aim, {lat, lon}, distance, rollDeg * M_PI / 180.0);
-    pre.moveIn = true;
-    pre.maxTravel = distance;
+    const PregraspSpec spec = PregraspSpec::onViewSphere(hand, {lat, lon}, aim, rollDeg * M_PI / 180.0, distance, {});
+    wrist = spec.wrist;
+    pre.travel = spec.travel;
     desc << "approach lat " << lat << " lon " << lon << ", roll " << rollDeg << " deg, palm from " << distance << " m";
     if (args.has("aim")) desc << " aimed at (" << aim.x() << ", " << aim.y() << ", " << aim.z() << ")";
   }
@@ -123,10 +123,7 @@ Pregrasp pregraspFromArgs(const Args& args, const HandModel& hand, const ObjectM
 }
 
 GraspOutcome runGrasp(const GraspWorld& world, Pregrasp pre, const GraspEvalParams& params) {
-  if (pre.moveIn) {
-    bool touched = false;
-    approachToContact(world, pre.state, pre.maxTravel, params.autoGrasp.contactDistance, &touched);
-  }
+  if (pre.travel > 0.0) approachToContact(world, pre.state, pre.travel, kContactGapM, nullptr);  // as PregraspSpec::moveIn
   return closeAndEvaluate(world, pre.state, params);
 }
 

@@ -20,8 +20,7 @@ Option frictionOption();  // --mu, read by graspEvalParams
 
 struct Pregrasp {
   HandState state;
-  bool moveIn = false;       // approach along +z until touching (from --approach)
-  double maxTravel = 0.0;
+  double travel = 0.0;       // approach along +z until touching, at most this far (--approach: a PregraspSpec's)
   std::string description;  // "approach lat 20 lon 180, roll 90 deg, from 0.21 m"
 };
 

@@ -7,6 +7,7 @@
 #include "app/cli/output.h"
 #include "core/common/error.h"
 #include "core/map/map_io.h"
+#include "core/map/map_source.h"
 
 namespace semgrasp::cli {
 namespace fs = std::filesystem;
@@ -19,12 +20,12 @@ std::string defaultMapCacheDir() {
 
 AffordanceMap cachedMap(const ObjectModel& source, const MapBuildParams& params, const std::string& dir) {
   fs::create_directories(dir);
-  const std::string path = dir + "/" + source.info.name + "." + source.contentHash + ".sgmap";
+  const std::string path = dir + "/" + source.info.name + "." + source.contentHash() + ".sgmap";
   if (fs::exists(path)) {
     try {
       AffordanceMap m = loadMap(path);
       const auto& s = m.meta.sphere;
-      if (m.meta.objectHash == source.contentHash && s.stepDeg == params.sphere.stepDeg && s.latMinDeg == params.sphere.latMinDeg &&
+      if (builtOn(m.meta, source) && s.stepDeg == params.sphere.stepDeg && s.latMinDeg == params.sphere.latMinDeg &&
           s.latMaxDeg == params.sphere.latMaxDeg && s.lonMaxDeg == params.sphere.lonMaxDeg &&
           m.meta.camera.width == params.camera.width && m.meta.camera.fovXDeg == params.camera.fovXDeg &&
           m.meta.camera.fovYDeg == params.camera.fovYDeg) {

@@ -25,7 +25,7 @@ void MainWindow::updateCompare() {
     compareObject_.clear();
     return;
   }
-  const std::string key = c.object->info.name + "@" + c.object->contentHash;
+  const std::string key = c.object->info.name + "@" + c.object->contentHash();
   if (compareObject_ != key) {
     compare_->setObject(*c.object);
     compareObject_ = key;

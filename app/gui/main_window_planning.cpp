@@ -160,7 +160,7 @@ bool MainWindow::previewGrasp(const DbGrasp& g) {
     const HandState s = recordState(readGraspRecord(g.grasp, context), *hand_, context);
     // By content too: the session may show the object turned as it was planned, and the database
     // holds its grasps unturned.
-    const bool otherContent = !g.objectHash.empty() && session_->object() && session_->object()->contentHash != g.objectHash;
+    const bool otherContent = !g.objectHash.empty() && session_->object() && session_->object()->contentHash() != g.objectHash;
     if (!session_->object() || session_->object()->info.name != g.object || otherContent) {
       // A target opened from a folder or a bare mesh is not found by name: the planning session holds it.
       if (std::shared_ptr<const ObjectModel> held = plans_->heldObject(g.object, g.objectHash)) session_->setObject(std::move(held));

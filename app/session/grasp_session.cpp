@@ -3,7 +3,7 @@
 #include <QMetaObject>
 
 #include "core/common/figures.h"
-#include "core/contact/view_sphere_approach.h"
+#include "core/contact/pregrasp_spec.h"
 
 namespace semgrasp::app {
 
@@ -63,10 +63,9 @@ void GraspSession::showGrasp(const HandState& state) {
 void GraspSession::placeOn(const ViewDirection& dir) {
   if (!object_) return;
   const Eigen::AlignedBox3d box = object_->mesh.bounds();
-  // Aimed at the box centre, rolled a quarter-turn, stopped 0.5 mm short: the app's start pose.
-  const ViewSphereApproach a{dir, box.center(), M_PI / 2, approachStartDistance(box, box.center())};
-  setPregrasp(approachFromViewSphere(*world_, a, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hand_->dofs().size())),
-                                     0.5e-3));
+  // Aimed at the box centre, rolled a quarter-turn, open, in to contact: the app's start pose.
+  setPregrasp(PregraspSpec::onViewSphere(*hand_, dir, box.center(), M_PI / 2, approachStartDistance(box, box.center()), {})
+                  .moveIn(*world_));
 }
 
 bool GraspSession::close() {

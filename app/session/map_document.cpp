@@ -12,6 +12,7 @@
 #include "app/session/wait_for_signal.h"
 #include "core/common/error.h"
 #include "core/map/map_io.h"
+#include "core/map/map_source.h"
 #include "core/map/view_estimate.h"
 #include "core/render/depth_renderer.h"
 #include "core/semantic/grasp_authoring.h"
@@ -43,9 +44,7 @@ bool MapDocument::openFile(const QString& path, bool useAutosave, const std::sha
   try {
     AffordanceMap map = loadMap((useAutosave ? autosavePath(path) : path).toStdString());
     auto object = std::make_shared<const ObjectModel>(loadAnyObject(map.meta.objectName));
-    if (object->mesh.contentHash() != map.meta.objectHash)
-      throw FileError(path.toStdString(), "was built on another mesh of " + map.meta.objectName + " (hash " + map.meta.objectHash +
-                                              ", the bundled one is " + object->mesh.contentHash() + ")");
+    requireBuiltOn(map.meta, *object, path.toStdString());
     auto world = makeSessionWorld(hand, object->mesh);
     open(std::move(map), path, useAutosave, {std::move(object), std::move(world)});
   } catch (const std::exception& e) {
@@ -179,7 +178,7 @@ HandState MapDocument::graspState(size_t entry, size_t index, const HandModel& h
 }
 
 std::optional<DepthImage> MapDocument::entryView(const AffordanceMap& map, size_t entry) const {
-  if (!source_.object || source_.object->mesh.contentHash() != map.meta.objectHash) return std::nullopt;
+  if (!source_.object || !builtOn(map.meta, *source_.object)) return std::nullopt;
   const auto renderer = makeEmbreeRenderer(source_.object->mesh);  // as buildMap renders
   return renderView(*renderer, source_.object->mesh, map.entries.at(entry).direction, map.meta.camera);
 }
@@ -231,7 +230,7 @@ bool MapDocument::adoptBuilt(MapSource current, QString* error) {
     return false;
   }
   // The person may have opened another object meanwhile: the map belongs to the one it was built on.
-  if (!current.object || current.object->mesh.contentHash() != built_->meta.objectHash) {
+  if (!current.object || !builtOn(built_->meta, *current.object)) {
     *error = QString("the map of %1 was built, but the session moved to another object; it was not kept")
                  .arg(QString::fromStdString(built_->meta.objectName));
     built_.reset();

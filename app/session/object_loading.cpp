@@ -31,7 +31,6 @@ ObjectModel yawedObject(const ObjectModel& object, double yawDeg) {
   ObjectModel turned = object;
   if (yawDeg == 0.0) return turned;
   turned.mesh = yawedMesh(object.mesh, yawDeg);
-  turned.contentHash = turned.mesh.contentHash();
   const Eigen::Isometry3d turn(Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
   for (PartRegion& part : turned.info.parts) part.box = part.box.transformed(turn);
   return turned;
@@ -47,7 +46,7 @@ ObjectModel setUpAgain(const ObjectModel& object, const ObjectSetup& setup) {
 }
 
 bool sameObject(const ObjectModel* a, const ObjectModel* b) {
-  return a && b && a->info.name == b->info.name && a->contentHash == b->contentHash;
+  return a && b && a->info.name == b->info.name && a->contentHash() == b->contentHash();
 }
 
 QStringList listTargetsOfClass(const std::string& objectClass) {

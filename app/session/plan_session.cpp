@@ -251,7 +251,7 @@ const QStringList& PlanSession::targetsOfClass(const std::string& objectClass) {
 
 std::shared_ptr<const ObjectModel> PlanSession::heldObject(const std::string& name, const std::string& contentHash) const {
   for (const auto& o : {resultTarget_, target_})
-    if (o && o->info.name == name && o->contentHash == contentHash) return o;
+    if (o && o->info.name == name && o->contentHash() == contentHash) return o;
   return nullptr;
 }
 

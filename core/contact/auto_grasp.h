@@ -27,7 +27,6 @@ struct Contact {
 struct AutoGraspParams {
   double maxStepMotion = 2.0e-3;    // metres of surface travel per closing step
   double contactTolerance = 2.0e-5; // metres: where the first touch is located to
-  double contactDistance = 0.5e-3;  // approach: stop when a link is this close
   double detectDistance = 1.0e-3;   // surface points closer than this are contacts
   double clusterRadius = 0.006;     // points of one contact patch closer than this are one contact
   int maxStepsPerFinger = 500;

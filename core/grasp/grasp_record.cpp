@@ -26,7 +26,7 @@ json json_io::graspDocument(const GraspWorld& world, const ObjectModel& object, 
       "object frame (canonical, z up, table z = 0); wrist = hand root link in the object frame; palm frame = wrist * "
       "palm_offset, approach axis = palm +z; tactile contacts in the hand root frame";
   j["object"] = object.info.name;
-  j["object_hash"] = object.mesh.contentHash();
+  j["object_hash"] = object.contentHash();
   if (!object.info.source.empty()) j["object_source"] = object.info.source;
   j["hand"] = hand.name();
   j["table"] = world.options().table;

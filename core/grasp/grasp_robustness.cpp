@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
 #include "core/contact/grasp_placement.h"
+#include "core/contact/pregrasp_spec.h"
 
 namespace semgrasp {
 
@@ -16,7 +17,6 @@ namespace {
 constexpr double kBackOffStepM = 0.005;   // further back-off while the opened hand still collides
 constexpr double kMaxExtraBackOffM = 0.05;
 constexpr double kTravelBeyondM = 0.03;   // the guarded move may go this far past the nominal pose
-constexpr double kGuardedGapM = 0.5e-3;   // the guarded move stops this close (AutoGraspParams::contactDistance)
 
 bool touches(const GraspWorld& world, const HandState& s) {
   const auto poses = world.hand().linkPoses(s);
@@ -87,8 +87,11 @@ HandState reexecutionStart(const GraspWorld& world, const HandState& closed, con
     s.wrist.pretranslate(-axis * kBackOffStepM);
     back += kBackOffStepM;
   }
-  approachToContact(world, s, back + kTravelBeyondM, kGuardedGapM, nullptr);
-  return s;
+  PregraspSpec spec;  // from where the back-off ended, moved in to contact
+  spec.wrist = s.wrist;
+  spec.dofs = openDofs;
+  spec.travel = back + kTravelBeyondM;
+  return spec.moveIn(world);
 }
 
 Robustness measureRobustness(const GraspWorld& world, const HandState& closed, const Eigen::VectorXd& openDofs,

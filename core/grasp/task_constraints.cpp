@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/common/error.h"
 #include "core/grasp/internal/task_geometry.h"
@@ -447,19 +448,9 @@ ConstraintCheck power(const ConstraintCheck& where, const HandModel& hand, const
 
 }  // namespace
 
-std::vector<std::string> tasksOfClass(const std::string& objectClass) {
-  if (objectClass == "mug") return {"pour-water"};
-  if (objectClass == "phone") return {"answer-call"};
-  if (objectClass == "handle") return {"pull-push", "push-sideways"};
-  if (objectClass == "drill") return {"hold-and-drill"};
-  return {};
-}
-
 std::vector<std::string> partsOfTask(const std::string& task) {
-  if (task == "pour-water") return {"opening"};
-  if (task == "answer-call" || task == "hold-and-drill") return {"grip"};
-  if (task == "pull-push" || task == "push-sideways") return {"grip", "grip_mid"};
-  return {};
+  const TaskEntry* e = findTask(task);
+  return e ? e->parts : std::vector<std::string>{};
 }
 
 bool taskCheckable(const std::string& task, const ObjectModel& object) {
@@ -468,9 +459,8 @@ bool taskCheckable(const std::string& task, const ObjectModel& object) {
 }
 
 std::string taskTargetPart(const std::string& task) {
-  if (task == "answer-call" || task == "hold-and-drill") return "grip";
-  if (task == "pull-push" || task == "push-sideways") return "grip_mid";
-  return "";
+  const TaskEntry* e = findTask(task);
+  return e ? e->aimPart : "";
 }
 
 ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& object, const HandModel& hand,
@@ -482,11 +472,19 @@ ConstraintCheck checkTaskConstraint(const std::string& task, const ObjectModel& 
     throw InvalidArgument("unknown task '" + task + "' for class '" + object.info.objectClass + "' (it has: " +
                           (known.empty() ? "none" : known) + ")");
   }
-  if (task == "pour-water") return openingFree(needPart(object, "opening", task), hand, state);
-  if (task == "answer-call" || task == "hold-and-drill") return gripHeld(needPart(object, "grip", task), hand, contacts);
-  const PartRegion& grip = needPart(object, "grip", task);
-  const ConstraintCheck where = atMidThird(grip, needPart(object, "grip_mid", task), contacts);
-  return task == "pull-push" ? power(where, hand, contacts) : hook(where, object, grip, hand, state, contacts);
+  const TaskEntry& e = *findTask(task);  // a task of a class is in the table
+  const PartRegion& part = needPart(object, e.parts.front(), task);
+  switch (e.rule) {
+    case TaskRule::KeepClear:
+      return openingFree(part, hand, state);
+    case TaskRule::HeldByPart:
+      return gripHeld(part, hand, contacts);
+    case TaskRule::PowerAtMiddle:
+      return power(atMidThird(part, needPart(object, e.parts.at(1), task), contacts), hand, contacts);
+    case TaskRule::HookAtMiddle:
+      return hook(atMidThird(part, needPart(object, e.parts.at(1), task), contacts), object, part, hand, state, contacts);
+  }
+  throw std::logic_error("task '" + task + "': a rule without a check");
 }
 
 ConstraintCheck checkTaskConstraintIn(const std::string& task, const ObjectModel& object, const HandModel& hand,

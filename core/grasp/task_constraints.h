@@ -1,7 +1,8 @@
 #pragma once
 // The paper's Table 1 tasks as checks on a closed grasp, made from the object's part regions and
 // independent of the planner: what "the grasp fits the task" means for eval-plan and the tests.
-// Each task's rule, then its geometric test:
+// Which class has which task, the parts each reads and its rule are the vocabulary's table
+// (core/vocabulary/task_vocabulary.h). Each rule, then its geometric test:
 //   pour-water     (mug)    No part of the hand is over the opening.
 //       No link triangle reaches into the opening's column: the ellipse inscribed in the opening
 //       box's footprint (a mouth is round; the box's corners lie outside it), from the box's
@@ -30,6 +31,7 @@
 
 #include "core/contact/auto_grasp.h"
 #include "core/mesh/object_model.h"
+#include "core/vocabulary/task_vocabulary.h"
 
 namespace semgrasp {
 
@@ -41,8 +43,7 @@ struct ConstraintCheck {
                            // deep), sides missing from a grip, fingers not yet curled (searches climb it)
 };
 
-// The tasks known for a class ("mug" -> {"pour-water"}), empty for an unknown class.
-std::vector<std::string> tasksOfClass(const std::string& objectClass);
+// The tasks of a class are the vocabulary's (tasksOfClass, core/vocabulary/task_vocabulary.h).
 
 // The part regions a task's check reads ("pour-water" -> {"opening"}); empty for an unknown task.
 std::vector<std::string> partsOfTask(const std::string& task);

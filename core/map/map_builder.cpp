@@ -14,7 +14,7 @@ AffordanceMap buildMap(const ObjectModel& object, const MapBuildParams& params, 
   AffordanceMap map;
   map.meta.objectName = object.info.name;
   map.meta.objectClass = object.info.objectClass;
-  map.meta.objectHash = object.contentHash;
+  map.meta.objectHash = object.contentHash();
   map.meta.sphere = params.sphere;
   map.meta.camera = params.camera;
   map.meta.feature = params.feature;

@@ -10,6 +10,7 @@
 #include "core/common/error.h"
 #include "core/common/internal/json_int.h"
 #include "core/common/internal/json_text.h"
+#include "core/mesh/object_json.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/mesh/object_setup.h"
 
@@ -33,8 +34,6 @@ std::string absolutePath(const fs::path& p) {
   return a.string();
 }
 
-constexpr int kObjectFormatVersion = 1;
-
 Eigen::Vector3d vec3(const json& j, const std::string& file, const std::string& key) {
   if (!j.is_array() || j.size() != 3) throw FileError(file, "\"" + key + "\" must be an array of 3 numbers");
   Eigen::Vector3d v;
@@ -50,11 +49,11 @@ ObjectModel loadFromJson(const fs::path& jsonPath) {
   const std::string file = jsonPath.string();
   const json j = json_io::parseText(readFileBytes(file), file);
   try {
-    if (j.value("format", "") != "semgrasp-object") throw FileError(file, "not a SemGrasp object file (\"format\" must be \"semgrasp-object\")");
+    if (j.value("format", "") != kObjectFormat) throw FileError(file, "not a SemGrasp object file (\"format\" must be \"semgrasp-object\")");
     const int version = json_io::wholeNumber(j, "version", 0);
-    if (version != kObjectFormatVersion) {
+    if (version != kObjectVersion) {
       throw FileError(file, "object format version " + std::to_string(version) + " is not supported (this program reads version " +
-                                std::to_string(kObjectFormatVersion) + ")");
+                                std::to_string(kObjectVersion) + ")");
     }
     ObjectInfo info;
     info.name = j.value("name", jsonPath.parent_path().filename().string());
@@ -94,7 +93,6 @@ ObjectModel canonicalObject(ObjectInfo info) {
   obj.mesh = loadMesh(info.meshPath, info.scale);
   info.translation = makeCanonical(obj.mesh, info.rotation);
   obj.info = std::move(info);
-  obj.contentHash = obj.mesh.contentHash();
   return obj;
 }
 
@@ -134,7 +132,6 @@ ObjectModel loadObject(const std::string& nameOrPath, const std::string& modelsD
   obj.info.meshPath = nameOrPath;
   obj.info.source = absolutePath(asGiven);
   obj.mesh = loadMesh(nameOrPath, 1.0);
-  obj.contentHash = obj.mesh.contentHash();
   return obj;
 }
 

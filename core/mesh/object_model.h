@@ -33,8 +33,11 @@ struct ObjectInfo {
 
 struct ObjectModel {
   ObjectInfo info;
-  TriangleMesh mesh;        // canonical frame, metres
-  std::string contentHash;  // of the canonical mesh
+  TriangleMesh mesh;  // canonical frame, metres
+
+  // The object's identity, the one hash: its canonical mesh's (TriangleMesh::contentHash), which
+  // a map records as the mesh it was built on. Computed, never stored, so it cannot go stale.
+  std::string contentHash() const { return mesh.contentHash(); }
 
   const PartRegion* part(const std::string& name) const;
 };

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/mesh/object_json.h"
+#include "core/vocabulary/task_vocabulary.h"
 
 namespace semgrasp {
 namespace fs = std::filesystem;
@@ -16,7 +17,7 @@ namespace {
 
 std::string classList() {
   std::string s;
-  for (const auto& c : knownObjectClasses()) s += (s.empty() ? "" : ", ") + c;
+  for (const auto& c : taskClasses()) s += (s.empty() ? "" : ", ") + c;
   return s;
 }
 
@@ -31,45 +32,11 @@ void validate(const std::string& label, const std::string& name, const std::stri
     throw InvalidArgument(label + ": object name '" + name +
                           "' is not a safe directory name (use letters, digits, '_', '.', '-')");
   }
-  const auto& known = knownObjectClasses();
+  const auto& known = taskClasses();
   if (!objectClass.empty() && std::find(known.begin(), known.end(), objectClass) == known.end()) {
     throw InvalidArgument(label + ": unknown object class '" + objectClass + "' (known: " + classList() +
                           ", or none)");
   }
-}
-
-std::string num(double v) { return nlohmann::json(v).dump(); }
-std::string str(const std::string& v) { return nlohmann::json(v).dump(); }
-std::string vec(const Eigen::Vector3d& v) {
-  // Appended piecewise: `"[" + std::string` trips a GCC 12 -Wrestrict false positive.
-  std::string out("[");
-  out += num(v.x());
-  out += ", ";
-  out += num(v.y());
-  out += ", ";
-  out += num(v.z());
-  out += "]";
-  return out;
-}
-
-std::string objectJson(const ObjectInfo& info, const std::string& meshFile) {
-  std::string j = "{\n";
-  j += "  \"format\": \"semgrasp-object\",\n  \"version\": 1,\n";
-  j += "  \"name\": " + str(info.name) + ",\n";
-  j += "  \"class\": " + str(info.objectClass) + ",\n";
-  j += "  \"role\": " + str(info.role) + ",\n";
-  j += "  \"mesh\": " + str(meshFile) + ",\n";
-  j += "  \"scale\": " + num(info.scale) + ",\n";
-  j += "  \"rotation_rpy_deg\": " + vec(rpyDegFromRotation(info.rotation)) + ",\n";
-  j += "  \"parts\": {";
-  for (size_t i = 0; i < info.parts.size(); ++i) {
-    const PartRegion& p = info.parts[i];
-    j += std::string(i == 0 ? "\n" : ",\n") + "    " + str(p.name) + ": {\"min\": " + vec(p.box.min()) +
-         ", \"max\": " + vec(p.box.max()) + "}";
-  }
-  j += info.parts.empty() ? "},\n" : "\n  },\n";
-  j += "  \"attribution\": " + str(info.attribution) + "\n}\n";
-  return j;
 }
 
 // Throws unless `target` is absent, empty, or holds an object with `hash` (then only its
@@ -84,7 +51,7 @@ void checkReplaceable(const fs::path& target, const std::string& hash) {
   if (!fs::exists(json, ec)) throw FileError(t, "holds files but no object.json; pass overwrite to write into it");
   std::string held;
   try {
-    held = loadObject(json.string(), "").contentHash;
+    held = loadObject(json.string(), "").contentHash();
   } catch (const Error& e) {
     throw FileError(t, std::string("holds an object that cannot be read (") + e.what() +
                            "); pass overwrite to replace it");
@@ -96,11 +63,6 @@ void checkReplaceable(const fs::path& target, const std::string& hash) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& knownObjectClasses() {
-  static const std::vector<std::string> classes = {"mug", "phone", "handle", "drill"};
-  return classes;
-}
 
 bool isSafeObjectName(const std::string& name) {
   if (name.empty() || name == "." || name == ".." || name.size() > 200) return false;
@@ -144,7 +106,7 @@ void saveObject(const ObjectModel& object, const std::string& dir, bool overwrit
   const std::string meshFile = source.filename().string();
   if (meshFile == "object.json") throw FileError(info.meshPath, "a mesh file cannot be called object.json");
   const fs::path target = fs::path(dir) / info.name;
-  if (!overwrite) checkReplaceable(target, object.contentHash);
+  if (!overwrite) checkReplaceable(target, object.contentHash());
   const bool existed = fs::exists(target, ec);
   fs::create_directories(target, ec);
   if (ec) throw FileError(target.string(), "cannot create directory: " + ec.message());
@@ -152,20 +114,20 @@ void saveObject(const ObjectModel& object, const std::string& dir, bool overwrit
   const fs::path meshCopy = target / meshFile;
   if (!fs::equivalent(source, meshCopy, ec)) writeFileAtomically(meshCopy.string(), readFileBytes(info.meshPath));
   const fs::path json = target / "object.json";
-  writeFileAtomically(json.string(), objectJson(info, meshFile));
+  writeFileAtomically(json.string(), objectJsonText(info, meshFile));
 
   // The copy must reload as the same geometry; a mesh with side files (.gltf + .bin) or a model
   // not made canonical by its own metadata would not, and a map could never find it again.
   std::string reloaded;
   try {
-    reloaded = loadObject(json.string(), "").contentHash;
+    reloaded = loadObject(json.string(), "").contentHash();
   } catch (const Error& e) {
     reloaded = std::string("unreadable: ") + e.what();
   }
-  if (reloaded != object.contentHash) {
+  if (reloaded != object.contentHash()) {
     if (!existed) fs::remove_all(target, ec);
     throw FileError(json.string(), "the saved object does not reload as the same mesh (content hash " + reloaded +
-                                       ", expected " + object.contentHash +
+                                       ", expected " + object.contentHash() +
                                        "); save a single-file mesh (OBJ, STL, PLY, GLB) set up by setUpObject");
   }
 }

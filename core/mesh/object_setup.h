@@ -12,13 +12,10 @@ namespace semgrasp {
 
 struct ObjectSetup {
   std::string name;         // the object's id and directory name: [A-Za-z0-9_.-]+
-  std::string objectClass;  // "" (unknown) or one of knownObjectClasses()
+  std::string objectClass;  // "" (unknown) or one of taskClasses() (core/vocabulary)
   double scale = 1.0;       // file units -> metres
   Eigen::Vector3d rpyDeg = Eigen::Vector3d::Zero();  // file axes -> canonical, as rotationFromRpyDeg
 };
-
-// The classes with a canonical frame (models/objects/README.md) and tasks (tasksOfClass).
-const std::vector<std::string>& knownObjectClasses();
 
 // Whether `name` can be a directory name on its own: non-empty, [A-Za-z0-9_.-], not "." or "..".
 bool isSafeObjectName(const std::string& name);

@@ -4,12 +4,19 @@
 
 #include "core/contact/auto_grasp.h"
 #include "core/contact/grasp_placement.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/planning/annealer.h"
 #include "core/planning/grasp_margin.h"
 #include "core/planning/grasp_ranking.h"
 #include "core/planning/sample_rounds.h"
 
 namespace semgrasp::planner {
+
+// The annealing's start stops this short of contact (metres), not at kContactGapM: its energy
+// pulls the exemplar's pads onto the surface from there. Stopping at kContactGapM instead was
+// measured on 2026-12-25: over seeds 1-3, 72 of 99 Table 1 rows meeting both bars against 73, and
+// five rows' grasps changed; plans were to stay as they were (docs/method.md, One pre-grasp).
+constexpr double kAnnealStartGapM = 2e-3;
 
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
                                     const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg,
@@ -20,15 +27,15 @@ ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& ha
   const Eigen::AlignedBox3d box = posedTarget.bounds();
   const double radius = 0.5 * box.diagonal().norm();
   const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
-  Eigen::Isometry3d palm = placedPalm;
-  const double back = radius + 0.05;
-  palm.translation() -= palm.linear().col(2) * back;
   Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
   for (size_t d = 0; d < hand.dofs().size(); ++d)
     open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (exemplar.preDofs.empty() ? 0.0 : exemplar.preDofs[d])
                                                                : exemplar.dofs[d];
-  use.start = hand.stateFromDofs(palm * hand.palmFrame().inverse(), open);
-  approachToContact(world, use.start, back + radius, 2e-3, nullptr);
+  // Backed off beyond the bounding sphere, then in to contact, passing the placed palm by as far;
+  // stopped kAnnealStartGapM short, where the annealing starts.
+  PregraspSpec start = PregraspSpec::backedOff(hand, placedPalm, radius + 0.05, radius, open);
+  start.gap = kAnnealStartGapM;
+  use.start = start.moveIn(world);
   PlannerParams q = p;
   q.iterations = budget.iterations;
   Search S{world, hand, q, exemplar, use.start, palmPose(hand, use.start), virtualContacts(hand, exemplar.tactile), {}, {}, {}};

@@ -12,6 +12,8 @@ namespace {
 std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::string& task, const Eigen::Vector3d& margin,
                                           double clearance) {
   std::vector<PartRegion> out = placed.parts;
+  const TaskEntry* entry = findTask(task);
+  const bool keepClear = entry != nullptr && entry->rule == TaskRule::KeepClear;
   const auto needed = partsOfTask(task);
   for (size_t i = 0; i < out.size(); ++i) {
     PartRegion& r = out[i];
@@ -19,7 +21,7 @@ std::vector<PartRegion> conservativeParts(const PlacedParts& placed, const std::
     const Eigen::Vector3d size = r.box.sizes();
     Eigen::Vector3d grow = Eigen::Vector3d::Zero();
     const bool measured = i < placed.measured.size() && placed.measured[i];
-    if (task == "pour-water") {  // the opening to keep clear of: wider, unless the target's hollow gave it
+    if (keepClear) {  // a part to keep clear of (an opening): wider, unless the target's surface gave it
       grow.head<2>() = (measured ? Eigen::Vector2d::Zero() : Eigen::Vector2d(margin.head<2>().cwiseProduct(size.head<2>()))) +
                        Eigen::Vector2d::Constant(clearance);
     } else {
@@ -92,8 +94,9 @@ FitPrediction::FitPrediction(const HandModel& hand, const std::string& task, con
   if (const PartRegion* p = predicted_.part(taskTargetPart(task))) {
     hasCentre_ = true;
     centre_ = placed.frame * p->box.center();
-    // The long axis of the task's part (grip_mid is as wide as the grip: take the grip's).
-    const PartRegion* along = predicted_.part("grip") ? predicted_.part("grip") : p;
+    // The long axis of the task's main part (a grip_mid is as wide as its grip: take the grip's).
+    const PartRegion* main = predicted_.part(partsOfTask(task).front());
+    const PartRegion* along = main ? main : p;
     Eigen::Index a = 0;
     along->box.sizes().maxCoeff(&a);
     axis_ = placed.frame.linear() * Eigen::Vector3d::Unit(a);

@@ -7,7 +7,7 @@
 
 #include "core/common/error.h"
 #include "core/common/thread_pool.h"
-#include "core/contact/view_sphere_approach.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/grasp/task_constraints.h"
 
 namespace semgrasp {
@@ -102,8 +102,10 @@ Eigen::VectorXd sweepPoseDofs(const HandModel& hand, const SweepPose& pose) {
 GraspOutcome closeSweepPose(const GraspWorld& world, const SweepPose& pose, const GraspEvalParams& params, HandState* start) {
   const Eigen::AlignedBox3d box = world.object().mesh().bounds();
   const Eigen::VectorXd dofs = sweepPoseDofs(world.hand(), pose);
-  const ViewSphereApproach a{pose.direction, pose.aim, pose.rollDeg * M_PI / 180.0, approachStartDistance(box, pose.aim)};
-  const HandState s = approachFromViewSphere(world, a, dofs, params.autoGrasp.contactDistance);
+  const HandState s =
+      PregraspSpec::onViewSphere(world.hand(), pose.direction, pose.aim, pose.rollDeg * M_PI / 180.0,
+                                 approachStartDistance(box, pose.aim), dofs)
+          .moveIn(world);
   if (start) *start = s;
   return closeAndEvaluate(world, s, params);
 }

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/grasp/grasp_picture.h"
 #include "core/grasp/internal/grasp_document.h"
+#include "core/map/map_source.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace semgrasp {
@@ -24,7 +25,7 @@ DbGrasp graspRow(const GraspWorld& world, const ObjectModel& target, const std::
   DbGrasp row;
   row.robustness = robustness;
   row.object = target.info.name;
-  row.objectHash = target.mesh.contentHash();
+  row.objectHash = target.contentHash();
   row.label = task;
   row.epsilon = g.quality.epsilon;
   row.volume = g.quality.volume;
@@ -86,8 +87,8 @@ PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, do
   } else if (mode == "source") {
     try {
       const ObjectModel source = loadObject(map.meta.objectName, modelsDir);
-      if (source.mesh.contentHash() != map.meta.objectHash) {
-        c.note = "the source object " + map.meta.objectName + " found is not the one the map was built on: no part prior";
+      if (const std::string why = notBuiltOn(map.meta, source); !why.empty()) {
+        c.note = "the map " + why + ": no part prior";
       } else {
         c.prior = sourcePartPrior(source);
         c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions and the target's geometry (symmetry, ends, section, waist, opening)";

@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "core/contact/grasp_placement.h"
 #include "core/grasp/task_constraints.h"
+#include "core/map/map_source.h"
 #include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp {
@@ -20,9 +21,7 @@ void checkGraspLabel(const std::string& label) {
 AuthoredGrasp authorGrasp(AffordanceMap& map, const ObjectModel& object, const GraspWorld& world, const GraspOutcome& g,
                           const HandState& pregrasp, const std::string& label) {
   checkGraspLabel(label);
-  if (object.mesh.contentHash() != map.meta.objectHash)
-    throw InvalidArgument("the map was built on another mesh of " + map.meta.objectName + " (hash " + map.meta.objectHash +
-                          ", this object's is " + object.mesh.contentHash() + ")");
+  if (const std::string why = notBuiltOn(map.meta, object); !why.empty()) throw InvalidArgument("the map " + why);
   AuthoredGrasp out;
   const HandModel& hand = world.hand();
   const Eigen::Vector3d towardPalm = -palmPose(hand, g.grasp.state).linear().col(2);

@@ -2,6 +2,7 @@
 // contact extraction, and building the FCL world, on the bundled YCB mug (16k triangles).
 #include <benchmark/benchmark.h>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/auto_grasp.h"
 #include "core/contact/grasp_placement.h"
 #include "core/mesh/object_model.h"
@@ -19,7 +20,7 @@ struct HandFixture {
   HandFixture() {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(4);
     pregrasp = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.25, M_PI / 2), d);
-    approachToContact(world, pregrasp, 0.3, 0.5e-3, nullptr);
+    approachToContact(world, pregrasp, 0.3, kContactGapM, nullptr);
     grasp = autoGrasp(world, pregrasp);
   }
 };
@@ -39,7 +40,7 @@ void BM_ApproachToContactMug(benchmark::State& s) {
       wristOnViewSphere(*f.hand, f.mug.mesh.bounds().center(), {20, 180}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
   for (auto _ : s) {
     HandState st = start;
-    benchmark::DoNotOptimize(approachToContact(f.world, st, 0.3, 0.5e-3, nullptr));
+    benchmark::DoNotOptimize(approachToContact(f.world, st, 0.3, kContactGapM, nullptr));
   }
 }
 void BM_TactileMug(benchmark::State& s) {

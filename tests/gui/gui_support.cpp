@@ -12,6 +12,7 @@
 #include "app/gui/main_window.h"
 #include "app/session/grasp_session.h"
 #include "app/session/plan_session.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/common/atomic_file.h"
 #include "core/semantic/grasp_authoring.h"
 #include "core/contact/grasp_placement.h"
@@ -43,9 +44,7 @@ AffordanceMap coarseMugMapWithExemplar(double stepDeg, int pixels) {
   AffordanceMap map = buildMap(mug, coarseMapParams(stepDeg, pixels));
   app::GraspSession s(barrett());
   s.setObject(mug);
-  HandState h = barrett()->stateFromDofs(wristOnViewSphere(*barrett(), mug.mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2),
-                                         Eigen::VectorXd::Zero(4));
-  approachToContact(*s.world(), h, 0.3, 0.5e-3, nullptr);
+  HandState h = PregraspSpec::onViewSphere(*barrett(), {5, 270}, mug.mesh.bounds().center(), M_PI / 2, 0.25, Eigen::VectorXd::Zero(4)).moveIn(*s.world());
   s.setPregrasp(h);
   s.close();
   const AuthoredGrasp a = authorGrasp(map, *s.object(), *s.world(), s.outcome(), s.beforeClose(), "pour-water");
@@ -102,9 +101,7 @@ std::string mugMapWithExemplar(app::MainWindow& w, const std::string& name, doub
   saveMap(buildMap(loadObject("ycb_025_mug", modelsDir()), coarseMapParams(stepDeg, pixels)), path);
   EXPECT_TRUE(w.openMap(QString::fromStdString(path), true)) << w.lastError().toStdString();
   const GraspWorld world(barrett(), w.session()->object()->mesh, {true, 0.0});
-  HandState s = barrett()->stateFromDofs(
-      wristOnViewSphere(*barrett(), w.session()->object()->mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2), Eigen::VectorXd::Zero(4));
-  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  HandState s = PregraspSpec::onViewSphere(*barrett(), {5, 270}, w.session()->object()->mesh.bounds().center(), M_PI / 2, 0.25, Eigen::VectorXd::Zero(4)).moveIn(world);
   w.session()->setState(s);
   w.session()->close();
   EXPECT_TRUE(w.authorCurrentGrasp("pour-water")) << w.lastError().toStdString();

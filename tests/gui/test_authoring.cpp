@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "app/gui/main_window.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "core/map/map_builder.h"
 #include "core/map/map_io.h"
@@ -42,9 +43,7 @@ std::string freshMap(const std::string& name) {
 // The bundled pour-water exemplar's pre-grasp: a side wrap below the rim.
 HandState sideWrap(const ObjectModel& mug) {
   const GraspWorld world(barrett(), mug.mesh, {true, 0.0});
-  HandState s = barrett()->stateFromDofs(wristOnViewSphere(*barrett(), mug.mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2),
-                                         Eigen::VectorXd::Zero(4));
-  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  HandState s = PregraspSpec::onViewSphere(*barrett(), {5, 270}, mug.mesh.bounds().center(), M_PI / 2, 0.25, Eigen::VectorXd::Zero(4)).moveIn(world);
   return s;
 }
 

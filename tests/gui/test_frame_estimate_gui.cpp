@@ -228,7 +228,7 @@ TEST(FrameEstimateGui, PlanFromThisFramePlansOnTheTargetTurnedByTheFramesHeading
   // with the yaw to the map's step.
   EXPECT_NEAR(w.planSession()->report()->result.headingDeg, yaw, 10.0);
   // Shown on the mug turned so.
-  EXPECT_EQ(w.session()->object()->contentHash, yawedMesh(loadObject("mujoco_mug", test::modelsDir()).mesh, yaw).contentHash());
+  EXPECT_EQ(w.session()->object()->contentHash(), yawedMesh(loadObject("mujoco_mug", test::modelsDir()).mesh, yaw).contentHash());
   EXPECT_EQ(w.planningPanel()->results()->rowCount(), static_cast<int>(w.planSession()->report()->result.grasps.size()));
   const QString summary = w.planningPanel()->summary()->text();
   EXPECT_TRUE(summary.contains(QString("on the target turned %1°").arg(yaw, 0, 'f', 1))) << summary.toStdString();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "app/session/grasp_session.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "tests/support/test_support.h"
 
@@ -13,9 +14,7 @@ namespace {
 // The bundled exemplar's pre-grasp on the source mug (as test_grasp_session.cpp), closed.
 void closeSideWrap(app::GraspSession& s) {
   const ObjectModel& mug = *s.object();
-  HandState h = s.hand()->stateFromDofs(wristOnViewSphere(*s.hand(), mug.mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2),
-                                        Eigen::VectorXd::Zero(4));
-  approachToContact(*s.world(), h, 0.3, 0.5e-3, nullptr);
+  HandState h = PregraspSpec::onViewSphere(*s.hand(), {5, 270}, mug.mesh.bounds().center(), M_PI / 2, 0.25, Eigen::VectorXd::Zero(4)).moveIn(*s.world());
   s.setPregrasp(h);
   ASSERT_TRUE(s.close());
 }

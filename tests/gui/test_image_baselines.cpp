@@ -12,6 +12,7 @@
 #include <QTest>
 #include <gtest/gtest.h>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "core/grasp/grasp_outcome.h"
 #include "tests/gui/gui_support.h"
@@ -32,7 +33,7 @@ struct Shown {
     HandState s = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.25, M_PI / 2),
                                       Eigen::VectorXd::Zero(4));
     const GraspWorld world(hand, mug.mesh, {true, 0.0});
-    approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+    approachToContact(world, s, 0.3, kContactGapM, nullptr);
     grasp = closeAndEvaluate(world, s);
   }
 };

@@ -85,7 +85,7 @@ TEST(MapDocument, OwnsItsSourceObjectAndWorld) {
   // New part regions: a new object of the same mesh, the world kept, the caller's copy untouched.
   doc.setSourceParts({PartRegion{"opening", Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones() * 0.01)}});
   ASSERT_EQ(doc.source()->info.parts.size(), 1u);
-  EXPECT_EQ(doc.source()->contentHash, mug->contentHash);
+  EXPECT_EQ(doc.source()->contentHash(), mug->contentHash());
   EXPECT_EQ(doc.sourceWorld(), world);
   EXPECT_NE(mug->info.parts.size(), 1u);
   doc.adopt(loadMap(test::dataDir() + "/v1/mug_v1.sgmap"));

@@ -7,6 +7,7 @@
 
 #include "app/session/grasp_session.h"
 #include "app/session/map_document.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "core/features/shape_context.h"
 #include "core/map/map_io.h"
@@ -122,9 +123,7 @@ TEST(MapDocumentJobs, AuthorsOnlyAClosedGraspAndUndoesIt) {
   EXPECT_FALSE(doc.authorClosedGrasp(s, "pour-water", &error).has_value());
   EXPECT_TRUE(error.contains("close the hand")) << error.toStdString();
   // The bundled pour-water exemplar's approach (as gui_support's map), closed.
-  HandState h = test::barrett()->stateFromDofs(wristOnViewSphere(*test::barrett(), mug.mesh.bounds().center(), {5, 270}, 0.25, M_PI / 2),
-                                               Eigen::VectorXd::Zero(4));
-  approachToContact(*s.world(), h, 0.3, 0.5e-3, nullptr);
+  HandState h = PregraspSpec::onViewSphere(*test::barrett(), {5, 270}, mug.mesh.bounds().center(), M_PI / 2, 0.25, Eigen::VectorXd::Zero(4)).moveIn(*s.world());
   s.setPregrasp(h);
   s.close();
   ASSERT_TRUE(s.closed());

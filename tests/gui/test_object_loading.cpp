@@ -62,14 +62,14 @@ TEST(ObjectLoading, TargetsOfAClassAreTheBundledTargetsThenTheOwnObjects) {
   ObjectModel mine = loadObject(test::folderMugTarget(test::tempDir("object-loading-own")), test::modelsDir());
   const ObjectModel saved = app::saveAndReload(mine, QString::fromStdString(userModelsDir()));
   EXPECT_EQ(saved.info.name, "my_mug");
-  EXPECT_EQ(saved.contentHash, mine.contentHash) << "the saved copy is the same object";
+  EXPECT_EQ(saved.contentHash(), mine.contentHash()) << "the saved copy is the same object";
   EXPECT_TRUE(app::sameObject(&saved, &mine));
   EXPECT_FALSE(app::isBundled(saved));
   EXPECT_EQ(plans.targetsOfClass("mug").size(), static_cast<size_t>(before)) << "listed once per class";
   plans.forgetTargets();
   EXPECT_TRUE(plans.targetsOfClass("mug").contains("my_mug"));
   EXPECT_EQ(plans.targetsOfClass("mug").size(), static_cast<size_t>(before + 1));
-  EXPECT_EQ(app::saveAndReload(mine, QString::fromStdString(userModelsDir())).contentHash, mine.contentHash) << "saved again: the same";
+  EXPECT_EQ(app::saveAndReload(mine, QString::fromStdString(userModelsDir())).contentHash(), mine.contentHash()) << "saved again: the same";
   std::optional<app::ScaledMesh> box = app::loadInOtherUnits(QString::fromStdString(test::lyingBoxObj(test::tempDir("object-loading-box"))));
   ASSERT_TRUE(box.has_value());
   box->object.info.name = "my_mug";
@@ -83,9 +83,9 @@ TEST(ObjectLoading, APlanSessionHandsBackTheObjectsItHoldsByNameAndContent) {
   QString error;
   ASSERT_TRUE(plans.openTarget(QString::fromStdString(test::bareMugScan(test::tempDir("object-loading-held"))), nullptr, &error));
   const auto& scan = plans.target();
-  EXPECT_EQ(plans.heldObject("my_scan", scan->contentHash), scan);
+  EXPECT_EQ(plans.heldObject("my_scan", scan->contentHash()), scan);
   EXPECT_EQ(plans.heldObject("my_scan", "another hash"), nullptr);
-  EXPECT_EQ(plans.heldObject("mug_wide", scan->contentHash), nullptr);
+  EXPECT_EQ(plans.heldObject("mug_wide", scan->contentHash()), nullptr);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include "core/vocabulary/task_vocabulary.h"
 #include "core/mesh/object_setup.h"
 #include "tests/support/test_support.h"
 #include "widgets/object_panel.h"
@@ -29,7 +30,6 @@ ObjectModel bareBox() {
   ObjectModel o;
   o.info.name = "my box";
   o.mesh = test::boxMesh({-0.01, -0.015, 0}, {0.01, 0.015, 0.1});
-  o.contentHash = o.mesh.contentHash();
   return o;
 }
 
@@ -53,12 +53,21 @@ TEST(ObjectPanel, ShowsTheObjectAndEmitsTheEditedSetup) {
   EXPECT_EQ(name->text(), "my_box");  // made a safe directory name
   auto* cls = child<QComboBox>(panel, "classCombo");
   EXPECT_EQ(cls->currentText(), "(none)");
-  EXPECT_EQ(cls->count(), 1 + static_cast<int>(knownObjectClasses().size()));
+  EXPECT_EQ(cls->count(), 1 + static_cast<int>(taskClasses().size()));
 
   name->selectAll();
   QTest::keyClicks(name, "cup/1 x");  // '/' and ' ' are refused by the field
   EXPECT_EQ(name->text(), "cup1x");
+  auto* tasks = child<QLabel>(panel, "tasksLabel");
+  EXPECT_TRUE(tasks->text().startsWith("none")) << tasks->text().toStdString();
+  cls->setCurrentIndex(cls->findText("handle"));  // the tasks as the vocabulary states them
+  const QString both = tasks->text();
+  EXPECT_EQ(both.count('\n'), 1) << both.toStdString();
+  for (const char* t : {"pull-push", "push-sideways"})
+    EXPECT_TRUE(both.contains(QString(t) + ": " + QString::fromStdString(findTask(t)->sentence))) << both.toStdString();
+  EXPECT_TRUE(both.contains("(parts: grip, grip_mid)")) << both.toStdString();
   cls->setCurrentIndex(cls->findText("mug"));
+  EXPECT_EQ(tasks->text(), QString("pour-water: ") + QString::fromStdString(findTask("pour-water")->sentence) + " (parts: opening)");
   // The unit preset sets the scale, and typing a scale picks the preset it matches.
   auto* unit = child<QComboBox>(panel, "unitCombo");
   auto* scale = child<QDoubleSpinBox>(panel, "scaleField");

@@ -68,12 +68,12 @@ TEST(ObjectSetupGui, SetUpAMeshSaveItAndPlanOnIt) {
   // Saved among the person's objects: reopened by name, offered as a target of the mug map.
   ASSERT_TRUE(w.saveObjectTo(QString::fromStdString(userModelsDir()))) << w.lastError().toStdString();
   EXPECT_TRUE(QFile::exists(QString::fromStdString(userModelsDir()) + "/objects/my_box_mug/object.json"));
-  const std::string hash = w.session()->object()->contentHash;
+  const std::string hash = w.session()->object()->contentHash();
   ASSERT_TRUE(w.openObject("ycb_025_mug", true));
   EXPECT_FALSE(w.objectPanel()->editable()) << "bundled objects are as their object.json says";
   EXPECT_FALSE(w.setObjectParts({}));
   ASSERT_TRUE(w.openObject("my_box_mug", true)) << w.lastError().toStdString();
-  EXPECT_EQ(w.session()->object()->contentHash, hash);
+  EXPECT_EQ(w.session()->object()->contentHash(), hash);
   ASSERT_NE(w.session()->object()->part("opening"), nullptr) << "the part came back with the object";
   EXPECT_TRUE(w.session()->object()->part("opening")->box.isApprox(top, 1e-12));
   test::mugMapWithExemplar(w, "object-setup");

@@ -92,7 +92,7 @@ TEST(PlanSession, PlansShowsAndAcceptsOnAFolderTargetWithoutAWindow) {
   ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
   ASSERT_GE(s.resultCount(), 1) << s.status().toStdString();
   EXPECT_EQ(s.resultTarget()->info.name, "my_mug");
-  EXPECT_EQ(s.resultTarget()->contentHash, s.target()->contentHash) << "the result is on the object planned on";
+  EXPECT_EQ(s.resultTarget()->contentHash(), s.target()->contentHash()) << "the result is on the object planned on";
   EXPECT_EQ(s.resultMap(), map);
   EXPECT_TRUE(s.status().contains("grasps in")) << s.status().toStdString();
   ASSERT_TRUE(s.approachView().has_value());
@@ -232,7 +232,7 @@ TEST(PlanSession, PlansATurnedTargetAsPlanYawDoes) {
   EXPECT_EQ(s.posedTarget(), s.target()) << "unturned by default";
   s.setTargetYawDeg(90.0);
   ASSERT_NE(s.posedTarget(), nullptr);
-  EXPECT_EQ(s.posedTarget()->contentHash, yawedMesh(s.target()->mesh, 90.0).contentHash()) << "what the next plan stands on";
+  EXPECT_EQ(s.posedTarget()->contentHash(), yawedMesh(s.target()->mesh, 90.0).contentHash()) << "what the next plan stands on";
   ASSERT_TRUE(s.startPlan(map, "mug.sgmap", "pour-water", &error)) << error.toStdString();
   ASSERT_TRUE(s.waitForJob(300000));
   ASSERT_NE(s.report(), nullptr) << s.status().toStdString();
@@ -255,14 +255,14 @@ TEST(PlanSession, PlansATurnedTargetAsPlanYawDoes) {
     EXPECT_EQ(a.quality.epsilon, b.quality.epsilon) << i << ": the same computation, bit for bit";
     EXPECT_TRUE(a.grasp.state.wrist.isApprox(b.grasp.state.wrist, 1e-12)) << i;
     EXPECT_EQ(test::untimedRecord(mine.rows[i].grasp), test::untimedRecord(cli.rows[i].grasp)) << i << ": the database row plan --yaw 90 --db stores";
-    EXPECT_EQ(mine.rows[i].objectHash, target.contentHash) << i << ": stored on the unturned target";
+    EXPECT_EQ(mine.rows[i].objectHash, target.contentHash()) << i << ": stored on the unturned target";
   }
 
   // Shown on the target as the planner posed it, which is not an object of its own to change.
   const ObjectModel& posed = *s.resultPosedTarget();
   EXPECT_EQ(posed.info.name, target.info.name);
-  EXPECT_EQ(posed.contentHash, yawedMesh(target.mesh, 90.0).contentHash());
-  EXPECT_NE(posed.contentHash, target.contentHash);
+  EXPECT_EQ(posed.contentHash(), yawedMesh(target.mesh, 90.0).contentHash());
+  EXPECT_NE(posed.contentHash(), target.contentHash());
   EXPECT_TRUE(s.isTurnedResult(&posed));
   EXPECT_FALSE(s.isTurnedResult(&target));
   // The part boxes turned with it: a quarter turn takes x to y exactly (to rounding).
@@ -318,7 +318,7 @@ TEST(PlanSession, SearchesATurnedTargetUnturnedAndTurnsItsGrasps) {
       EXPECT_TRUE(a.grasp.contacts[c].position.isApprox(turn * b.grasp.contacts[c].position, 1e-12)) << i << " contact " << c;
     EXPECT_EQ(test::untimedRecord(s.report()->rows[i].grasp), test::untimedRecord(own.rows[i].grasp)) << i << ": stored as semgrasp search finds it";
   }
-  EXPECT_EQ(s.resultPosedTarget()->contentHash, yawedMesh(s.resultTarget()->mesh, 200.0).contentHash());
+  EXPECT_EQ(s.resultPosedTarget()->contentHash(), yawedMesh(s.resultTarget()->mesh, 200.0).contentHash());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "core/grasp/grasp_outcome.h"
 #include "tests/gui/gui_support.h"
@@ -34,7 +35,7 @@ TEST(SceneView, DrawsObjectTableAndHand) {
   HandState s = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.25, M_PI / 2),
                                     Eigen::VectorXd::Zero(4));
   const GraspWorld world(hand, mug.mesh, {true, 0.0});
-  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  approachToContact(world, s, 0.3, kContactGapM, nullptr);
   const GraspOutcome g = closeAndEvaluate(world, s);
   view.setHandState(g.grasp.state);
   view.setContacts(g.grasp.contacts, 0.5);

@@ -54,7 +54,7 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   const ObjectModel own = loadObject("mujoco_mug", test::modelsDir());
   ASSERT_NE(w.session()->object(), nullptr);
   EXPECT_EQ(w.session()->object()->info.name, "mujoco_mug");
-  EXPECT_EQ(w.session()->object()->contentHash, yawedMesh(own.mesh, 90.0).contentHash()) << "the turned target, not the mug as it stands";
+  EXPECT_EQ(w.session()->object()->contentHash(), yawedMesh(own.mesh, 90.0).contentHash()) << "the turned target, not the mug as it stands";
   const GraspOutcome& best = w.planSession()->report()->result.grasps[0].outcome;
   EXPECT_TRUE(w.session()->state().wrist.isApprox(best.grasp.state.wrist, 1e-12));
   EXPECT_GT(w.session()->outcome().grasp.contacts.size(), 0u) << "the hand touches the turned mug";
@@ -62,7 +62,7 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   ASSERT_TRUE(w.showAuthoredGrasp(0));  // back on the source: the turned target and its result beside it
   EXPECT_TRUE(w.compareCaption().startsWith("Target mujoco_mug turned 90.0°: result #1")) << w.compareCaption().toStdString();
   ASSERT_TRUE(w.showResult(0));  // shown again, on the turned target
-  EXPECT_EQ(w.session()->object()->contentHash, yawedMesh(own.mesh, 90.0).contentHash());
+  EXPECT_EQ(w.session()->object()->contentHash(), yawedMesh(own.mesh, 90.0).contentHash());
   // Not an object of its own to save: the turned mug is a picture of the plan.
   EXPECT_FALSE(w.saveObjectTo(QString::fromStdString(test::tempDir("gui-yaw-save"))));
   EXPECT_TRUE(w.lastError().contains("turned 90.0° as it was planned")) << w.lastError().toStdString();
@@ -83,7 +83,7 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   for (const DbGrasp& c : cliRows)
     if (test::untimedRecord(c.grasp) == test::untimedRecord(rows[0].grasp)) same = &c;
   ASSERT_NE(same, nullptr) << "the accepted grasp is one plan --yaw 90 --db stored, record for record but its timings:\n" << rows[0].grasp;
-  EXPECT_EQ(same->objectHash, own.contentHash) << "stored on the unturned target";
+  EXPECT_EQ(same->objectHash, own.contentHash()) << "stored on the unturned target";
   EXPECT_EQ(same->epsilon, rows[0].epsilon);
   EXPECT_EQ(same->distance, rows[0].distance);
   EXPECT_EQ(same->robustness, rows[0].robustness);
@@ -97,7 +97,7 @@ TEST(TargetYawGui, PlansOnTheTurnedTargetAndStoresWhatPlanYawDbStores) {
   ASSERT_EQ(dbPanel->shown().size(), 1u);
   dbPanel->selectRow(0);
   QTest::mouseClick(dbPanel->previewButton(), Qt::LeftButton);
-  EXPECT_EQ(w.session()->object()->contentHash, own.contentHash) << "the unturned mug, though the turned one was in the view";
+  EXPECT_EQ(w.session()->object()->contentHash(), own.contentHash()) << "the unturned mug, though the turned one was in the view";
   const Eigen::Isometry3d back(Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitZ()));
   EXPECT_TRUE(w.session()->state().wrist.isApprox(back * best.grasp.state.wrist, 1e-9));
 }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/auto_grasp.h"
 #include "core/contact/grasp_placement.h"
 #include "tests/gui/gui_support.h"
@@ -221,7 +222,7 @@ TEST_F(WristHandles, FollowTheHandStateAndAreDrawnOnTop) {
   // A hand brought up to the mug: the wrist inside the hand's base, which the gizmo shows through.
   state = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.25, M_PI / 2),
                               Eigen::VectorXd::Zero(4));
-  approachToContact(GraspWorld(hand, mug.mesh, {true, 0.0}), state, 0.3, 0.5e-3, nullptr);
+  approachToContact(GraspWorld(hand, mug.mesh, {true, 0.0}), state, 0.3, kContactGapM, nullptr);
   const Eigen::Isometry3d wrist = state.wrist;
   view->setHandState(state);
   const QImage plain = view->renderToImage();

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "core/grasp/grasp_scene.h"
 #include "core/mesh/mesh_loader.h"
@@ -57,9 +58,7 @@ TEST(GraspPicture, HandBlueContactsRedTactileYellowToRed) {
   const auto hand = HandModel::loadDefault();
   const ObjectModel mug = loadObject("ycb_025_mug", test::modelsDir());
   const GraspWorld world(hand, mug.mesh, {true, 0.0});
-  HandState s = hand->stateFromDofs(wristOnViewSphere(*hand, mug.mesh.bounds().center(), {20, 180}, 0.2, M_PI / 2),
-                                    Eigen::VectorXd::Zero(4));
-  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  HandState s = PregraspSpec::onViewSphere(*hand, {20, 180}, mug.mesh.bounds().center(), M_PI / 2, 0.2, Eigen::VectorXd::Zero(4)).moveIn(world);
   const GraspOutcome g = closeAndEvaluate(world, s);
   const Scene scene = graspScene(world, g.grasp.state, g.grasp.contacts, g.tactile);
   const SceneImage img = renderScenePixels(scene, frameScene(scene, graspViewDirection(scene), 400, 300));

@@ -58,7 +58,6 @@ ObjectModel boxObject() {
   box.info.name = "box";
   box.info.objectClass = "test";
   box.mesh = boxMesh({-0.04, -0.02, 0}, {0.04, 0.02, 0.1});
-  box.contentHash = box.mesh.contentHash();
   return box;
 }
 

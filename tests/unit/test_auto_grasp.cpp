@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/auto_grasp.h"
 #include "core/contact/grasp_placement.h"
 #include "core/mesh/object_model.h"
@@ -22,7 +23,7 @@ HandState fromAbove(const GraspWorld& w, double spread = 0.0) {
   d[0] = spread;
   HandState s = h.stateFromDofs(wristOnViewSphere(h, w.object().mesh().bounds().center(), {90, 0}, 0.25, 0.0), d);
   bool touched = false;
-  approachToContact(w, s, 0.3, 0.5e-3, &touched);
+  approachToContact(w, s, 0.3, kContactGapM, &touched);
   EXPECT_TRUE(touched);
   return s;
 }
@@ -84,8 +85,7 @@ TEST(AutoGrasp, NoLinkEndsInsideTheMugFromManyApproaches) {
     Eigen::VectorXd d = Eigen::VectorXd::Zero(4);
     d[0] = spread(rng);
     const ViewDirection dir{lat(rng), lon(rng)};
-    HandState s = h.stateFromDofs(wristOnViewSphere(h, mug.mesh.bounds().center(), dir, 0.25, roll(rng) * M_PI / 180), d);
-    approachToContact(w, s, 0.3, 0.5e-3, nullptr);
+    HandState s = PregraspSpec::onViewSphere(h, dir, mug.mesh.bounds().center(), roll(rng) * M_PI / 180, 0.25, d).moveIn(w);
     const GraspResult r = autoGrasp(w, s);
     EXPECT_TRUE(w.collidingLinks(r.state).empty()) << "trial " << trial;
     for (const Contact& c : r.contacts) EXPECT_LE(c.gap, 1.0e-3);

@@ -17,7 +17,6 @@ ObjectModel lShape() {
   o.mesh = test::boxMesh({-0.05, -0.02, 0}, {0.05, 0.02, 0.03});
   o.mesh.append(test::boxMesh({0.02, -0.02, 0.03}, {0.05, 0.02, 0.12}));
   o.mesh.append(test::boxMesh({-0.05, 0.02, 0}, {-0.03, 0.06, 0.05}));
-  o.contentHash = o.mesh.contentHash();
   return o;
 }
 
@@ -35,7 +34,7 @@ TEST(MapBuilder, RecordsWhatBuiltIt) {
   const AffordanceMap m = buildMap(o, coarse());
   EXPECT_EQ(m.size(), 9u * 36u);
   EXPECT_EQ(m.meta.objectName, "ell");
-  EXPECT_EQ(m.meta.objectHash, o.contentHash);
+  EXPECT_EQ(m.meta.objectHash, o.contentHash());
   EXPECT_EQ(m.meta.camera.width, 64);
   EXPECT_EQ(m.meta.renderer, "embree");
   EXPECT_FALSE(m.meta.createdUtc.empty());

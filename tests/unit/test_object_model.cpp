@@ -33,7 +33,7 @@ TEST(ObjectModel, MetadataPutsTheMeshInItsCanonicalFrame) {
   ASSERT_NE(o.part("handle"), nullptr);
   EXPECT_NEAR(o.part("handle")->box.max().x(), 0.02, 1e-12);
   EXPECT_EQ(o.part("opening"), nullptr);
-  EXPECT_EQ(o.contentHash, o.mesh.contentHash());
+  EXPECT_EQ(o.contentHash(), o.mesh.contentHash());
 }
 
 TEST(ObjectModel, BareMeshIsTakenAsMetresAndCanonical) {
@@ -61,7 +61,7 @@ TEST(ObjectModel, ItsSourceLoadsItAgain) {
   EXPECT_EQ(file.info.source, (here / "object.json").string());
   EXPECT_EQ(bare.info.source, (here / "m.obj").string());
   for (const ObjectModel* o : {&folder, &file, &bare})
-    EXPECT_EQ(loadObject(o->info.source, test::modelsDir()).contentHash, o->contentHash) << o->info.source;
+    EXPECT_EQ(loadObject(o->info.source, test::modelsDir()).contentHash(), o->contentHash()) << o->info.source;
 }
 
 TEST(ObjectModel, BadDescriptionsNameTheFileAndTheProblem) {

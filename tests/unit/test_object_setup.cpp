@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/vocabulary/task_vocabulary.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/mesh/mesh_loader.h"
@@ -61,7 +62,7 @@ TEST(ObjectSetup, ScaleAndRollStandALyingMeshUp) {
   EXPECT_EQ(o.info.meshPath, mesh);
   EXPECT_EQ(o.info.scale, 0.001);
   EXPECT_TRUE(o.info.parts.empty());
-  EXPECT_EQ(o.contentHash, o.mesh.contentHash());
+  EXPECT_EQ(o.contentHash(), o.mesh.contentHash());
 
   // Yaw 90 then turns the file's x (20 mm) onto y; scale 0.01 reads the file as centimetres.
   const Eigen::AlignedBox3d c = setUpObject(mesh, setupOf("box", "", 0.01, {90, 0, 90})).mesh.bounds();
@@ -84,7 +85,7 @@ TEST(ObjectSetup, SavedObjectReloadsWithTheSameHash) {
   EXPECT_EQ(readFileBytes(saved + "/lying_box.obj"), readFileBytes(mesh));
 
   const ObjectModel back = loadObject(saved, test::modelsDir());
-  EXPECT_EQ(back.contentHash, o.contentHash);
+  EXPECT_EQ(back.contentHash(), o.contentHash());
   EXPECT_EQ(back.info.name, "my_box-1.0");
   EXPECT_EQ(back.info.objectClass, "handle");
   EXPECT_EQ(back.info.scale, 0.0254);
@@ -111,9 +112,9 @@ TEST(ObjectSetup, SavedObjectReloadsWithTheSameHash) {
     EXPECT_NE(std::string(e.what()).find("holds a different object"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(saved), std::string::npos) << e.what();
   }
-  EXPECT_EQ(loadObject(saved, test::modelsDir()).contentHash, o.contentHash);  // untouched
+  EXPECT_EQ(loadObject(saved, test::modelsDir()).contentHash(), o.contentHash());  // untouched
   saveObject(other, objects, /*overwrite=*/true);
-  EXPECT_EQ(loadObject(saved, test::modelsDir()).contentHash, other.contentHash);
+  EXPECT_EQ(loadObject(saved, test::modelsDir()).contentHash(), other.contentHash());
 }
 
 TEST(ObjectSetup, BundledMeshSetUpByItsMetadataIsTheBundledObject) {
@@ -122,11 +123,11 @@ TEST(ObjectSetup, BundledMeshSetUpByItsMetadataIsTheBundledObject) {
   const ObjectModel bundled = loadObject("gazebo_cordless_drill", test::modelsDir());
   const ObjectModel o = setUpObject(test::modelsDir() + "/objects/gazebo_cordless_drill/cordless_drill.stl",
                                     setupOf("gazebo_cordless_drill", "drill", 1.0, {0, 0, -90}));
-  EXPECT_EQ(o.contentHash, bundled.contentHash);
+  EXPECT_EQ(o.contentHash(), bundled.contentHash());
   const std::string dir = freshDir("bundled-copy");
   saveObject(bundled, dir);
   const ObjectModel copy = loadObject(dir + "/gazebo_cordless_drill", test::modelsDir());
-  EXPECT_EQ(copy.contentHash, bundled.contentHash);
+  EXPECT_EQ(copy.contentHash(), bundled.contentHash());
   EXPECT_EQ(copy.info.role, bundled.info.role);
   EXPECT_EQ(copy.info.attribution, bundled.info.attribution);
   ASSERT_EQ(copy.info.parts.size(), bundled.info.parts.size());
@@ -182,13 +183,13 @@ TEST(ObjectSetup, BadInputsNameTheFileAndTheProblem) {
 }
 
 TEST(ObjectSetup, KnownClassesAreTheOnesWithTasks) {
-  ASSERT_FALSE(knownObjectClasses().empty());
-  for (const auto& c : knownObjectClasses()) EXPECT_FALSE(tasksOfClass(c).empty()) << c;
+  ASSERT_FALSE(taskClasses().empty());
+  for (const auto& c : taskClasses()) EXPECT_FALSE(tasksOfClass(c).empty()) << c;
   // Every bundled object's class is a known one, so the panel's class list can show it.
   for (const auto& name : listObjects(test::modelsDir())) {
     const std::string cls =
         nlohmann::json::parse(readFileBytes(test::modelsDir() + "/objects/" + name + "/object.json"))["class"];
-    EXPECT_NE(std::find(knownObjectClasses().begin(), knownObjectClasses().end(), cls), knownObjectClasses().end())
+    EXPECT_NE(std::find(taskClasses().begin(), taskClasses().end(), cls), taskClasses().end())
         << name << ": " << cls;
   }
 }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/common/atomic_file.h"
 #include "core/common/checksum.h"
 #include "core/common/error.h"
@@ -28,9 +29,7 @@ struct MugGrasp {
   GraspWorld world{barrett(), mug.mesh, {true, 0.0}};
   GraspOutcome outcome;
   explicit MugGrasp(ViewDirection dir, double rollDeg) {
-    HandState s = barrett()->stateFromDofs(
-        wristOnViewSphere(*barrett(), mug.mesh.bounds().center(), dir, 0.25, rollDeg * M_PI / 180), Eigen::VectorXd::Zero(4));
-    approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+    HandState s = PregraspSpec::onViewSphere(*barrett(), dir, mug.mesh.bounds().center(), rollDeg * M_PI / 180, 0.25, Eigen::VectorXd::Zero(4)).moveIn(world);
     outcome = closeAndEvaluate(world, s);
   }
 };

@@ -2,6 +2,7 @@
 // for a mirrored grasp, and contacts derived from them in the hand frame.
 #include <gtest/gtest.h>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/common/error.h"
 #include "core/contact/auto_grasp.h"
 #include "core/contact/grasp_placement.h"
@@ -21,9 +22,7 @@ struct BoxGrasp {
   GraspResult result;
   BoxGrasp() {
     const HandModel& h = *barrett();
-    HandState s = h.stateFromDofs(wristOnViewSphere(h, Eigen::Vector3d(0, 0, 0.08), {90, 0}, 0.25, 0.0),
-                                  Eigen::VectorXd::Zero(4));
-    approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+    HandState s = PregraspSpec::onViewSphere(h, {90, 0}, Eigen::Vector3d(0, 0, 0.08), 0.0, 0.25, Eigen::VectorXd::Zero(4)).moveIn(world);
     result = autoGrasp(world, s);
   }
 };

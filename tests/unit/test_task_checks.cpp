@@ -5,6 +5,7 @@
 // not only vertices, are kept out of the opening's column.
 #include <gtest/gtest.h>
 
+#include "core/contact/pregrasp_spec.h"
 #include "core/contact/grasp_placement.h"
 #include "core/grasp/grasp_outcome.h"
 #include "core/grasp/internal/task_geometry.h"
@@ -104,8 +105,7 @@ TEST(TaskChecks, TheExemplarHookOnTheDoorHandlePasses) {
   const GraspWorld world(barrett(), handle.mesh, {true, 0.0});
   Eigen::VectorXd flex = Eigen::VectorXd::Constant(4, 1.0);
   flex[0] = 0.0;
-  HandState s = barrett()->stateFromDofs(wristOnViewSphere(*barrett(), {0.035, 0, 0.07}, {89, 0}, 0.25, M_PI / 2), flex);
-  approachToContact(world, s, 0.3, 0.5e-3, nullptr);
+  HandState s = PregraspSpec::onViewSphere(*barrett(), {89, 0}, {0.035, 0, 0.07}, M_PI / 2, 0.25, flex).moveIn(world);
   const GraspOutcome g = closeAndEvaluate(world, s);
   const ConstraintCheck c = checkTaskConstraint("push-sideways", handle, *barrett(), g.grasp.state, g.grasp.contacts);
   EXPECT_TRUE(c.ok) << c.detail;
