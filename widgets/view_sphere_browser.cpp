@@ -127,7 +127,7 @@ QString ViewSphereBrowser::entryText(long entry) const {
                      .arg(degrees(e.direction.latDeg), degrees(e.direction.lonDeg));
   if (e.grasps.empty()) return text + "no grasps";
   QStringList labels;  // distinct, in bag order
-  for (const StoredGrasp& g : e.grasps)
+  for (const GraspRecord& g : e.grasps)
     if (!labels.contains(QString::fromStdString(g.label))) labels << QString::fromStdString(g.label);
   return text + QString("%1 grasp%2 (%3)")
                     .arg(e.grasps.size())

@@ -6,7 +6,6 @@
 #include "core/common/error.h"
 #include "core/common/figures.h"
 #include "core/map/map_io.h"
-#include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -19,12 +18,12 @@ int show(const Args& args, const std::string& path) {
   for (size_t i = 0; i < map.size(); ++i) {
     const MapEntry& e = map.entries[i];
     for (size_t k = 0; k < e.grasps.size(); ++k) {
-      const SemanticGrasp sg = fromRecord(e.grasps[k].record, path);
+      const GraspRecord& sg = e.grasps[k];
       std::printf("  entry %5zu (lat %4g, lon %5g) #%zu  %-16s epsilon %s  volume %.4g  %zu tactile contacts\n", i,
                   e.direction.latDeg, e.direction.lonDeg, k, sg.label.c_str(), fixedFigure(sg.epsilon, 4).c_str(), sg.volume,
                   sg.tactileContacts.size());
       nlohmann::json joints = nlohmann::json::object();
-      for (size_t j = 0; j < sg.joints.size(); ++j) joints[sg.jointNames[j]] = sg.joints[j];
+      for (size_t j = 0; j < sg.joints.size(); ++j) joints[sg.jointNames[j]] = sg.joints[j];  // name -> radians
       grasps.push_back({{"entry", i}, {"index", k}, {"label", sg.label}, {"lat_deg", e.direction.latDeg},
                         {"lon_deg", e.direction.lonDeg}, {"epsilon", sg.epsilon}, {"volume", sg.volume}, {"joints", joints}});
     }

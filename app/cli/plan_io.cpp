@@ -43,8 +43,8 @@ void readMarginOptions(const Args& args, PlannerParams& p) {
 void printPlan(const PlanReport& rep, const ObjectModel& target, const std::string& task, double yaw, const PlannerParams& p) {
   const PlanResult& r = rep.result;
   std::printf("%s on %s (yaw %g): %zu exemplar(s); the best grasp's is at entry %zu (lat %g, lon %g), epsilon %s\n",
-              task.c_str(), target.info.name.c_str(), yaw, r.exemplars.size(), r.exemplarEntry, r.exemplar.direction.latDeg,
-              r.exemplar.direction.lonDeg, fixedFigure(r.exemplar.epsilon, 4).c_str());
+              task.c_str(), target.info.name.c_str(), yaw, r.exemplars.size(), r.exemplarEntry, r.exemplar.placement->direction.latDeg,
+              r.exemplar.placement->direction.lonDeg, fixedFigure(r.exemplar.epsilon, 4).c_str());
   std::printf("  from lat %.1f lon %.1f the map says lat %g lon %g: heading %.0f deg (true %g); hand sent to lat %g lon %.1f\n",
               p.initial.latDeg, p.initial.lonDeg, r.estimate.direction.latDeg, r.estimate.direction.lonDeg, r.headingDeg,
               wrapLongitudeDeg(yaw), r.adjusted.latDeg, r.adjusted.lonDeg);

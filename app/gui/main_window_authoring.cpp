@@ -9,7 +9,6 @@
 #include "app/gui/main_window.h"
 #include "app/session/object_loading.h"
 #include "core/common/error.h"
-#include "core/semantic/semantic_grasp.h"
 #include "widgets/grasp_list_panel.h"
 #include "widgets/planning_panel.h"
 #include "widgets/scene_view.h"
@@ -86,11 +85,7 @@ void MainWindow::mapChanged() {
         r.latDeg = doc_->map()->entries[e].direction.latDeg;
         r.lonDeg = doc_->map()->entries[e].direction.lonDeg;
         r.label = QString::fromStdString(doc_->map()->entries[e].grasps[k].label);
-        try {
-          r.epsilon = fromRecord(doc_->map()->entries[e].grasps[k].record, "map").epsilon;
-        } catch (const Error&) {
-          r.epsilon = 0.0;
-        }
+        r.epsilon = doc_->map()->entries[e].grasps[k].epsilon;
         rows.push_back(r);
       }
   grasps_->setGrasps(rows);

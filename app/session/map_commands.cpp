@@ -1,10 +1,8 @@
 #include "app/session/map_commands.h"
 
-#include "core/semantic/semantic_grasp.h"
-
 namespace semgrasp::app {
 
-AddGraspCommand::AddGraspCommand(std::shared_ptr<AffordanceMap> map, size_t entry, StoredGrasp grasp, MapChanged changed)
+AddGraspCommand::AddGraspCommand(std::shared_ptr<AffordanceMap> map, size_t entry, GraspRecord grasp, MapChanged changed)
     : map_(std::move(map)), entry_(entry), grasp_(std::move(grasp)), changed_(std::move(changed)) {
   setText(QString("add grasp '%1' at entry %2").arg(QString::fromStdString(grasp_.label)).arg(entry_));
 }
@@ -40,9 +38,8 @@ RenameGraspCommand::RenameGraspCommand(std::shared_ptr<AffordanceMap> map, size_
                                        MapChanged changed)
     : map_(std::move(map)), entry_(entry), index_(index), changed_(std::move(changed)) {
   before_ = map_->entries[entry_].grasps[index_];
-  SemanticGrasp sg = fromRecord(before_.record, "map entry " + std::to_string(entry_));
-  sg.label = label;
-  after_ = {label, toRecord(sg)};
+  after_ = before_;
+  after_.label = label;
   setText(QString("rename grasp '%1' to '%2'").arg(QString::fromStdString(before_.label), QString::fromStdString(label)));
 }
 

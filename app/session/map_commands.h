@@ -1,6 +1,6 @@
 #pragma once
 // Undoable edits of a map's semantic grasps (for the app's QUndoStack): add, rename, delete.
-// Each command remembers exactly what it changed, so undo restores the bag byte for byte.
+// Each command remembers exactly what it changed, so undo restores the bag as it was.
 #include <QUndoCommand>
 #include <functional>
 #include <memory>
@@ -13,14 +13,14 @@ using MapChanged = std::function<void()>;  // called after every redo and undo
 
 class AddGraspCommand : public QUndoCommand {
  public:
-  AddGraspCommand(std::shared_ptr<AffordanceMap> map, size_t entry, StoredGrasp grasp, MapChanged changed);
+  AddGraspCommand(std::shared_ptr<AffordanceMap> map, size_t entry, GraspRecord grasp, MapChanged changed);
   void redo() override;
   void undo() override;
 
  private:
   std::shared_ptr<AffordanceMap> map_;
   size_t entry_;
-  StoredGrasp grasp_;
+  GraspRecord grasp_;
   MapChanged changed_;
 };
 
@@ -33,11 +33,10 @@ class DeleteGraspCommand : public QUndoCommand {
  private:
   std::shared_ptr<AffordanceMap> map_;
   size_t entry_, index_;
-  StoredGrasp removed_;
+  GraspRecord removed_;
   MapChanged changed_;
 };
 
-// The label lives twice, in the bag and inside the record: both change together.
 class RenameGraspCommand : public QUndoCommand {
  public:
   RenameGraspCommand(std::shared_ptr<AffordanceMap> map, size_t entry, size_t index, std::string label, MapChanged changed);
@@ -47,7 +46,7 @@ class RenameGraspCommand : public QUndoCommand {
  private:
   std::shared_ptr<AffordanceMap> map_;
   size_t entry_, index_;
-  StoredGrasp before_, after_;
+  GraspRecord before_, after_;
   MapChanged changed_;
 };
 

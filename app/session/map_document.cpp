@@ -11,11 +11,11 @@
 #include "app/session/object_loading.h"
 #include "app/session/wait_for_signal.h"
 #include "core/common/error.h"
+#include "core/grasp/grasp_record.h"
 #include "core/map/map_io.h"
 #include "core/map/view_estimate.h"
 #include "core/render/depth_renderer.h"
 #include "core/semantic/grasp_authoring.h"
-#include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp::app {
 
@@ -137,7 +137,7 @@ bool MapDocument::writeAutosave(QString* error) {
   return true;
 }
 
-void MapDocument::addGrasp(size_t entry, StoredGrasp grasp) {
+void MapDocument::addGrasp(size_t entry, GraspRecord grasp) {
   undo_->push(new AddGraspCommand(map_, entry, std::move(grasp), [this] { edited(); }));
 }
 
@@ -174,8 +174,9 @@ std::optional<size_t> MapDocument::authorClosedGrasp(const GraspSession& session
 }
 
 HandState MapDocument::graspState(size_t entry, size_t index, const HandModel& hand) const {
-  const SemanticGrasp g = fromRecord(map_->entries.at(entry).grasps.at(index).record, "map");
-  return hand.stateFromJoints(g.wrist, g.joints);
+  const std::string which = (path_.isEmpty() ? std::string("the map") : path_.toStdString()) + " (grasp " + std::to_string(index) +
+                            " of entry " + std::to_string(entry) + ")";
+  return recordState(map_->entries.at(entry).grasps.at(index), hand, which);
 }
 
 std::optional<DepthImage> MapDocument::entryView(const AffordanceMap& map, size_t entry) const {

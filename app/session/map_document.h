@@ -66,13 +66,14 @@ class MapDocument : public QObject {
   bool writeAutosave(QString* error = nullptr);
 
   // Undoable edits of the grasps (each emits changed()).
-  void addGrasp(size_t entry, StoredGrasp grasp);
+  void addGrasp(size_t entry, GraspRecord grasp);
   void deleteGrasp(size_t entry, size_t index);
   void renameGrasp(size_t entry, size_t index, const std::string& label);
   // `session`'s closed grasp authored under `label` (an undoable addGrasp): the entry it went to,
   // or none with `error` saying why (no map, the hand not closed, the grasp failing its checks).
   std::optional<size_t> authorClosedGrasp(const GraspSession& session, const std::string& label, QString* error);
-  HandState graspState(size_t entry, size_t index, const HandModel& hand) const;  // throws on a corrupt record
+  // Its joints taken by name; throws FileError naming the map and a joint `hand` has but the grasp lacks.
+  HandState graspState(size_t entry, size_t index, const HandModel& hand) const;
   // Entry `entry` of `map` (this document's or a copy, as a plan keeps) as the map's camera saw
   // the source when the map was built; none when `map` is not of this document's source mesh.
   std::optional<DepthImage> entryView(const AffordanceMap& map, size_t entry) const;

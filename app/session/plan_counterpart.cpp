@@ -5,6 +5,7 @@
 #include "app/session/object_loading.h"
 #include "app/session/plan_session.h"
 #include "core/common/figures.h"
+#include "core/grasp/grasp_record.h"
 
 namespace semgrasp::app {
 namespace {
@@ -36,7 +37,7 @@ Counterpart counterpartOf(const GraspSession& session, const MapDocument& doc, c
   try {
     const auto exemplar = shown >= 0 ? plans.exemplarOf(shown) : std::nullopt;
     if (onResultTarget && source && doc.sourceWorld() && exemplar) {
-      c.hand = session.hand()->stateFromJoints(exemplar->grasp.wrist, exemplar->grasp.joints);
+      c.hand = recordState(exemplar->grasp, *session.hand(), "the exemplar in the planned map");
       GraspEvalParams p = session.params();
       p.quality.computeVolume = false;  // the caption's epsilon, now
       const GraspOutcome o = evaluateState(*doc.sourceWorld(), *c.hand, p);

@@ -222,7 +222,7 @@ std::optional<PlanSession::Exemplar> PlanSession::exemplarOf(int rank) const {
   const PlannedGrasp& pg = report_->result.grasps[static_cast<size_t>(rank)];
   const ExemplarUse& ex = report_->result.exemplars.at(pg.exemplar);
   const MapEntry& entry = resultMap_->entries.at(ex.entry);
-  return Exemplar{fromRecord(entry.grasps.at(ex.index).record, "the planned map"), entry.direction};
+  return Exemplar{entry.grasps.at(ex.index), entry.direction};
 }
 
 bool PlanSession::accept(int rank, const QString& dbPath, QString* error) {

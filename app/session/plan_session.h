@@ -16,6 +16,7 @@
 
 #include "app/session/frame_session.h"
 #include "app/session/worker_job.h"
+#include "core/grasp/grasp_record.h"
 #include "core/hand/hand_model.h"
 #include "core/map/affordance_map.h"
 #include "core/mesh/object_model.h"
@@ -23,7 +24,6 @@
 #include "core/planning/plan_report.h"
 #include "core/planning/search_report.h"
 #include "core/render/depth_image.h"
-#include "core/semantic/semantic_grasp.h"
 
 namespace semgrasp::app {
 
@@ -88,10 +88,10 @@ class PlanSession : public QObject {
   bool show(int rank);
   int shown() const { return shown_; }
   struct Exemplar {
-    SemanticGrasp grasp;
+    GraspRecord grasp;
     ViewDirection direction;  // of its map entry
   };
-  std::optional<Exemplar> exemplarOf(int rank) const;  // throws on a corrupt record
+  std::optional<Exemplar> exemplarOf(int rank) const;
 
   // Step 2 of the last plan as a person checks it: each view the estimator took of the target (the
   // hand's camera from the initial pose, then from each of the method's orbit motions) and its

@@ -273,8 +273,9 @@ DbGrasp GraspDatabase::get(int64_t id) const {
 std::string exportMoveItGrasp(const DbGrasp& g) {
   using nlohmann::json;
   const GraspRecord r = readGraspRecord(g.grasp, "grasp " + std::to_string(g.id) + " of the database");
-  const Eigen::Vector3d p = r.wrist.translation();
-  const Eigen::Quaterniond q(r.wrist.linear());
+  const Eigen::Isometry3d wrist = r.wrist.isometry();
+  const Eigen::Vector3d p = wrist.translation();
+  const Eigen::Quaterniond q(wrist.linear());
   json names = json::array(), closed = json::array(), open = json::array();
   for (size_t k = 0; k < r.jointNames.size(); ++k) {
     names.push_back(r.jointNames[k]);

@@ -9,6 +9,10 @@ namespace semgrasp {
 
 namespace {
 int gridCount(double lo, double hi, double step) { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; }
+// Directions written as degrees by one program and read back: alike to far below a step.
+bool sameDirection(const ViewDirection& a, const ViewDirection& b) {
+  return std::abs(a.latDeg - b.latDeg) <= 1e-6 && std::abs(a.lonDeg - b.lonDeg) <= 1e-6;
+}
 }  // namespace
 
 long AffordanceMap::shiftedIndex(size_t from, int dLatSteps, int dLonSteps) const {
@@ -46,9 +50,15 @@ void AffordanceMap::validate(const std::string& label) const {
                                std::to_string(expected.size()));
   }
   for (size_t i = 0; i < entries.size(); ++i) {
-    if (std::abs(expected[i].latDeg - entries[i].direction.latDeg) > 1e-6 ||
-        std::abs(expected[i].lonDeg - entries[i].direction.lonDeg) > 1e-6) {
+    if (!sameDirection(expected[i], entries[i].direction)) {
       throw FileError(label, "entry " + std::to_string(i) + " is not at its sampled direction");
+    }
+    for (size_t k = 0; k < entries[i].grasps.size(); ++k) {
+      const GraspRecord& g = entries[i].grasps[k];
+      const std::string which = "grasp " + std::to_string(k) + " of entry " + std::to_string(i);
+      if (g.label.empty()) throw FileError(label, which + " has no label");
+      if (!g.placement || !sameDirection(g.placement->direction, entries[i].direction))
+        throw FileError(label, which + " is not placed at its entry's direction");
     }
   }
   if (features.size() != entries.size() * static_cast<size_t>(featureSize())) {
@@ -62,18 +72,18 @@ void AffordanceMap::validate(const std::string& label) const {
 std::vector<std::string> AffordanceMap::labels() const {
   std::set<std::string> all;
   for (const MapEntry& e : entries)
-    for (const StoredGrasp& g : e.grasps) all.insert(g.label);
+    for (const GraspRecord& g : e.grasps) all.insert(g.label);
   return {all.begin(), all.end()};
 }
 
-StoredGrasp removeGrasp(AffordanceMap& map, long entry, long index) {
+GraspRecord removeGrasp(AffordanceMap& map, long entry, long index) {
   if (entry < 0 || static_cast<size_t>(entry) >= map.size())
     throw InvalidArgument("--entry must name an entry 0.." + std::to_string(map.size() - 1) + " (see semgrasp map show)");
   auto& bag = map.entries[static_cast<size_t>(entry)].grasps;
   if (index < 0 || static_cast<size_t>(index) >= bag.size())
     throw InvalidArgument("entry " + std::to_string(entry) + " holds " + std::to_string(bag.size()) + " grasps; no #" +
                           std::to_string(index));
-  StoredGrasp g = std::move(bag[static_cast<size_t>(index)]);
+  GraspRecord g = std::move(bag[static_cast<size_t>(index)]);
   bag.erase(bag.begin() + index);
   return g;
 }

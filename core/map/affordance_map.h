@@ -8,6 +8,7 @@
 
 #include "core/features/shape_context.h"
 #include "core/geometry/view_sphere.h"
+#include "core/grasp/grasp_record.h"
 
 namespace semgrasp {
 
@@ -25,16 +26,11 @@ struct MapMetadata {
   double buildSeconds = 0;
 };
 
-// A semantic grasp as stored in a bag: a task label and a versioned serialised record whose
-// contents (kinematics, tactile) belong to the grasp stage. Bags are empty until grasps are authored.
-struct StoredGrasp {
-  std::string label;
-  std::string record;
-};
-
+// A bag holds semantic grasps: grasp records (core/grasp/grasp_record.h) with their label and
+// their placement at this entry's direction. Bags are empty until grasps are authored.
 struct MapEntry {
   ViewDirection direction;
-  std::vector<StoredGrasp> grasps;
+  std::vector<GraspRecord> grasps;
 };
 
 class AffordanceMap {
@@ -58,7 +54,8 @@ class AffordanceMap {
   const std::vector<float>& binMajor() const { return binMajor_; }
   const std::vector<float>& featureSums() const { return sums_; }
 
-  // Checks internal consistency (sizes, finite features, grid layout); throws Error naming `label`.
+  // Checks internal consistency (sizes, finite features, grid layout, and every grasp in a bag
+  // labelled and placed at its entry's direction); throws Error naming `label`.
   void validate(const std::string& label) const;
 
  private:
@@ -68,6 +65,6 @@ class AffordanceMap {
 
 // Takes grasp #index out of entry `entry`'s bag and returns it (the CLI's remove-grasp and the
 // app's Delete). InvalidArgument naming the entries or the bag's size when either is out of range.
-StoredGrasp removeGrasp(AffordanceMap& map, long entry, long index);
+GraspRecord removeGrasp(AffordanceMap& map, long entry, long index);
 
 }  // namespace semgrasp

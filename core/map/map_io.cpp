@@ -112,10 +112,7 @@ void saveMap(const AffordanceMap& map, const std::string& path) {
   }
   for (const auto& e : map.entries) {
     put<uint32_t>(out, static_cast<uint32_t>(e.grasps.size()));
-    for (const auto& g : e.grasps) {
-      putString(out, g.label);
-      putString(out, g.record);
-    }
+    for (const GraspRecord& g : e.grasps) putString(out, writeGraspRecord(g));
   }
   put<uint32_t>(out, crc32(out));
   writeFileAtomically(path, out);
@@ -162,16 +159,33 @@ AffordanceMap loadMap(const std::string& path) {
     map.entries[i].direction.lonDeg = r.get<double>();
     r.getFloats(map.features.data() + i * dim, dim);
   }
-  for (auto& e : map.entries) {
+  // The bags' bytes first, so that a section running past the end is said as such; then each
+  // record, read by the one grasp reader.
+  std::vector<std::vector<std::pair<std::string, std::string>>> bags(map.entries.size());  // label (format 2), record
+  for (auto& bag : bags) {
     const auto count = r.get<uint32_t>();
-    for (uint32_t g = 0; g < count; ++g) {
-      StoredGrasp sg;
-      sg.label = r.getString();
-      sg.record = r.getString();
-      e.grasps.push_back(std::move(sg));
+    for (uint32_t k = 0; k < count; ++k) {
+      std::string label = version < 3 ? r.getString() : "";
+      bag.emplace_back(std::move(label), r.getString());
     }
   }
   if (r.remaining() != 0) throw FileError(path, "map file has unexpected trailing bytes");
+  for (size_t i = 0; i < bags.size(); ++i)
+    for (size_t k = 0; k < bags[i].size(); ++k) {
+      const std::string which = "grasp " + std::to_string(k) + " of entry " + std::to_string(i);
+      const auto& [label, text] = bags[i][k];
+      GraspRecord g;
+      try {
+        g = readGraspRecord(text, path);
+      } catch (const FileError& e) {
+        throw FileError(path, which + ": " + e.problem());
+      }
+      if (version < 3) {
+        if (g.label != label) throw FileError(path, which + " is labelled '" + label + "' but its record '" + g.label + "'");
+        if (g.object.empty()) g.object = map.meta.objectName;  // a semgrasp-sg record left it to its map
+      }
+      map.entries[i].grasps.push_back(std::move(g));
+    }
   map.validate(path);
   map.prepareSearch();
   return map;

@@ -2,7 +2,7 @@
 // The map file: a versioned binary format with a CRC-32 over all its bytes, written atomically.
 //   "SEMGRMAP" | u32 version | u32 byte-order mark 0x01020304 | u64 n | metadata JSON
 //   | u64 entries | u32 feature length | per entry: f64 lat, f64 lon, feature (f32 x length)
-//   | per entry: u32 grasp count, per grasp: u64 n | label, u64 n | record
+//   | per entry: u32 grasp count, per grasp: u64 n | record (version 2: u64 n | label first)
 //   | u32 CRC-32 of everything before it
 // Little-endian (the byte-order mark refuses files from a machine of the other order).
 #include <string>
@@ -11,9 +11,10 @@
 
 namespace semgrasp {
 
-// Version 2: grasp records are semantic grasps ("semgrasp-sg" JSON, core/semantic). Version 1
-// files (bags always empty) are still read.
-constexpr uint32_t kMapFormatVersion = 2;
+// Version 3: a grasp is its record alone ("semgrasp-grasp" JSON, core/grasp/grasp_record.h), its
+// label inside. Version 2 files (a label, then a "semgrasp-sg" record of the same label) and
+// version 1 files (bags always empty) are still read.
+constexpr uint32_t kMapFormatVersion = 3;
 constexpr uint32_t kOldestMapFormatVersion = 1;
 
 void saveMap(const AffordanceMap& map, const std::string& path);

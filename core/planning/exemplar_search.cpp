@@ -12,14 +12,15 @@
 namespace semgrasp::planner {
 
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
-                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg,
+                                    const GraspRecord& exemplar, ExemplarUse use, double headingDeg,
                                     const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
                                     const PartPrior& prior, WorkCounter& work) {
   ExemplarSearch out;
-  use.adjusted = {exemplar.direction.latDeg, wrapLongitudeDeg(exemplar.direction.lonDeg + headingDeg)};
+  const MapPlacement& placement = *exemplar.placement;
+  use.adjusted = {placement.direction.latDeg, wrapLongitudeDeg(placement.direction.lonDeg + headingDeg)};
   const Eigen::AlignedBox3d box = posedTarget.bounds();
   const double radius = 0.5 * box.diagonal().norm();
-  const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
+  const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * placement.palmInView.isometry();
   Eigen::Isometry3d palm = placedPalm;
   const double back = radius + 0.05;
   palm.translation() -= palm.linear().col(2) * back;

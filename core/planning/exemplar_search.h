@@ -26,7 +26,7 @@ struct Budget {
 // and iterations are counted into `work`; when it is cancelled the search stops early and what it
 // returns is incomplete (the caller throws).
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
-                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg,
+                                    const GraspRecord& exemplar, ExemplarUse use, double headingDeg,
                                     const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
                                     const PartPrior& prior, WorkCounter& work);
 

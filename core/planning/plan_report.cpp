@@ -165,7 +165,7 @@ PlanReport planAndReport(const AffordanceMap& map, const std::string& mapPath, s
               {"yaw_deg", yawDeg},
               {"seed", p.seed},
               {"map", mapPath},
-              {"exemplar", {{"entry", r.exemplarEntry}, {"index", r.exemplarIndex}, {"direction", dirJson(r.exemplar.direction)}}},
+              {"exemplar", {{"entry", r.exemplarEntry}, {"index", r.exemplarIndex}, {"direction", dirJson(r.exemplar.placement->direction)}}},
               {"exemplars", exemplarsJson(r)},
               {"estimate",
                {{"method", method}, {"initial", dirJson(p.initial)}, {"estimated", dirJson(r.estimate.direction)},

@@ -12,7 +12,7 @@ namespace semgrasp::planner {
 
 SampleCentre sampleCentre(const Search& S, const Eigen::Isometry3d& palm, const FitPrediction& fit, const PlacedParts& placed,
                           const PartPrior& prior, const Eigen::AlignedBox3d& box) {
-  const SemanticGrasp& exemplar = S.exemplar;
+  const GraspRecord& exemplar = S.exemplar;
   SampleCentre c;
   approachOfPalm(palm, &c.pose.direction, &c.pose.rollDeg);
   for (size_t d = 0; d < S.hand.dofs().size(); ++d) {
@@ -33,7 +33,8 @@ SampleCentre sampleCentre(const Search& S, const Eigen::Isometry3d& palm, const 
     c.aimHalf = 0.35 * part->box.sizes();
   } else if (!placed.parts.empty() && !exemplar.tactileContacts.empty() && !prior.onTarget) {
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (const auto& t : exemplar.tactileContacts) m += exemplar.wrist * t.position;
+    const Eigen::Isometry3d wrist = exemplar.wrist.isometry();
+    for (const auto& t : exemplar.tactileContacts) m += wrist * t.position;
     m /= static_cast<double>(exemplar.tactileContacts.size());
     c.pose.aim = placed.frame * mapByProportions(m, prior.bounds, placed.bounds);
     c.aimAxes = placed.frame.linear();

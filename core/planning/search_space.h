@@ -19,7 +19,7 @@ struct Search {
   const GraspWorld& world;
   const HandModel& hand;
   const PlannerParams& p;
-  const SemanticGrasp& exemplar;
+  const GraspRecord& exemplar;  // in the hand's order (inHandOrder), placed in its map
   HandState start;
   Eigen::Isometry3d startPalm;
   std::vector<int> vcs;  // the virtual contacts (tactile cells) the energy pulls onto the surface

@@ -50,11 +50,12 @@ PlanResult planSemanticGrasp(const AffordanceMap& map, std::shared_ptr<const Han
   // Step 1: the exemplars of the label, in map order (at most maxExemplars).
   auto ex = findExemplars(map, task);
   if (ex.size() > static_cast<size_t>(p.maxExemplars)) ex.resize(static_cast<size_t>(p.maxExemplars));
-  std::vector<SemanticGrasp> exemplars;
+  // Each is taken into the hand by name: joints in its order, pads by index (inHandOrder).
+  std::vector<GraspRecord> exemplars;
   for (const auto& [entry, index] : ex) {
-    exemplars.push_back(fromRecord(map.entries[entry].grasps[index].record, map.meta.objectName + " map"));
-    if (exemplars.back().hand != hand.name())
-      throw InvalidArgument("the exemplar was authored with the hand '" + exemplars.back().hand + "', not '" + hand.name() + "'");
+    const std::string which = map.meta.objectName + " map (grasp " + std::to_string(index) + " of entry " + std::to_string(entry) + ")";
+    exemplars.push_back(inHandOrder(map.entries[entry].grasps[index], hand, which));
+    if (!exemplars.back().placement) throw FileError(which, "the exemplar is not placed at a map direction");
   }
   // Step 2: estimate the approach from the initial view, which fixes the heading; the part prior
   // is placed with that heading.

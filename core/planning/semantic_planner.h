@@ -162,7 +162,7 @@ struct PlanResult {
   std::vector<ExemplarUse> exemplars;  // every exemplar searched around, in map order
   size_t exemplarEntry = 0;       // the exemplar of the best grasp (the first one when none): map entry
   size_t exemplarIndex = 0;       // its index in the bag
-  SemanticGrasp exemplar;
+  GraspRecord exemplar;           // its record, in the hand's order (inHandOrder), placed in its map
   ApproachEstimate estimate;      // step 2, in the map frame
   double headingDeg = 0.0;        // estimated heading of the target (psi)
   ViewDirection adjusted;         // the exemplar's direction on the target, world frame

@@ -44,10 +44,10 @@ AuthoredGrasp authorGrasp(AffordanceMap& map, const ObjectModel& object, const G
       return out;
     }
   }
-  SemanticGrasp sg = makeSemanticGrasp(label, world, g, map.meta.objectHash, map.entries[out.entry].direction);
+  GraspRecord sg = makeSemanticGrasp(label, world, object, g, map.entries[out.entry].direction);
   const Eigen::VectorXd pre = hand.dofsOf(pregrasp);
   sg.preDofs.assign(pre.data(), pre.data() + pre.size());
-  map.entries[out.entry].grasps.push_back({label, toRecord(sg)});
+  map.entries[out.entry].grasps.push_back(std::move(sg));
   out.index = map.entries[out.entry].grasps.size() - 1;
   out.ok = true;
   return out;

@@ -92,14 +92,13 @@ TEST(Authoring, SaveUndoRenameDeleteAndReload) {
     EXPECT_FALSE(w.document()->modified()) << w.lastError().toStdString();
     EXPECT_FALSE(w.windowTitle().endsWith("*"));
   }
-  // The saved file holds the renamed grasp, with the label inside its record too.
+  // The saved file holds the renamed grasp.
   const AffordanceMap saved = loadMap(path);
   size_t n = 0;
   for (const auto& e : saved.entries)
     for (const auto& g : e.grasps) {
       ++n;
       EXPECT_EQ(g.label, "rim-wrap");
-      EXPECT_NE(g.record.find("rim-wrap"), std::string::npos);
     }
   EXPECT_EQ(n, 1u);
   app::MainWindow again(barrett());

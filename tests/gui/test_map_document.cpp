@@ -3,10 +3,12 @@
 #include <QFileInfo>
 #include <QSignalSpy>
 #include <QUndoStack>
+#include <algorithm>
 #include <filesystem>
 #include <gtest/gtest.h>
 
 #include "app/session/map_document.h"
+#include "core/common/error.h"
 #include "core/map/map_io.h"
 #include "tests/support/test_support.h"
 
@@ -25,7 +27,7 @@ TEST(MapDocument, EditsUndoAutosaveAndSaveWithoutAWindow) {
   EXPECT_FALSE(doc.modified());
   size_t entry = 0;
   while (doc.map()->entries[entry].grasps.empty()) ++entry;
-  const StoredGrasp original = doc.map()->entries[entry].grasps[0];
+  const GraspRecord original = doc.map()->entries[entry].grasps[0];
 
   doc.renameGrasp(entry, 0, "pour-tea");
   EXPECT_TRUE(doc.modified());
@@ -38,7 +40,7 @@ TEST(MapDocument, EditsUndoAutosaveAndSaveWithoutAWindow) {
 
   doc.undoStack()->undo();
   EXPECT_FALSE(doc.modified());
-  EXPECT_EQ(doc.map()->entries[entry].grasps[0].record, original.record) << "undo restores the record byte for byte";
+  EXPECT_EQ(writeGraspRecord(doc.map()->entries[entry].grasps[0]), writeGraspRecord(original)) << "undo restores the record";
   doc.undoStack()->redo();
   doc.deleteGrasp(entry, 0);
   EXPECT_TRUE(doc.map()->entries[entry].grasps.empty());
@@ -90,6 +92,37 @@ TEST(MapDocument, OwnsItsSourceObjectAndWorld) {
   EXPECT_NE(mug->info.parts.size(), 1u);
   doc.adopt(loadMap(test::dataDir() + "/v1/mug_v1.sgmap"));
   EXPECT_EQ(doc.source(), nullptr) << "another map, another source";
+}
+
+// The app shows a grasp of the map with its joints taken by name, whatever order its record lists
+// them in; one it lacks is named, with the map.
+TEST(MapDocument, AGraspsHandTakesItsJointsByName) {
+  const std::string dir = test::tempDir("map-document-joints");
+  const HandModel& hand = *test::barrett();
+  AffordanceMap map = loadMap(test::dataDir() + "/v1/42e0a78/mug_sg.sgmap");
+  size_t entry = 0;
+  while (map.entries[entry].grasps.empty()) ++entry;
+  GraspRecord& g = map.entries[entry].grasps[0];
+  const HandState asAuthored = hand.stateFromJoints(g.wrist.isometry(), g.joints);  // written in the hand's order
+  std::reverse(g.jointNames.begin(), g.jointNames.end());
+  std::reverse(g.joints.begin(), g.joints.end());
+  const std::string backwards = dir + "/backwards.sgmap";
+  saveMap(map, backwards);
+  app::MapDocument doc;
+  doc.open(loadMap(backwards), QString::fromStdString(backwards), false);
+  EXPECT_EQ(doc.graspState(entry, 0, hand).joints, asAuthored.joints);
+  g.jointNames.pop_back();
+  g.joints.pop_back();
+  const std::string shorter = dir + "/shorter.sgmap";
+  saveMap(map, shorter);
+  doc.open(loadMap(shorter), QString::fromStdString(shorter), false);
+  try {
+    doc.graspState(entry, 0, hand);
+    ADD_FAILURE() << "a grasp without bh_j11_joint was shown";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(shorter), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no value for joint bh_j11_joint"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(PlanCounterpart, ExemplarBesideTheResultAndTheResultBesideTheSource) {
   ASSERT_TRUE(c.hand.has_value());
   const auto exemplar = plans.exemplarOf(0);
   ASSERT_TRUE(exemplar.has_value());
-  EXPECT_TRUE(c.hand->wrist.isApprox(exemplar->grasp.wrist));
+  EXPECT_TRUE(c.hand->wrist.isApprox(exemplar->grasp.wrist.isometry()));
   EXPECT_GE(c.contacts.size(), 2u) << "the exemplar holds the source: it has contacts there";
   EXPECT_TRUE(c.caption.startsWith("Exemplar on the source ycb_025_mug: pour-water")) << c.caption.toStdString();
   EXPECT_TRUE(c.sessionCaption.startsWith("Target my_mug: result #1")) << c.sessionCaption.toStdString();

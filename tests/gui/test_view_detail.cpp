@@ -147,7 +147,8 @@ TEST(ViewDetail, ChecksTheFreshFeatureAgainstTheMap) {
   const long e = entryOf(*wrong, 30, 270), other = entryOf(*wrong, 30, 0);
   std::copy(wrong->feature(static_cast<size_t>(other)), wrong->feature(static_cast<size_t>(other)) + wrong->featureSize(),
             wrong->features.begin() + e * wrong->featureSize());
-  wrong->entries[static_cast<size_t>(e)].grasps.push_back({"pour-water", "{}"});
+  wrong->entries[static_cast<size_t>(e)].grasps.push_back(
+      test::placedGrasp("pour-water", wrong->entries[static_cast<size_t>(e)].direction));
   ASSERT_TRUE(v.setSource(wrong, mug()));
   ASSERT_TRUE(v.showEntry(e));
   EXPECT_GT(v.featureChi2(), ViewDetail::kFeatureMatchChi2);

@@ -97,7 +97,8 @@ TEST(ViewSphereBrowser, FindsTheEntryUnderThePointer) {
 TEST(ViewSphereBrowser, ShowsWhichBagsHoldGrasps) {
   auto map = std::make_shared<AffordanceMap>(*mugMap());
   const long withGrasp = entryOf(*map, 30, 270), empty = entryOf(*map, 30, 90);
-  map->entries[static_cast<size_t>(withGrasp)].grasps.push_back({"pour-water", "{}"});
+  map->entries[static_cast<size_t>(withGrasp)].grasps.push_back(
+      test::placedGrasp("pour-water", map->entries[static_cast<size_t>(withGrasp)].direction));
   ViewSphereBrowser b;
   b.resize(360, 360);
   b.setMap(map);
@@ -112,8 +113,10 @@ TEST(ViewSphereBrowser, ShowsWhichBagsHoldGrasps) {
   EXPECT_EQ(b.entryText(withGrasp).toStdString(), "entry " + std::to_string(withGrasp) + ": lat 30, lon 270, 1 grasp (pour-water)");
   EXPECT_EQ(b.entryText(empty).toStdString(), "entry " + std::to_string(empty) + ": lat 30, lon 90, no grasps");
   // The bags change under the widget: refresh recounts and recolours.
-  map->entries[static_cast<size_t>(withGrasp)].grasps.push_back({"hand-over", "{}"});
-  map->entries[static_cast<size_t>(empty)].grasps.push_back({"pour-water", "{}"});
+  map->entries[static_cast<size_t>(withGrasp)].grasps.push_back(
+      test::placedGrasp("hand-over", map->entries[static_cast<size_t>(withGrasp)].direction));
+  map->entries[static_cast<size_t>(empty)].grasps.push_back(
+      test::placedGrasp("pour-water", map->entries[static_cast<size_t>(empty)].direction));
   b.refresh();
   EXPECT_EQ(b.entriesWithGrasps(), 2);
   EXPECT_EQ(b.grab().toImage().pixelColor(b.entryPosition(empty).toPoint()), full);

@@ -62,6 +62,13 @@ ObjectModel boxObject() {
   return box;
 }
 
+GraspRecord placedGrasp(const std::string& label, const ViewDirection& at) {
+  GraspRecord g;
+  g.label = label;
+  g.placement = MapPlacement{at, StoredPose{}};
+  return g;
+}
+
 AffordanceMap oneHotMap(double stepDeg, double latMaxDeg) {
   AffordanceMap m;
   m.meta.sphere.stepDeg = stepDeg;

@@ -32,6 +32,9 @@ TriangleMesh boxMesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
 // An object "box" of class "test": an 8 x 4 x 10 cm box standing on z = 0.
 ObjectModel boxObject();
 
+// A grasp record as a map's bag holds it, with nothing but `label` and its placement at `at`.
+GraspRecord placedGrasp(const std::string& label, const ViewDirection& at);
+
 // A map on a sphere of `stepDeg` rings up to `latMaxDeg`, whose features are one-hot at each
 // entry's own index, so feature distances are known exactly.
 AffordanceMap oneHotMap(double stepDeg, double latMaxDeg);

@@ -1,6 +1,7 @@
-// Files written by SemGrasp before the grasp record moved into core (tests/data/v1/, made with
-// commit 58ab420: `build-map ycb_025_mug --step-deg 30 --resolution 32`, `author` a pour-water
-// grasp, `plan ... --db`, `grasp --json`, `db export`) still read, with the same values.
+// Files written by earlier builds of SemGrasp (tests/data/v1/, how each was made is in its
+// README.md) still read, with the same values: at 58ab420 (before the grasp record moved into
+// core) and at 42e0a78 (the last build with two grasp formats: maps of "semgrasp-sg" records,
+// "semgrasp-grasp" version 1 files and database rows).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,7 +12,6 @@
 #include "core/database/grasp_database.h"
 #include "core/grasp/grasp_record.h"
 #include "core/map/map_io.h"
-#include "core/semantic/semantic_grasp.h"
 #include "tests/support/test_support.h"
 
 using namespace semgrasp;
@@ -27,17 +27,18 @@ TEST(FilesFromBefore, MapAndItsSemanticGraspRead) {
   EXPECT_EQ(map.size(), 36u);
   size_t grasps = 0;
   for (const MapEntry& e : map.entries) {
-    for (const StoredGrasp& g : e.grasps) {
+    for (const GraspRecord& sg : e.grasps) {
       ++grasps;
-      const SemanticGrasp sg = fromRecord(g.record, "mug_v1.sgmap");
       EXPECT_EQ(sg.label, "pour-water");
+      EXPECT_EQ(sg.object, "ycb_025_mug") << "a semgrasp-sg record takes its map's object";
       EXPECT_EQ(sg.joints.size(), 7u);
       EXPECT_GT(sg.epsilon, 0.0);
-      EXPECT_NEAR(sg.wrist.linear().determinant(), 1.0, 1e-9);
-      // Written back, the record reads to the same grasp.
-      const SemanticGrasp again = fromRecord(toRecord(sg), "again");
-      EXPECT_TRUE(again.wrist.isApprox(sg.wrist, 1e-12));
+      EXPECT_NEAR(sg.wrist.isometry().linear().determinant(), 1.0, 1e-9);
+      // Written back (as version 2), the record reads to the same grasp.
+      const GraspRecord again = readGraspRecord(writeGraspRecord(sg), "again");
+      EXPECT_EQ(writeGraspRecord(again), writeGraspRecord(sg));
       EXPECT_EQ(again.joints, sg.joints);
+      EXPECT_EQ(again.jointNames, sg.jointNames);
     }
   }
   EXPECT_EQ(grasps, 1u);
@@ -50,7 +51,7 @@ TEST(FilesFromBefore, GraspFileReadsToItsPoseAndJoints) {
   EXPECT_EQ(r.object, "mug_wide");
   EXPECT_TRUE(r.table);
   const auto& p = file.at("wrist").at("position");
-  EXPECT_NEAR((r.wrist.translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((r.wrist.position - Eigen::Vector3d(p[0], p[1], p[2])).norm(), 0.0, 1e-15);
   const HandState s = recordState(r, *test::barrett(), path);
   for (const auto& [name, value] : file.at("joints").items()) {
     size_t k = 0;
@@ -58,7 +59,7 @@ TEST(FilesFromBefore, GraspFileReadsToItsPoseAndJoints) {
     ASSERT_LT(k, r.jointNames.size()) << name;
     EXPECT_EQ(r.joints[k], value.get<double>()) << name;
   }
-  EXPECT_TRUE(s.wrist.isApprox(r.wrist, 1e-12));
+  EXPECT_TRUE(s.wrist.isApprox(r.wrist.isometry(), 1e-12));
 }
 
 TEST(FilesFromBefore, DatabaseOpensAndExportsAsBefore) {

@@ -85,7 +85,11 @@ AffordanceMap mapOf(int grasps) {
   p.sphere.stepDeg = 5;
   p.camera.width = p.camera.height = 16;
   AffordanceMap m = buildMap(test::boxObject(), p);
-  for (int i = 0; i < grasps; ++i) m.entries[static_cast<size_t>(i)].grasps.push_back({"pour-water", std::string(2000, 'r')});
+  for (int i = 0; i < grasps; ++i) {
+    MapEntry& e = m.entries[static_cast<size_t>(i)];
+    e.grasps.push_back(test::placedGrasp("pour-water", e.direction));
+    e.grasps.back().object = std::string(2000, 'r');  // a record of some 2 kB
+  }
   return m;
 }
 

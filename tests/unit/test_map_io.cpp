@@ -25,6 +25,15 @@ AffordanceMap smallMap() {
   return buildMap(test::boxObject(), p);
 }
 
+void expectSaveError(const AffordanceMap& map, const std::string& path, const std::string& problem) {
+  try {
+    saveMap(map, path);
+    FAIL() << "saved: " << problem;
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+  }
+}
+
 void expectLoadError(const std::string& path, const std::string& problem) {
   try {
     loadMap(path);
@@ -37,8 +46,9 @@ void expectLoadError(const std::string& path, const std::string& problem) {
 
 TEST(MapFile, RoundTripKeepsEverything) {
   AffordanceMap m = smallMap();
-  m.entries[3].grasps.push_back({"pour-water", std::string("\x00\x01record", 8)});
-  m.entries[3].grasps.push_back({"pick", "second"});
+  // Two grasps placed at entry 3, one label with a byte that JSON escapes.
+  m.entries[3].grasps.push_back(test::placedGrasp(std::string("pour-water\x01", 11), m.entries[3].direction));
+  m.entries[3].grasps.push_back(test::placedGrasp("pick", m.entries[3].direction));
   const std::string path = test::tempDir("map-roundtrip") + "/m.sgmap";
   saveMap(m, path);
   const AffordanceMap r = loadMap(path);
@@ -51,8 +61,9 @@ TEST(MapFile, RoundTripKeepsEverything) {
   EXPECT_EQ(r.meta.renderer, "embree");
   EXPECT_EQ(r.meta.programVersion, programVersion());
   ASSERT_EQ(r.entries[3].grasps.size(), 2u);
-  EXPECT_EQ(r.entries[3].grasps[0].label, "pour-water");
-  EXPECT_EQ(r.entries[3].grasps[0].record, m.entries[3].grasps[0].record);
+  EXPECT_EQ(r.entries[3].grasps[0].label, std::string("pour-water\x01", 11));
+  EXPECT_EQ(writeGraspRecord(r.entries[3].grasps[0]), writeGraspRecord(m.entries[3].grasps[0]));
+  EXPECT_EQ(r.entries[3].grasps[1].label, "pick");
   EXPECT_TRUE(r.entries[4].grasps.empty());
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
     EXPECT_EQ(e.path().filename(), "m.sgmap") << "no temporary file left behind";
@@ -122,7 +133,7 @@ struct MapLayout {
 TEST(MapFile, ChecksPastTheChecksumNameTheirProblem) {
   const std::string dir = test::tempDir("map-past-crc");
   AffordanceMap m = smallMap();
-  m.entries[0].grasps.push_back({"pour-water", "record"});
+  m.entries[0].grasps.push_back(test::placedGrasp("pour-water", m.entries[0].direction));
   const std::string good = dir + "/good.sgmap";
   saveMap(m, good);
   const MapLayout base(readFileBytes(good));
@@ -172,8 +183,19 @@ TEST(MapFile, ChecksPastTheChecksumNameTheirProblem) {
   l.set<uint32_t>(l.grasps, 1000);  // entry 0 claims 1000 grasps
   expectRefused(l, "a section runs past the end");
   l = base;
-  l.set<uint64_t>(l.grasps + 4, uint64_t{1} << 40);  // its label claims a terabyte
+  l.set<uint64_t>(l.grasps + 4, uint64_t{1} << 40);  // its record claims a terabyte
   expectRefused(l, "a section runs past the end");
+  // The record is read as it loads, and placed where its entry is (both the same length).
+  for (const auto& [from, to, says] : {std::tuple<std::string, std::string, std::string>{
+                                           "\"format\":\"semgrasp-grasp\"", "\"format\":\"semgrasp-grasx\"", "grasp 0 of entry 0: not a grasp file"},
+                                       {"\"lat_deg\":0.0", "\"lat_deg\":9.0", "grasp 0 of entry 0 is not placed at its entry's direction"},
+                                       {"\"label\":\"pour-water\"", "\"label\":123456789012", "grasp 0 of entry 0: label must be a string"}}) {
+    l = base;
+    const size_t at = l.body.find(from, l.grasps);
+    ASSERT_NE(at, std::string::npos) << from;
+    l.body.replace(at, from.size(), to);
+    expectRefused(l, says);
+  }
   // What validate() checks: the entries are the sphere's sampling, and features are in [0, 1].
   l = base;
   l.set<uint64_t>(l.count, base.n - 1);
@@ -190,6 +212,37 @@ TEST(MapFile, ChecksPastTheChecksumNameTheirProblem) {
     l.set<float>(l.entry(5) + 16 + 8, bad);
     expectRefused(l, "feature value out of [0, 1] or not finite");
   }
+}
+
+// A bag holds labelled grasps placed at their entry's direction; a map that says otherwise is not
+// written.
+TEST(MapFile, BagsHoldOnlyLabelledGraspsPlacedAtTheirEntry) {
+  const std::string path = test::tempDir("map-bags") + "/m.sgmap";
+  AffordanceMap m = smallMap();
+  m.entries[3].grasps.push_back(test::placedGrasp("", m.entries[3].direction));
+  expectSaveError(m, path, "grasp 0 of entry 3 has no label");
+  m.entries[3].grasps.back().label = "pick";
+  m.entries[3].grasps.back().placement = test::placedGrasp("pick", m.entries[4].direction).placement;
+  expectSaveError(m, path, "grasp 0 of entry 3 is not placed at its entry's direction");
+  m.entries[3].grasps.back().placement.reset();
+  expectSaveError(m, path, "grasp 0 of entry 3 is not placed at its entry's direction");
+  m.entries[3].grasps.back() = test::placedGrasp("pick", m.entries[3].direction);
+  saveMap(m, path);
+  EXPECT_EQ(loadMap(path).entries[3].grasps.at(0).label, "pick");
+}
+
+// Format 2 stored a grasp's label beside its record as well as inside it: a file where the two
+// disagree is refused, not read by one of them.
+TEST(MapFile, AFormatTwoLabelMustBeItsRecords) {
+  const std::string path = test::tempDir("map-format-2") + "/m.sgmap";
+  const std::string bytes = readFileBytes(test::dataDir() + "/v1/42e0a78/mug_sg.sgmap");
+  MapLayout l(bytes);
+  const size_t label = l.body.find("side-grip", l.grasps);
+  ASSERT_NE(label, std::string::npos);
+  ASSERT_EQ(l.body[label + 9 + 8], '{') << "the label stands before its record's length";
+  l.body.replace(label, 9, "side-grab");
+  writeFileAtomically(path, l.sealed());
+  expectLoadError(path, "is labelled 'side-grab' but its record 'side-grip'");
 }
 
 }  // namespace semgrasp

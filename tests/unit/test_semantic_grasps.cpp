@@ -1,5 +1,6 @@
-// Semantic grasps: the record round trip, maps holding them (format 2, format 1 still read),
-// the eq. 1 distance on hand-made contact sets, and the task constraints.
+// Semantic grasps: the record round trip, maps holding them (format 3; format 1 still read, format
+// 2 in tests/cli/test_files_from_42e0a78.cpp), the eq. 1 distance on hand-made contact sets, and
+// the task constraints.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -40,17 +41,23 @@ struct MugGrasp {
 TEST(SemanticGrasp, RecordRoundTrip) {
   const MugGrasp g({5, 270}, 90);
   ASSERT_GT(g.outcome.quality.epsilon, 0.0);
-  const SemanticGrasp sg = makeSemanticGrasp("pour-water", g.world, g.outcome, g.mug.mesh.contentHash(), {6, 270});
-  const SemanticGrasp back = fromRecord(toRecord(sg), "test");
+  const GraspRecord sg = makeSemanticGrasp("pour-water", g.world, g.mug, g.outcome, {6, 270});
+  const GraspRecord back = readGraspRecord(writeGraspRecord(sg), "test");
   EXPECT_EQ(back.label, "pour-water");
+  EXPECT_EQ(back.object, "ycb_025_mug");
+  EXPECT_EQ(back.objectHash, g.mug.mesh.contentHash());
+  EXPECT_EQ(back.jointNames, sg.jointNames);
   EXPECT_EQ(back.joints, sg.joints);
+  EXPECT_EQ(back.dofs, sg.dofs);
   EXPECT_EQ(back.tactile, sg.tactile);
-  EXPECT_EQ(back.tactileContacts.size(), sg.tactileContacts.size());
-  EXPECT_TRUE(back.wrist.isApprox(sg.wrist, 1e-12));
-  EXPECT_TRUE(back.palmInView.isApprox(sg.palmInView, 1e-12));
-  EXPECT_EQ(back.direction.lonDeg, 270);
-  EXPECT_THROW(fromRecord("{\"format\": \"semgrasp-sg\", \"version\": 3}", "ctx"), FileError);
-  EXPECT_THROW(fromRecord("not json", "ctx"), FileError);
+  ASSERT_EQ(back.tactileContacts.size(), sg.tactileContacts.size());
+  for (size_t k = 0; k < sg.tactileContacts.size(); ++k) EXPECT_EQ(back.tactileContacts[k].padName, sg.tactileContacts[k].padName);
+  EXPECT_TRUE(back.wrist.isometry().isApprox(g.outcome.grasp.state.wrist, 1e-12));
+  ASSERT_TRUE(back.placement);
+  EXPECT_EQ(writeGraspRecord(back), writeGraspRecord(sg)) << "every number as written, the poses' too";
+  EXPECT_EQ(back.placement->direction.lonDeg, 270);
+  EXPECT_THROW(readGraspRecord("{\"format\": \"semgrasp-sg\", \"version\": 3}", "ctx"), FileError);
+  EXPECT_THROW(readGraspRecord("not json", "ctx"), FileError);
 }
 
 TEST(SemanticGrasp, MapsKeepTheirGraspsAndOldMapsStillLoad) {
@@ -59,18 +66,9 @@ TEST(SemanticGrasp, MapsKeepTheirGraspsAndOldMapsStillLoad) {
   p.sphere.stepDeg = 30;
   p.camera.width = p.camera.height = 32;
   AffordanceMap map = buildMap(mug, p);
-  const MugGrasp g({5, 270}, 90);
-  const size_t entry = nearestEntry(map, {0, -1, 0});
-  EXPECT_EQ(map.entries[entry].direction.lonDeg, 270);
-  EXPECT_EQ(map.entries[entry].direction.latDeg, 0);
-  map.entries[entry].grasps.push_back(
-      {"pour-water", toRecord(makeSemanticGrasp("pour-water", g.world, g.outcome, mug.mesh.contentHash(), map.entries[entry].direction))});
   const std::string path = test::tempDir("sg-map") + "/m.sgmap";
+  // A format 1 map: the same bytes with no grasps and version 1 in the header (checksum redone).
   saveMap(map, path);
-  const AffordanceMap back = loadMap(path);
-  ASSERT_EQ(back.entries[entry].grasps.size(), 1u);
-  EXPECT_EQ(fromRecord(back.entries[entry].grasps[0].record, path).label, "pour-water");
-  // The same bytes with version 1 in the header (and its checksum redone) still load.
   std::string bytes = readFileBytes(path);
   const uint32_t v1 = 1;
   std::memcpy(bytes.data() + 8, &v1, 4);
@@ -78,6 +76,16 @@ TEST(SemanticGrasp, MapsKeepTheirGraspsAndOldMapsStillLoad) {
   std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
   writeFileAtomically(path, bytes);
   EXPECT_EQ(loadMap(path).size(), map.size());
+  const MugGrasp g({5, 270}, 90);
+  const size_t entry = nearestEntry(map, {0, -1, 0});
+  EXPECT_EQ(map.entries[entry].direction.lonDeg, 270);
+  EXPECT_EQ(map.entries[entry].direction.latDeg, 0);
+  map.entries[entry].grasps.push_back(makeSemanticGrasp("pour-water", g.world, mug, g.outcome, map.entries[entry].direction));
+  saveMap(map, path);
+  const AffordanceMap back = loadMap(path);
+  ASSERT_EQ(back.entries[entry].grasps.size(), 1u);
+  EXPECT_EQ(back.entries[entry].grasps[0].label, "pour-water");
+  EXPECT_EQ(back.labels(), std::vector<std::string>{"pour-water"});
 }
 
 TEST(GraspDistance, EqOneOnHandMadeContactSets) {
@@ -165,8 +173,8 @@ TEST(Planner, UnknownLabelListsTheMapsLabels) {
   AffordanceMap map;
   map.meta.objectName = "ycb_025_mug";
   map.entries.resize(3);
-  map.entries[1].grasps.push_back({"pour-water", "{}"});
-  map.entries[2].grasps.push_back({"rim-hook", "{}"});
+  map.entries[1].grasps.push_back(test::placedGrasp("pour-water", map.entries[1].direction));
+  map.entries[2].grasps.push_back(test::placedGrasp("rim-hook", map.entries[2].direction));
   EXPECT_EQ(findExemplars(map, "pour-water").size(), 1u);
   try {
     findExemplars(map, "answer-call");

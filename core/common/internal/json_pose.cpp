@@ -14,21 +14,18 @@ Eigen::Vector3d vec3(const nlohmann::json& j) {
   return v;
 }
 
-nlohmann::json poseJson(const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.linear());
-  return {{"position", vec3Json(p.translation())}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+nlohmann::json poseJson(const StoredPose& p) {
+  const Eigen::Quaterniond& q = p.rotation;
+  return {{"position", vec3Json(p.position)}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-Eigen::Isometry3d pose(const nlohmann::json& j) {
+StoredPose pose(const nlohmann::json& j) {
   const nlohmann::json& q = j.at("quaternion_wxyz");
   if (!q.is_array() || q.size() != 4) throw std::runtime_error("pose quaternion_wxyz must be an array of 4 numbers");
   const Eigen::Quaterniond quat(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>());
   if (!quat.coeffs().allFinite()) throw std::runtime_error("pose is not finite");
   if (std::abs(quat.norm() - 1.0) > 1e-3) throw std::runtime_error("pose quaternion is not unit length");
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.linear() = quat.normalized().toRotationMatrix();
-  p.translation() = vec3(j.at("position"));
-  return p;
+  return {vec3(j.at("position")), quat};
 }
 
 }  // namespace semgrasp::json_io
