@@ -5,6 +5,7 @@
 // MuJoCo mug with the source's parts carried over, as Table 1 is.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 
@@ -201,6 +202,31 @@ TEST_F(PlannerCore, TheRestartAndItsWorkAreTheSameWithOneAndTwoThreads) {
   EXPECT_EQ(a.stats.collisionWork, b.stats.collisionWork);
   ASSERT_EQ(a.grasps.size(), b.grasps.size());
   for (size_t i = 0; i < a.grasps.size(); ++i) EXPECT_TRUE(sameGrasp(a.grasps[i], b.grasps[i])) << i;
+}
+
+// The exemplar's joints go into the hand by name: a map whose record lists them backwards plans as
+// the map itself does (taken by position, eq. 1 would compare each joint with another one).
+TEST_F(PlannerCore, TheExemplarsJointsAreTakenByName) {
+  PlannerParams p = small();
+  p.restartWork = 0;
+  AffordanceMap backwards = *map_;
+  size_t reversed = 0;
+  for (MapEntry& e : backwards.entries)
+    for (GraspRecord& g : e.grasps) {
+      std::reverse(g.jointNames.begin(), g.jointNames.end());
+      std::reverse(g.joints.begin(), g.joints.end());
+      ++reversed;
+    }
+  ASSERT_EQ(reversed, 1u);
+  const PlanResult a = plan(p);
+  const PlanResult b = planSemanticGrasp(backwards, test::barrett(), yawedMesh(target_->mesh, 90.0), "pour-water", p, {}, *prior_);
+  ASSERT_GE(a.grasps.size(), 1u) << a.reason;
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_TRUE(sameGrasp(a.grasps[i], b.grasps[i])) << i;
+    EXPECT_EQ(a.grasps[i].distance, b.grasps[i].distance) << i;
+  }
+  EXPECT_EQ(b.exemplar.jointNames, a.exemplar.jointNames) << "the exemplar is reported in the hand's order";
 }
 
 }  // namespace semgrasp
