@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_file.h"
@@ -60,18 +61,10 @@ TEST(GraspRecord, VersionTwoKeepsEveryField) {
   EXPECT_TRUE(j.at("joints").is_object()) << "joints are name -> radians";
   EXPECT_TRUE(j.at("tactile_contacts").at(0).at("pad").is_string()) << "pads by name";
   const GraspRecord back = readGraspRecord(text, "back");
-  EXPECT_EQ(back.label, r.label);
-  EXPECT_EQ(back.object, r.object);
-  EXPECT_EQ(back.objectHash, r.objectHash);
-  EXPECT_EQ(back.objectSource, r.objectSource);
-  EXPECT_EQ(back.hand, r.hand);
-  EXPECT_EQ(back.jointNames, r.jointNames);
-  EXPECT_EQ(back.joints, r.joints);
-  EXPECT_EQ(back.dofs, r.dofs);
-  EXPECT_EQ(back.preDofs, r.preDofs);
-  EXPECT_EQ(back.tactile, r.tactile);
-  EXPECT_EQ(back.epsilon, r.epsilon);
-  EXPECT_EQ(back.volume, r.volume);
+  const auto names = [](const GraspRecord& g) { return std::tie(g.label, g.object, g.objectHash, g.objectSource, g.hand, g.jointNames); };
+  const auto values = [](const GraspRecord& g) { return std::tie(g.joints, g.dofs, g.preDofs, g.tactile, g.epsilon, g.volume); };
+  EXPECT_EQ(names(back), names(r));
+  EXPECT_EQ(values(back), values(r));
   EXPECT_EQ(back.constraintOk, std::optional<bool>(true));
   EXPECT_EQ(back.approachAxis, r.approachAxis);
   ASSERT_TRUE(back.placement);
