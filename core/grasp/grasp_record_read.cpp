@@ -15,7 +15,7 @@ using json_io::vec3;
 
 namespace {
 
-constexpr const char* kMapRecordV1 = "semgrasp-sg";  // the maps' record before version 2 held it
+constexpr const char* kMapRecordV1 = "semgrasp-sg";  // what map format 2 stored its grasps as
 
 double number(const json& v, const std::string& what) {
   if (!v.is_number()) throw std::runtime_error(what + " must be a number");
@@ -54,6 +54,11 @@ MapPlacement placement(const json& j) {
   return {{number(d.at("lat_deg"), "direction lat_deg"), number(d.at("lon_deg"), "direction lon_deg")}, json_io::pose(j.at("palm_in_view"))};
 }
 
+void checkNamedOnce(const std::vector<std::string>& jointNames) {
+  if (std::set<std::string>(jointNames.begin(), jointNames.end()).size() != jointNames.size())
+    throw std::runtime_error("the record names a joint twice");
+}
+
 void checkDofs(const GraspRecord& r) {
   if (!r.preDofs.empty() && r.preDofs.size() != r.dofs.size()) throw std::runtime_error("pre_dofs and dofs differ in number");
 }
@@ -71,9 +76,7 @@ GraspRecord readGraspKeys(const json& j) {
   if (!joints.is_object()) throw std::runtime_error("joints must be an object of name: radians");
   if (j.contains("joint_order")) {
     for (const json& n : list(j.at("joint_order"), "joint_order")) r.jointNames.push_back(text(n, "a name in joint_order"));
-    if (std::set<std::string>(r.jointNames.begin(), r.jointNames.end()).size() != r.jointNames.size())
-      throw std::runtime_error("joint_order names a joint twice");
-    if (r.jointNames.size() != joints.size()) throw std::runtime_error("joint_order and joints list different joints");
+    checkNamedOnce(r.jointNames);
   } else {
     for (auto it = joints.begin(); it != joints.end(); ++it) r.jointNames.push_back(it.key());
   }
@@ -81,6 +84,7 @@ GraspRecord readGraspKeys(const json& j) {
     if (!joints.contains(n)) throw std::runtime_error("joint_order names " + n + ", which joints has no value for");
     r.joints.push_back(number(joints.at(n), "joint " + n));
   }
+  if (r.jointNames.size() != joints.size()) throw std::runtime_error("joint_order and joints list different joints");
   if (j.contains("approach_axis")) r.approachAxis = vec3(j.at("approach_axis"));
   if (j.contains("tactile")) r.tactile = numbers(j.at("tactile"), "tactile");
   if (j.contains("tactile_contacts"))
@@ -107,6 +111,7 @@ GraspRecord readMapRecordV1(const json& j) {
   r.objectHash = text(j.at("object_hash"), "object_hash");
   r.wrist = json_io::pose(j.at("wrist"));
   for (const json& n : list(j.at("joint_names"), "joint_names")) r.jointNames.push_back(text(n, "a joint name"));
+  checkNamedOnce(r.jointNames);
   r.joints = numbers(j.at("joints"), "joints");
   if (r.jointNames.size() != r.joints.size()) throw std::runtime_error("joint names and values differ in number");
   r.dofs = numbers(j.at("dofs"), "dofs");
