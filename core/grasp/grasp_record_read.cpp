@@ -138,10 +138,10 @@ GraspRecord readGraspRecord(const std::string& text, const std::string& context)
         throw std::runtime_error("semantic grasp record version " + std::to_string(version) + " is not supported (this program reads 1)");
       return readMapRecordV1(j);
     }
-    if (format != kGraspFormat) throw std::runtime_error("not a grasp file from semgrasp grasp --json (format is not semgrasp-grasp)");
+    if (format != kGraspFormat) throw std::runtime_error("not a SemGrasp grasp record (its format is not semgrasp-grasp)");
     const int version = json_io::wholeNumber(j.at("version"), "version");
     if (version < 1 || version > kGraspVersion)
-      throw std::runtime_error("grasp file version " + std::to_string(version) + " is not supported (this program reads 1 to " +
+      throw std::runtime_error("grasp record version " + std::to_string(version) + " is not supported (this program reads 1 to " +
                                std::to_string(kGraspVersion) + ")");
     return readGraspKeys(j);
   } catch (const FileError&) {

@@ -130,8 +130,8 @@ TEST(GraspRecord, AMissingJointIsNamedWithItsFile) {
 TEST(GraspRecord, BadRecordsAreRefusedNamingTheProblem) {
   using Change = std::function<void(json&)>;
   const std::vector<std::tuple<json, Change, std::string>> cases = {
-      {graspFileV1(), [](json& j) { j["version"] = 3; }, "grasp file version 3 is not supported (this program reads 1 to 2)"},
-      {graspFileV1(), [](json& j) { j["format"] = "semgrasp-map"; }, "not a grasp file"},
+      {graspFileV1(), [](json& j) { j["version"] = 3; }, "grasp record version 3 is not supported (this program reads 1 to 2)"},
+      {graspFileV1(), [](json& j) { j["format"] = "semgrasp-map"; }, "not a SemGrasp grasp record"},
       {graspFileV1(), [](json& j) { j = json::array(); }, "not a JSON object"},
       {graspFileV1(), [](json& j) { j["joints"] = json::array({0.1}); }, "joints must be an object"},
       {graspFileV1(), [](json& j) { j["joints"]["bh_j11_joint"] = "zero"; }, "joint bh_j11_joint must be a number"},

@@ -187,7 +187,7 @@ TEST(MapFile, ChecksPastTheChecksumNameTheirProblem) {
   expectRefused(l, "a section runs past the end");
   // The record is read as it loads, and placed where its entry is (both the same length).
   for (const auto& [from, to, says] : {std::tuple<std::string, std::string, std::string>{
-                                           "\"format\":\"semgrasp-grasp\"", "\"format\":\"semgrasp-grasx\"", "grasp 0 of entry 0: not a grasp file"},
+                                           "\"format\":\"semgrasp-grasp\"", "\"format\":\"semgrasp-grasx\"", "grasp 0 of entry 0: not a SemGrasp grasp record"},
                                        {"\"lat_deg\":0.0", "\"lat_deg\":9.0", "grasp 0 of entry 0 is not placed at its entry's direction"},
                                        {"\"label\":\"pour-water\"", "\"label\":123456789012", "grasp 0 of entry 0: label must be a string"}}) {
     l = base;
