@@ -19,14 +19,15 @@ namespace semgrasp::planner {
 constexpr double kAnnealStartGapM = 2e-3;
 
 ExemplarSearch searchAroundExemplar(const GraspWorld& world, const HandModel& hand, const TriangleMesh& posedTarget,
-                                    const SemanticGrasp& exemplar, ExemplarUse use, double headingDeg,
+                                    const GraspRecord& exemplar, ExemplarUse use, double headingDeg,
                                     const PlannerParams& p, const Budget& budget, const FitPrediction& fit, const PlacedParts& placed,
                                     const PartPrior& prior, WorkCounter& work) {
   ExemplarSearch out;
-  use.adjusted = {exemplar.direction.latDeg, wrapLongitudeDeg(exemplar.direction.lonDeg + headingDeg)};
+  const MapPlacement& placement = *exemplar.placement;
+  use.adjusted = {placement.direction.latDeg, wrapLongitudeDeg(placement.direction.lonDeg + headingDeg)};
   const Eigen::AlignedBox3d box = posedTarget.bounds();
   const double radius = 0.5 * box.diagonal().norm();
-  const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * exemplar.palmInView;
+  const Eigen::Isometry3d placedPalm = viewFrame(use.adjusted, box.center()) * placement.palmInView.isometry();
   Eigen::VectorXd open(static_cast<Eigen::Index>(hand.dofs().size()));
   for (size_t d = 0; d < hand.dofs().size(); ++d)
     open[static_cast<Eigen::Index>(d)] = hand.dofs()[d].closes ? (exemplar.preDofs.empty() ? 0.0 : exemplar.preDofs[d])
