@@ -2,7 +2,6 @@
 // object.json and exemplars.txt themselves (scripts/make-maps.sh, make-readme-grasps.sh).
 #include <gtest/gtest.h>
 
-#include <sstream>
 
 #include "app/cli/exemplar_recipes.h"
 #include "core/mesh/object_model.h"
@@ -11,13 +10,7 @@
 
 namespace semgrasp {
 namespace {
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
+using test::lines;
 
 TEST(ObjectsCli, NamesOfARoleAreThoseWhoseObjectFileSaysSo) {
   std::vector<std::string> sources, targets;

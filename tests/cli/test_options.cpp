@@ -18,6 +18,7 @@
 namespace semgrasp {
 namespace {
 using cli::Args;
+using test::lines;
 using cli::Option;
 using cli::Options;
 
@@ -31,13 +32,6 @@ bool names(const std::string& text, const std::string& spelling) {
       return true;
   }
   return false;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
 }
 
 TEST(CommandOptions, EveryUsageNamesEveryDeclaredOption) {

@@ -24,6 +24,13 @@ CliRun runCli(const cli::Argv& argv) {
   return r;
 }
 
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
 }  // namespace semgrasp::test
 
 namespace semgrasp::test {

@@ -2,6 +2,7 @@
 // Runs a `semgrasp` command in-process and keeps what it printed, so that a refusal test can
 // assert the message as well as the exit status.
 #include <string>
+#include <vector>
 
 #include "app/cli/commands.h"
 
@@ -13,6 +14,9 @@ struct CliRun {
 };
 
 CliRun runCli(const cli::Argv& argv);
+
+// What a command printed, a line each (without the newlines).
+std::vector<std::string> lines(const std::string& text);
 
 }  // namespace semgrasp::test
 
