@@ -48,9 +48,13 @@ int run(const Args& args) {
       if (!t.empty()) tp.targets.push_back(t);
     if (tp.targets.empty()) throw UsageError("--targets: give at least one target name");
     const auto known = listObjects(modelsDirFrom(args));
-    for (const std::string& t : tp.targets)
-      if (std::find(known.begin(), known.end(), t) == known.end())
+    for (const std::string& t : tp.targets) {
+      if (std::find(known.begin(), known.end(), t) != known.end()) continue;
+      // Not a bundled name: an object folder (or object.json) of the person's own, whose parts the check reads.
+      if (t.find('/') == std::string::npos)
         throw InvalidArgument("--targets: no bundled or own object named '" + t + "' (semgrasp objects lists them)");
+      loadObject(t, modelsDirFrom(args));  // a bad folder fails here, named, before any work
+    }
   }
   tp.method = args.str("method", tp.method);
   approachMethod(tp.method, 5.0);  // an unknown name fails before any work
@@ -61,7 +65,7 @@ int run(const Args& args) {
   tp.planner.samples = args.integer("samples", tp.planner.samples);
   tp.planner.partWeight = args.number("part-weight", tp.planner.partWeight);
   readMarginOptions(args, tp.planner);
-  tp.partsMode = args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : "source";
+  tp.partsMode = partPriorMode(args);
   tp.ceiling = !args.flag("no-ceiling");
   {  // the ceiling's grid: --ceiling-lats etc., read as search reads its own options
     Argv sweepArgv;
@@ -105,17 +109,15 @@ Options evalPlanOptions() {
   const PlannerParams p;
   return Options{{"maps", "DIR", "build/maps", "a folder of source maps with exemplars"},
                  {"yaws", "DEG,...", "0,90,200", "the target yaws planned at"},
-                 {"targets", "NAME,...", "every bundled target", "only these targets"},
+                 {"targets", "NAME,...", "every bundled target", "only these targets (bundled names or object folders)"},
                  {"iterations", "N", std::to_string(p.iterations), "annealing iterations per chain"},
                  {"seed", "N", "1", "the planner's seed"},
                  {"samples", "N", std::to_string(p.samples), "sampled pre-grasps at most"},
                  {"method", "NAME", kDefaultPlanMethod, "the approach estimator (as plan --method)"},
                  {"top", "N", "2", "grasps reported per row"},
                  {"offset-weight", "W", numberText(p.offsetWeight), "annealing energy per squared wrist offset (over its range)"},
-                 {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"},
-                 Option("target-parts", "", "", "the planner reads the target's own part regions").inGroup("parts"),
-                 Option("no-parts", "", "", "the planner reads no part regions").inGroup("parts"),
-                 {"no-ceiling", "", "", "skip the ceilings"}} +
+                 {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"}} +
+         partPriorOptions() + Options{{"no-ceiling", "", "", "skip the ceilings"}} +
          marginOptions() +
          ceilingOptions() + Options{{"json", "FILE", "", "write the rows as JSON"}, modelsOption(), handOption()};
 }

@@ -57,7 +57,7 @@ int run(const Args& args) {
                 args.str("depth").c_str(), view.points.size(), view.readings, view.direction.latDeg, view.direction.lonDeg);
   }
   const double yaw = args.number("yaw", 0.0);
-  const PriorChoice prior = partPriorFor(map, target, yaw, args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : "source",
+  const PriorChoice prior = partPriorFor(map, target, yaw, partPriorMode(args),
                                          modelsDirFrom(args));
   // Opened first: a database that cannot take the grasps is refused before minutes of planning.
   std::optional<GraspDatabase> db;
@@ -104,9 +104,8 @@ Options planOptions(bool fromFrame) {
                  {"offset-weight", "W", numberText(p.offsetWeight), "annealing energy per squared wrist offset (over its range)"},
                  {"part-weight", "W", numberText(p.partWeight), "ranking: eq. 1 metres per metre of part offset"}} +
          marginOptions() +
-         Options{Option("target-parts", "", "", "read the target's own part regions").inGroup("parts"),
-                 Option("no-parts", "", "", "read no part regions").inGroup("parts"),
-                 frictionOption(),
+         partPriorOptions() +
+         Options{frictionOption(),
                  {"no-table", "", "", "no table: the target floats instead of standing on z = 0"},
                  {"db", "DB", "", "also store the grasps in this grasp database"},
                  {"json", "FILE", "", "write the planning report as JSON"},
@@ -120,7 +119,8 @@ SEMGRASP_COMMAND(CommandInfo{
     {{planOptions(false)}, {planOptions(true), "", "--depth", ""}},
     "--target: a bundled name, an object folder, an object.json or a bare mesh (a bare mesh takes the map's class;\n"
     "its task fit is then reported as not checkable). The planner reads the source's part regions carried over to\n"
-    "the target (the default), the target's own (--target-parts), or none (--no-parts).\n"
+    "the target by rules (the default) or by registering the source's surface to the target's (--registered-parts),\n"
+    "the target's own (--target-parts), or none (--no-parts).\n"
     "--depth: step 2 from a sensor's frame (as estimate --depth) instead of a rendered view; the hand starts from the\n"
     "frame's view direction, and the grasps are still closed on --target, which must be what the frame shows.",
     run});

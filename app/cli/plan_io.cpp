@@ -26,6 +26,16 @@ Options marginOptions() {
          robustnessOptions(p.robustness.tries);
 }
 
+Options partPriorOptions() {
+  return Options{Option("registered-parts", "", "", "carry the source's parts over by registering its surface to the target's").inGroup("parts"),
+                 Option("target-parts", "", "", "read the target's own part regions").inGroup("parts"),
+                 Option("no-parts", "", "", "read no part regions").inGroup("parts")};
+}
+
+std::string partPriorMode(const Args& args) {
+  return args.flag("target-parts") ? "target" : args.flag("no-parts") ? "none" : args.flag("registered-parts") ? "registered" : "source";
+}
+
 void readMarginOptions(const Args& args, PlannerParams& p) {
   p.refineRounds = args.integer("refine-rounds", p.refineRounds);
   p.refineSize = args.integer("refine-size", p.refineSize);

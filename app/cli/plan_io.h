@@ -13,6 +13,11 @@ namespace semgrasp::cli {
 Options marginOptions();
 void readMarginOptions(const Args& args, PlannerParams& p);
 
+// The planner's part prior, shared by plan and eval-plan: the source's parts carried over by rules
+// (the default), by registration (--registered-parts), the target's own (--target-parts) or none.
+Options partPriorOptions();
+std::string partPriorMode(const Args& args);
+
 void printPlan(const PlanReport& report, const ObjectModel& target, const std::string& task, double yawDeg,
                const PlannerParams& params);
 

@@ -84,10 +84,12 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
     planner.estimator = approachMethod(tp.method, map.meta.sphere.stepDeg);
     const std::vector<std::string> all = map.labels();
     const std::set<std::string> labels(all.begin(), all.end());
-    for (const std::string& target : listObjects(modelsDir)) {
-      const ObjectModel obj = loadObject(target, modelsDir);
-      if (obj.info.objectClass != map.meta.objectClass || obj.info.role != "target") continue;
-      if (!tp.targets.empty() && std::find(tp.targets.begin(), tp.targets.end(), target) == tp.targets.end()) continue;
+    // Named targets are taken whatever their role (an object folder of one's own); else every
+    // bundled target.
+    for (const std::string& named : tp.targets.empty() ? listObjects(modelsDir) : tp.targets) {
+      const ObjectModel obj = loadObject(named, modelsDir);
+      if (obj.info.objectClass != map.meta.objectClass || (tp.targets.empty() && obj.info.role != "target")) continue;
+      const std::string& target = obj.info.name;
       // The ceiling: one sweep of the target in its own frame, judged for every task of its class.
       // The yaw turns target and table together about z, so one sweep serves every yaw.
       SweepResult ceiling;
@@ -102,7 +104,7 @@ PlanTable runPlanTable(const std::vector<std::string>& mapPaths, const std::stri
         const PriorChoice prior = partPriorFor(map, obj, 0.0, tp.partsMode, modelsDir);
         // Without its source the map's parts cannot be carried over, and every row would rank by
         // eq. 1 alone: say so where the table is read, once per map.
-        if (tp.partsMode == "source" && prior.prior.empty() && warned.insert(path).second)
+        if ((tp.partsMode == "source" || tp.partsMode == "registered") && prior.prior.empty() && warned.insert(path).second)
           std::fprintf(stderr, "semgrasp eval-plan: warning: %s: %s (is %s in --models %s?)\n", path.c_str(), prior.note.c_str(),
                        map.meta.objectName.c_str(), modelsDir.c_str());
         // Every yaw is planned first, so that the ceiling can be refined around any planner

@@ -21,10 +21,10 @@ struct PlanTableParams {
   double barSeconds = 10.0;
   double marginBar = 0.5;       // a strong row: both top-2 reach this share of the ceiling's best epsilon ...
   double robustnessBar = 0.75;  // ... and this robustness (judged by the target's own parts)
-  std::string partsMode = "source";  // the planner's part prior: source, target or none
+  std::string partsMode = "source";  // the planner's part prior: source, registered, target or none
   bool ceiling = true;               // sweep each target once (all its tasks) and print the ceiling beside its rows
   SweepParams sweep;                 // the ceiling's grid
-  std::vector<std::string> targets;  // only these targets (empty: every bundled target of each map's class)
+  std::vector<std::string> targets;  // only these targets, names or object folders (empty: every bundled target of each map's class)
 };
 
 struct PlanTable {

@@ -6,6 +6,7 @@
 
 #include "core/geometry/solid_centroid.h"
 #include "core/planning/hollow_opening.h"
+#include "core/planning/part_registration.h"
 #include "core/mesh/mirror_symmetry.h"
 #include "core/mesh/surface_extent.h"
 #include "core/mesh/waist_band.h"
@@ -192,6 +193,13 @@ PartPrior sourcePartPrior(const ObjectModel& source) {
   return p;
 }
 
+PartPrior registeredPartPrior(const ObjectModel& source) {
+  PartPrior p = sourcePartPrior(source);
+  p.registered = true;
+  p.surface = source.mesh;
+  return p;
+}
+
 Eigen::Vector3d mapByProportions(const Eigen::Vector3d& p, const Eigen::AlignedBox3d& from, const Eigen::AlignedBox3d& to) {
   Eigen::Vector3d out;
   for (int i = 0; i < 3; ++i) {
@@ -228,6 +236,32 @@ PlacedParts placeParts(const PartPrior& prior, const TriangleMesh& posedTarget, 
   };
   if (prior.onTarget) {
     out.parts = prior.parts;
+    aimAtSolid();
+    return out;
+  }
+  if (prior.registered) {
+    TriangleMesh turnedBack = posedTarget;
+    turnedBack.transform(back);
+    const SurfaceRegistration reg = registerSurfaces(prior.surface, turnedBack);
+    CarriedParts carried = carryPartsByLabels(prior.surface, prior.parts, turnedBack, reg);
+    out.parts = carried.parts;
+    out.measured = carried.labelled;
+    // Nesting, as the rules have it: a part inside another keeps its proportions within it (a
+    // grip_mid by its own labels was 12 mm off on the levers, its IoU 0.62 against 0.63 by rules).
+    std::vector<bool> done(out.parts.size(), false);
+    std::function<void(size_t)> nest = [&](size_t i) {
+      if (done[i]) return;
+      done[i] = true;
+      const int parent = i < prior.fits.size() ? prior.fits[i].parent : -1;
+      if (parent < 0) return;
+      const auto pi = static_cast<size_t>(parent);
+      nest(pi);
+      out.parts[i].box = mapBox(prior.parts[i].box, prior.parts[pi].box, out.parts[pi].box);
+      out.measured[i] = out.measured[pi];
+    };
+    for (size_t i = 0; i < out.parts.size(); ++i) nest(i);
+    for (size_t i = 0; i < out.parts.size(); ++i)
+      out.axes.push_back(i < prior.fits.size() ? prior.fits[i].axis : longestSide(out.parts[i].box));
     aimAtSolid();
     return out;
   }

@@ -63,12 +63,19 @@ struct PartPrior {
   std::array<bool, 2> symmetric{true, true};  // that object is mirror-symmetric along x, along y
   bool onTarget = false;          // the target's own parts: `frame` is known, nothing is mapped
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();  // world (posed target) from parts frame, when onTarget
+  // Carried over by registering the source's surface to the target's (part_registration.h)
+  // instead of by the rules; `surface` is the source's mesh.
+  bool registered = false;
+  TriangleMesh surface;
 
   bool empty() const { return parts.empty(); }
 };
 
 // The source object's parts, bounds, symmetry and fits (an empty prior when it has no parts).
 PartPrior sourcePartPrior(const ObjectModel& source);
+
+// The same parts carried over by registration (plan --registered-parts).
+PartPrior registeredPartPrior(const ObjectModel& source);
 
 // A point of the source's frame at the same bounding-box proportions in the target's.
 Eigen::Vector3d mapByProportions(const Eigen::Vector3d& p, const Eigen::AlignedBox3d& from, const Eigen::AlignedBox3d& to);

@@ -84,20 +84,23 @@ PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, do
     c.prior.onTarget = true;
     c.prior.frame = Eigen::Isometry3d(Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
     c.note = "the target's own " + std::to_string(target.info.parts.size()) + " part regions";
-  } else if (mode == "source") {
+  } else if (mode == "source" || mode == "registered") {
     try {
       const ObjectModel source = loadObject(map.meta.objectName, modelsDir);
       if (const std::string why = notBuiltOn(map.meta, source); !why.empty()) {
         c.note = "the map " + why + ": no part prior";
       } else {
-        c.prior = sourcePartPrior(source);
-        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name + ", carried over by proportions and the target's geometry (symmetry, ends, section, waist, opening)";
+        const bool registered = mode == "registered";
+        c.prior = registered ? registeredPartPrior(source) : sourcePartPrior(source);
+        c.note = std::to_string(source.info.parts.size()) + " part regions of " + source.info.name +
+                 (registered ? ", carried over by registering its surface to the target's (per-axis scale, trimmed ICP, labels)"
+                             : ", carried over by proportions and the target's geometry (symmetry, ends, section, waist, opening)");
       }
     } catch (const Error& e) {
       c.note = std::string("the source object could not be loaded (") + e.what() + "): no part prior";
     }
   } else {
-    throw InvalidArgument("part prior '" + mode + "': use source, target or none");
+    throw InvalidArgument("part prior '" + mode + "': use source, registered, target or none");
   }
   return c;
 }

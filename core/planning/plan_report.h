@@ -53,7 +53,7 @@ void adoptMapClass(ObjectModel& target, const AffordanceMap& map);
 // was found, e.g. why a source prior is empty.
 struct PriorChoice {
   PartPrior prior;
-  std::string mode;  // "source", "target" or "none"
+  std::string mode;  // "source", "registered", "target" or "none"
   std::string note;
 };
 PriorChoice partPriorFor(const AffordanceMap& map, const ObjectModel& target, double yawDeg, const std::string& mode,

@@ -102,7 +102,7 @@ TEST(CommandOptions, GeneratedUsageKeepsAlternativesAndForms) {
   EXPECT_NE(grasp.find("(--approach LAT,LON [--aim X,Y,Z] [--distance M] [--roll DEG]"), std::string::npos) << grasp;
   EXPECT_NE(grasp.find("| --pose x,y,z,qw,qx,qy,qz)"), std::string::npos) << grasp;
   EXPECT_NE(grasp.find("[--image PNG [--size WxH]]"), std::string::npos) << grasp;
-  EXPECT_NE(cli::usageText(table.at("plan")).find("[--target-parts | --no-parts]"), std::string::npos);
+  EXPECT_NE(cli::usageText(table.at("eval-plan")).find("[--registered-parts | --target-parts | --no-parts]"), std::string::npos);
   EXPECT_NE(cli::usageText(table.at("eval-approach")).find("[--json FILE [--per-trial yes]]"), std::string::npos);
   const std::string db = cli::usageText(table.at("db"));
   for (const char* form : {"semgrasp db list DB\n", "semgrasp db show DB (--object OBJECT --label TASK | --id N)\n",
@@ -156,7 +156,7 @@ TEST(CommandOptions, RequiredOptionsAndGroupsAreCheckedFromTheTable) {
                             "give exactly one of --object OBJECT and --id N"));
   EXPECT_TRUE(test::refused({"map", "remove-grasp", "x.sgmap"}, cli::kExitUsage, "missing required option --entry"));
   EXPECT_TRUE(test::refused({"eval-plan", "--target-parts", "--no-parts"}, cli::kExitUsage,
-                            "give at most one of --target-parts and --no-parts"));
+                            "give at most one of --registered-parts, --target-parts and --no-parts"));
   for (const char* bad : {"-1", "2.5"})
     EXPECT_TRUE(test::refused({"eval-plan", "--no-ceiling", "--restart-work", bad}, cli::kExitUsage,
                               "and --restart-work must be whole numbers, not negative"))

@@ -31,9 +31,14 @@ Eigen::AlignedBox3d middleThirdAlongX(const Eigen::AlignedBox3d& grip) {
 GeneratedObject buildBarHandle(const BarHandleParams& p, std::string name, std::string role,
                                std::string description) {
   ObjectAssembler a;
+  const bool backplate = p.backplateLength > 0.0 && p.backplateWidth > 0.0;
+  if (backplate) {
+    const Eigen::Vector3d size(p.backplateLength, p.backplateWidth, p.plateThickness);
+    a.add(transformed(roundedBox(size, 0.4 * p.plateThickness), translation({0, 0, 0.5 * p.plateThickness})), "base");
+  }
   for (const double side : {-1.0, 1.0}) {
     const Eigen::Vector3d at(0.5 * side * p.postSpacing, 0, 0);
-    a.add(transformed(plate(p.plateRadius, p.plateThickness), translation(at)), "base");
+    if (!backplate) a.add(transformed(plate(p.plateRadius, p.plateThickness), translation(at)), "base");
     // Standoff from inside the plate to the bar's axis (its top is hidden in the bar).
     const double z0 = 0.5 * p.plateThickness;
     a.add(transformed(cylinder(p.postRadius, p.barHeight - z0, 32),
@@ -50,6 +55,24 @@ GeneratedObject buildBarHandle(const BarHandleParams& p, std::string name, std::
   for (int k = 0; k <= 30; ++k) path.emplace_back(-half + 2 * half * k / 30, 0, p.barHeight);
   a.add(sweptTube(path, bar), "grip");
   a.setPart("grip_mid", middleThirdAlongX(a.partBox("grip")));
+  return a.finish(std::move(name), "handle", std::move(role), std::move(description));
+}
+
+GeneratedObject buildKnobHandle(const KnobHandleParams& p, std::string name, std::string role,
+                                std::string description) {
+  ObjectAssembler a;
+  a.add(plate(p.roseRadius, p.roseThickness), "base");
+  const double z0 = 0.5 * p.roseThickness, headBottom = p.roseThickness + p.neckLength;
+  a.add(transformed(cylinder(p.neckRadius, headBottom - z0 + 0.2 * p.headHeight, 40), translation({0, 0, z0})));
+  // The head: a rounded drum, narrow where the neck meets it, widest two thirds up, domed on top.
+  const double r = p.headRadius, h = p.headHeight;
+  std::vector<Eigen::Vector2d> prof{{0.0, headBottom}, {0.75 * r, headBottom}};
+  for (const auto& q : arc2d({0.7 * r, headBottom + 0.62 * h}, 0.3 * r, -0.5 * M_PI, 0.5 * M_PI, 10)) prof.push_back(q);
+  prof.emplace_back(0.4 * r, headBottom + 0.97 * h);
+  prof.emplace_back(0.0, headBottom + h);
+  a.add(lathe(prof, 64), "grip");
+  // No long axis: a hand closes round the whole head, so its middle is all of it.
+  a.setPart("grip_mid", a.partBox("grip"));
   return a.finish(std::move(name), "handle", std::move(role), std::move(description));
 }
 

@@ -16,6 +16,21 @@ struct BarHandleParams {
   double postRadius = 0.007;
   double plateRadius = 0.014;
   double plateThickness = 0.006;
+  // A cabinet pull on one backplate: both standoffs stand on a rounded plate this long (along x)
+  // and wide instead of on round plates; 0: round plates.
+  double backplateLength = 0.0;
+  double backplateWidth = 0.0;
+};
+
+// A round knob on a short neck on a rose: what a hand grasps is a mushroom, not a bar, and it
+// has no long axis (its grip is the head, and so is its grip_mid: the whole head is its middle).
+struct KnobHandleParams {
+  double roseRadius = 0.028;
+  double roseThickness = 0.008;
+  double neckRadius = 0.009;
+  double neckLength = 0.028;   // from the rose's face to the head
+  double headRadius = 0.028;   // the head's widest radius
+  double headHeight = 0.03;    // the head's depth along the door's normal
 };
 
 // A lever on a round rose: a neck standing off the door at the pivot and an arm with a
@@ -33,6 +48,8 @@ struct LeverHandleParams {
 
 GeneratedObject buildBarHandle(const BarHandleParams& p, std::string name, std::string role,
                                std::string description);
+GeneratedObject buildKnobHandle(const KnobHandleParams& p, std::string name, std::string role,
+                                std::string description);
 GeneratedObject buildLeverHandle(const LeverHandleParams& p, std::string name, std::string role,
                                  std::string description);
 
