@@ -33,6 +33,12 @@
 //  - openings: a part that reaches the source's top with the source hollow under it (a mug's
 //    mouth) takes the footprint of the target's hollow region under its mapped centre, found by
 //    downward rays; it then counts as measured.
+//
+// The alternative that assumes less, a registration of source to target with the parts carried
+// as labels (part_registration.h, registeredPartPrior), was measured against these rules on the
+// bundled and trial objects and placed the task's parts worse where the target differs from the
+// source in more than proportion (a bar's second post, a drill's grip): the rules stay the
+// default (docs/method.md, Rank).
 #include <Eigen/Geometry>
 #include <array>
 #include <optional>

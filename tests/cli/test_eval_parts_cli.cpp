@@ -46,6 +46,10 @@ TEST(EvalPartsCli, MeasuresBothMethodsOnEachPartAndRefusesAnotherClass) {
     if (row.at("part") == "grip") {
       ++grips;
       EXPECT_GT(row.at("rules").at("iou").get<double>(), 0.8) << row.dump();
+      // Why the rules stay (docs/method.md, Rank): registered, the lever's one neck lands on one
+      // of the bar's posts and the grip runs down it.
+      EXPECT_LT(row.at("registered").at("iou").get<double>(), row.at("rules").at("iou").get<double>() - 0.1) << row.dump();
+      EXPECT_LT(row.at("registered").at("box").at("min")[2].get<double>(), row.at("own").at("min")[2].get<double>() - 0.01);
     }
   EXPECT_EQ(grips, 2);
   EXPECT_TRUE(test::refused({"eval-parts", "--source", "gazebo_door_handle", "mug_wide"}, cli::kExitInput, "is a 'mug'"));

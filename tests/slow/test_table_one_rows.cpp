@@ -1,6 +1,6 @@
 // What the README claims of Table 1, guarded on a subset of its rows: the mug map built and its
 // recipe exemplars authored as scripts/make-maps.sh does, then `eval-plan` on two of its targets
-// with the defaults (the source's parts carried over, the ceiling beside each row). In every row
+// and a trial mug (an object folder) with the defaults (the source's parts carried over, the ceiling beside each row). In every row
 // both top grasps are stable and fit, reach half the ceiling's best epsilon and are robust to
 // pose error (0.75), and the ceiling holds: no planner grasp that fits is better than it. Time
 // is not asserted (benchmarks measure it; a test under load must not fail on a clock).
@@ -28,11 +28,16 @@ TEST(TableOneRows, TheMugRowsAreServedWithMarginAndRobustnessAndTheCeilingHolds)
   }
   const bool reduced = test::reducedSizes();
   const std::string out = dir + "/rows.json";
+  // And a mug no rule was drawn from, as an object folder (make-objects --trial).
+  ASSERT_EQ(cli::runSemgrasp({"make-objects", "--trial", "--only", "trial_mug_straight", "--out", dir + "/trial"}), 0);
   ASSERT_EQ(cli::runSemgrasp({"eval-plan", "--maps", dir, "--yaws", "0", "--targets",
-                              reduced ? "mujoco_mug" : "mujoco_mug,mug_thin_concave", "--json", out}),
+                              reduced ? "mujoco_mug" : "mujoco_mug,mug_thin_concave," + dir + "/trial/trial_mug_straight", "--json", out}),
             0);
   const json j = json::parse(readFileBytes(out));
-  ASSERT_EQ(j.at("total").get<int>(), reduced ? 1 : 2);
+  ASSERT_EQ(j.at("total").get<int>(), reduced ? 1 : 3);
+  if (!reduced) {
+    EXPECT_EQ(j.at("rows").back().at("target"), "trial_mug_straight");
+  }
   for (const json& row : j.at("rows")) {
     const std::string name = row.at("target").get<std::string>() + " yaw " + std::to_string(row.at("yaw_deg").get<double>());
     const json& c = row.at("ceiling");
