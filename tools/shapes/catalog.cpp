@@ -1,9 +1,6 @@
 #include "tools/shapes/catalog.h"
 
-#include <functional>
-#include <utility>
-
-#include "core/common/error.h"
+#include "tools/shapes/builder_table.h"
 #include "tools/shapes/drill_builder.h"
 #include "tools/shapes/handle_builder.h"
 #include "tools/shapes/mug_builder.h"
@@ -101,8 +98,8 @@ GeneratedObject drillCompact() {
                     "box-ish motor housing, chuck and a short bit toward +x.");
 }
 
-const std::vector<std::pair<std::string, std::function<GeneratedObject()>>>& table() {
-  static const std::vector<std::pair<std::string, std::function<GeneratedObject()>>> t{
+const BuilderTable& table() {
+  static const BuilderTable t{
       {"mug_wide", mugWide},
       {"mug_thin_concave", mugThinConcave},
       {"phone_handset", phoneHandset},
@@ -116,19 +113,8 @@ const std::vector<std::pair<std::string, std::function<GeneratedObject()>>>& tab
 
 }  // namespace
 
-std::vector<std::string> generatedObjectNames() {
-  std::vector<std::string> names;
-  for (const auto& [name, build] : table()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> generatedObjectNames() { return namesOf(table()); }
 
-GeneratedObject buildGeneratedObject(const std::string& name) {
-  std::string known;
-  for (const auto& [n, build] : table()) {
-    if (n == name) return build();
-    known += (known.empty() ? "" : ", ") + n;
-  }
-  throw InvalidArgument("no generated object named \"" + name + "\" (known: " + known + ")");
-}
+GeneratedObject buildGeneratedObject(const std::string& name) { return buildNamed(table(), name, "generated object"); }
 
 }  // namespace semgrasp::shapes

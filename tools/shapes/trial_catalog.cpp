@@ -1,9 +1,6 @@
 #include "tools/shapes/trial_catalog.h"
 
-#include <functional>
-#include <utility>
-
-#include "core/common/error.h"
+#include "tools/shapes/builder_table.h"
 #include "tools/shapes/drill_builder.h"
 #include "tools/shapes/handle_builder.h"
 #include "tools/shapes/mug_builder.h"
@@ -91,8 +88,8 @@ GeneratedObject drillTall() {
   return buildDrill(p, "trial_drill_tall", kTrial, "A pistol drill with a long grip (about 10 cm) and a long motor housing.");
 }
 
-const std::vector<std::pair<std::string, std::function<GeneratedObject()>>>& table() {
-  static const std::vector<std::pair<std::string, std::function<GeneratedObject()>>> t{
+const BuilderTable& table() {
+  static const BuilderTable t{
       {"trial_knob", knob},           {"trial_lever_wide_rose", leverWideRose}, {"trial_pull_backplate", pullBackplate},
       {"trial_bar_long", barLong},    {"trial_lever_long", leverLong},          {"trial_mug_straight", mugStraight},
       {"trial_phone_long", phoneLong}, {"trial_drill_tall", drillTall}};
@@ -101,19 +98,8 @@ const std::vector<std::pair<std::string, std::function<GeneratedObject()>>>& tab
 
 }  // namespace
 
-std::vector<std::string> trialObjectNames() {
-  std::vector<std::string> names;
-  for (const auto& [name, build] : table()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> trialObjectNames() { return namesOf(table()); }
 
-GeneratedObject buildTrialObject(const std::string& name) {
-  std::string known;
-  for (const auto& [n, build] : table()) {
-    if (n == name) return build();
-    known += (known.empty() ? "" : ", ") + n;
-  }
-  throw InvalidArgument("no trial object named \"" + name + "\" (known: " + known + ")");
-}
+GeneratedObject buildTrialObject(const std::string& name) { return buildNamed(table(), name, "trial object"); }
 
 }  // namespace semgrasp::shapes
