@@ -141,6 +141,7 @@ constexpr double kShortfallPerMetre = 10.0;  // shortfall: 1 per unmet condition
 // a round bar). A fingertip pinch presses on the bar's sides, at about 0.
 constexpr double kCurlFraction = 0.25;
 constexpr int kHookFingers = 2;  // fingers a hook needs in its curl
+constexpr double kNoLongAxis = 0.9;  // a grip whose second side is this share of its longest has no long axis
 constexpr double kSectionHalfWidth = 0.005;  // the bar's section at a contact: the surface this near it along the bar
 constexpr int kGripSides = 2;    // sides (the palm side, each finger) a grip must be held from
 
@@ -341,9 +342,21 @@ struct GripSurface {
   BarSection fallback;                     // the box's own section
 };
 
-GripSurface gripSurface(const ObjectModel& object, const PartRegion& grip) {
+GripSurface gripSurface(const ObjectModel& object, const PartRegion& grip, const Eigen::Vector3d& palm) {
   GripSurface g;
-  grip.box.sizes().maxCoeff(&g.along);
+  const Eigen::Vector3d size = grip.box.sizes();
+  size.maxCoeff(&g.along);
+  // A grip with no long axis (a knob: its two longest sides within kNoLongAxis) has no bar
+  // direction of its own. The bar is then read across the palm's offset from the grip, on the
+  // side along which the palm is nearest its centre, so that the check turns with the grasp and
+  // not with the frame's axes (a knob's hook passed at yaw 0 and failed at yaw 90).
+  int next = -1;
+  for (int a = 0; a < 3; ++a)
+    if (a != g.along && (next < 0 || size[a] > size[next])) next = a;
+  if (size[next] >= kNoLongAxis * size[g.along]) {
+    const Eigen::Vector3d offset = (palm - grip.box.center()).cwiseAbs();
+    if (offset[next] < offset[g.along]) g.along = next;
+  }
   g.box = Eigen::AlignedBox3d(grip.box.min().array() - kSlack, grip.box.max().array() + kSlack);
   const TriangleMesh& m = object.mesh;
   for (const Eigen::Vector3i& t : m.triangles) {
@@ -392,8 +405,8 @@ double curlMargin(const GripSurface& g, const Eigen::Vector3d& palm, const Eigen
 ConstraintCheck hook(const ConstraintCheck& where, const ObjectModel& object, const PartRegion& grip, const HandModel& hand,
                      const HandState& state, const std::vector<Contact>& contacts) {
   const HandSides sides = sidesTouching(hand, contacts);
-  const GripSurface surface = gripSurface(object, grip);
   const Eigen::Vector3d palm = (state.wrist * hand.palmFrame()).translation();
+  const GripSurface surface = gripSurface(object, grip, palm);
   // Each closing finger's cost toward the hook: 0 when curled around the bar, 0.25..0.5 when it
   // touches short of that (by how far, in bar thicknesses), 0.5 when it does not touch.
   std::vector<double> costs;

@@ -11,6 +11,7 @@
 #include "core/grasp/internal/task_geometry.h"
 #include "core/grasp/task_constraints.h"
 #include "tests/support/test_support.h"
+#include "tools/shapes/handle_builder.h"
 
 using namespace semgrasp;
 
@@ -96,6 +97,36 @@ TEST(TaskChecks, FingersCurledBehindTheBarAreAHook) {
   // on the palm's side of the centre line, not in any curl.
   const HandState behindPalm = palmAt(b.mid + Eigen::Vector3d(0, b.half + 0.02, 0), -Eigen::Vector3d::UnitY());
   EXPECT_FALSE(checkTaskConstraint("push-sideways", b.handle, *barrett(), behindPalm, hook).ok);
+}
+
+// A round knob has no long axis, so no bar direction of its own: the same hook, turned a quarter
+// turn with the knob (which it does not change), must be judged alike. Reading the bar along the
+// box's longest side (a tie, x) the check passed the hook from the front and failed it from the
+// side: the palm's offset then lay along the bar, so no side of it was near.
+TEST(TaskChecks, AHookOnARoundKnobIsJudgedAlikeFromEverySide) {
+  const shapes::GeneratedObject made = shapes::buildKnobHandle(shapes::KnobHandleParams{}, "knob", "trial", "test object");
+  ObjectModel knob;
+  knob.info.objectClass = made.objectClass;
+  knob.info.parts = made.parts;
+  knob.mesh = made.mesh;
+  const Eigen::AlignedBox3d head = knob.part("grip")->box;
+  const Eigen::Vector3d c = head.center();
+  const double r = 0.5 * head.sizes().x();
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(quarter * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d toPalm = turn * Eigen::Vector3d::UnitX(), across = turn * Eigen::Vector3d::UnitY();
+    const HandState palm = palmAt(c + (r + 0.02) * toPalm, -toPalm);
+    // Two fingertips behind the head (on its far side from the palm), 2 cm apart.
+    const std::vector<Contact> hook = {on("bh_finger_13_link", c - 0.8 * r * toPalm - 0.01 * across),
+                                       on("bh_finger_23_link", c - 0.8 * r * toPalm + 0.01 * across)};
+    const ConstraintCheck h = checkTaskConstraint("push-sideways", knob, *barrett(), palm, hook);
+    EXPECT_TRUE(h.ok) << "quarter " << quarter << ": " << h.detail;
+    // Its counterexample, turned alike: the same fingertips on the head's near face are no hook.
+    const std::vector<Contact> front = {on("bh_finger_13_link", c + 0.8 * r * toPalm - 0.01 * across),
+                                        on("bh_finger_23_link", c + 0.8 * r * toPalm + 0.01 * across)};
+    const ConstraintCheck f = checkTaskConstraint("push-sideways", knob, *barrett(), palm, front);
+    EXPECT_FALSE(f.ok) << "quarter " << quarter << ": " << f.detail;
+  }
 }
 
 // The hook of the bundled exemplar, closed on the source door handle: the hand comes from above
