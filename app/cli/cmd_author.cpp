@@ -33,10 +33,10 @@ ObjectModel mapObject(const AffordanceMap& map, const std::string& mapPath, cons
 
 // Closes the grasp `args` describe and adds it to `map` (in memory); returns where it went. Throws,
 // naming `what`, when it may not be authored; the map is then as it was.
-std::string authorOne(const Args& args, AffordanceMap& map, const ObjectModel& object, const std::string& what) {
+std::string authorOne(const Args& args, AffordanceMap& map, const ObjectModel& object, std::shared_ptr<const HandModel> hand,
+                      const std::string& what) {
   const std::string label = args.required("label");
   checkGraspLabel(label);
-  const auto hand = HandModel::load(args.str("hand", HandModel::defaultPath()));
   const GraspWorld world(hand, object.mesh, worldOptions(args));
   const GraspEvalParams params = graspEvalParams(args);
   const Pregrasp pre = pregraspFromArgs(args, *hand, object);
@@ -67,21 +67,22 @@ std::string holds(const AffordanceMap& map, const std::string& mapPath) {
 }
 
 // Every recipe of the file, in order, into the map, which is saved once, when all are authored.
-void authorRecipes(const Args& args, AffordanceMap& map, const ObjectModel& object, const std::string& mapPath) {
+void authorRecipes(const Args& args, AffordanceMap& map, const ObjectModel& object, const std::shared_ptr<const HandModel>& hand,
+                   const std::string& mapPath) {
   const std::string file = args.required("recipes");
   const std::vector<ExemplarRecipe> recipes = loadExemplarRecipes(file);
   if (recipes.empty()) throw FileError(file, "holds no recipes (or does not exist)");
   for (const ExemplarRecipe& r : recipes) {
     Argv argv{"author", "--map", mapPath, "--label", r.label};
     argv.insert(argv.end(), r.options.begin(), r.options.end());
-    for (const char* key : {"models", "hand"})
+    for (const char* key : {"models"})
       if (args.has(key)) argv.insert(argv.end(), {std::string("--") + key, args.str(key)});
     const std::string where = file + ", line " + std::to_string(r.line) + ": ";
     std::printf("== %s: semgrasp author --label %s", object.info.name.c_str(), r.label.c_str());
     for (const auto& o : r.options) std::printf(" %s", o.c_str());
     std::printf("\n");
     try {
-      std::printf("%s\n", authorOne(Args(argv, graspForm()), map, object, where).c_str());
+      std::printf("%s\n", authorOne(Args(argv, graspForm()), map, object, hand, where).c_str());
     } catch (const UsageError& e) {
       throw FileError(file, "line " + std::to_string(r.line) + ": " + e.what());
     }
@@ -92,12 +93,13 @@ int run(const Args& args) {
   const std::string mapPath = args.required("map");
   AffordanceMap map = loadMap(mapPath);
   const ObjectModel object = mapObject(map, mapPath, args);
+  const std::shared_ptr<const HandModel> hand = HandModel::load(args.str("hand", HandModel::defaultPath()));  // once for every recipe
   if (args.form() == "--recipes") {
-    authorRecipes(args, map, object, mapPath);
+    authorRecipes(args, map, object, hand, mapPath);
     saveMap(map, mapPath);
     std::printf("%s\n", holds(map, mapPath).c_str());
   } else {
-    const std::string done = authorOne(args, map, object, "");
+    const std::string done = authorOne(args, map, object, hand, "");
     saveMap(map, mapPath);
     std::printf("%s; %s\n", done.c_str(), holds(map, mapPath).c_str());
   }
