@@ -6,8 +6,9 @@
 //     axes anchored at the boxes' ends or centres, then refine a per-axis scale and offset by
 //     trimmed, two-way ICP, keeping the start that fits closest: each source sample is paired with its closest
 //     point on the target, each target sample with its closest point on the mapped source, the
-//     worst pairs are dropped (a bar's second post has no match on a lever), and each axis is a
-//     least-squares line. The table stays the table: z has a scale and no offset.
+//     worst pairs are dropped (a bar's second post has no match on a lever), and the map is the
+//     least-squares fit point to plane (with a little point to point). The table stays the
+//     table: z has a scale and no offset.
 //  3. Each target sample takes the labels of the source point it was matched to (the parts whose
 //     box holds that point), and a part's box is the bounding box of its labelled samples, grown
 //     by the empty margin the source's box had round its surface (a mug's opening rises above its

@@ -94,6 +94,10 @@ TEST_F(OptionReads, EveryCommandReadsOnlyWhatItDeclares) {
       {{"objects", "ycb_025_mug", "--json", d + "/objects.json"}, 0},
       {{"quality", "--contacts", d + "/contacts.json", "--json", d + "/q.json", "--no-volume"}, 0},
       {{"make-objects", "--out", d + "/objects", "--only", "handle_bar"}, 0},
+      {{"make-objects", "--trial", "--out", d + "/trial", "--only", "trial_knob"}, 0},
+      {{"eval-parts", "--source", "gazebo_door_handle", d + "/objects/handle_bar", d + "/trial/trial_knob", "--yaws", "0,90", "--json",
+        d + "/parts.json"},
+       0},
       // Stop at their first checks (they are run in depth by test_cli).
       {{"bench", "--threads", "0"}, cli::kExitInput},
       {{"demo", "--stages", "approach,dance"}, cli::kExitInput},

@@ -246,7 +246,7 @@ TEST_F(PlanCli, RefusesWhatItCannotPlan) {
   EXPECT_TRUE(refused({"plan", "--map", dir_ + "/none.sgmap", "--target", "mujoco_mug", "--task", "pour-water"}, cli::kExitInput,
                       dir_ + "/none.sgmap: cannot open for reading"));
   EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "mujoco_mug", "--task", "pour-water", "--target-parts", "--no-parts"},
-                      cli::kExitUsage, "give at most one of --target-parts and --no-parts"));
+                      cli::kExitUsage, "give at most one of --registered-parts, --target-parts and --no-parts"));
   EXPECT_TRUE(refused({"plan", "--map", map_, "--target", "mujoco_mug"}, cli::kExitUsage, "missing required option --task"));
 }
 
