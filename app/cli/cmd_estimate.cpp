@@ -84,7 +84,9 @@ int run(const Args& args) {
               params.yawDeg, lat, lon, map.meta.objectName.c_str(), describeMethod(params, map.meta.sphere.stepDeg).c_str());
   std::printf("  estimate  lat %6.1f lon %6.1f\n  truth     lat %6.1f lon %6.1f (target frame)\n  error     %.1f deg  (%.2f ms)\n",
               est.direction.latDeg, est.direction.lonDeg, truth.latDeg, truth.lonDeg, err, queryMs);
-  if (order > 1)
+  if (order >= kAnyTurnOrder)
+    std::printf("  error up to the target's symmetry (a body of revolution: every heading is right): %.1f deg\n", errSym);
+  else if (order > 1)
     std::printf("  error up to the target's symmetry (%d turns about the vertical map it onto itself): %.1f deg\n", order, errSym);
   printNeighbours(map, est);
   if (args.has("json")) {

@@ -8,6 +8,7 @@
 #include "core/common/thread_pool.h"
 #include "core/common/bar_chart.h"
 #include "core/map/map_io.h"
+#include "core/mesh/turn_symmetry.h"
 
 namespace semgrasp::cli {
 namespace {
@@ -53,7 +54,11 @@ int run(const Args& args) {
               100 * r.within10, 100 * r.within20, r.meanErrorDeg);
   std::printf("  error histogram (10 deg brackets):");
   for (const int h : r.histogram) std::printf(" %d", h);
-  if (r.symmetryOrder > 1)
+  if (r.symmetryOrder >= kAnyTurnOrder)
+    std::printf("\n  up to the target's symmetry (a body of revolution: every heading is right, the error is the latitude's): "
+                "%.1f %% under 10 deg, %.1f %% under 20 deg, mean error %.1f deg",
+                100 * r.upToSymmetry.within10, 100 * r.upToSymmetry.within20, r.upToSymmetry.meanErrorDeg);
+  else if (r.symmetryOrder > 1)
     std::printf("\n  up to the target's symmetry (it looks the same after a %s about the vertical: %d correct "
                 "directions): %.1f %% under 10 deg, %.1f %% under 20 deg, mean error %.1f deg",
                 r.symmetryOrder == 2 ? "half turn" : ("turn of 360/" + std::to_string(r.symmetryOrder) + " deg").c_str(), r.symmetryOrder,

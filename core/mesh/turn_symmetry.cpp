@@ -102,8 +102,15 @@ double turnAgreement(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, d
 int turnSymmetryOrder(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, int maxOrder) {
   if (maxOrder < 1) throw InvalidArgument("turn symmetry: the largest order must be at least 1");
   const Grid g = surfaceGrid(mesh, frame);
-  for (int n = maxOrder; n >= 2; --n)
-    if (agreement(g, 2.0 * kPi / n) >= kTurnSymmetric) return n;
+  for (int n = maxOrder; n >= 2; --n) {
+    if (agreement(g, 2.0 * kPi / n) < kTurnSymmetric) continue;
+    if (n == maxOrder && maxOrder > 1) {
+      bool any = true;
+      for (const double deg : {37.0, 83.0, 151.0}) any = any && agreement(g, deg * kPi / 180.0) >= kTurnSymmetric;
+      if (any) return kAnyTurnOrder;
+    }
+    return n;
+  }
   return 1;
 }
 

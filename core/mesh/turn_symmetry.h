@@ -20,9 +20,15 @@ double turnAgreement(const TriangleMesh& mesh, const Eigen::Isometry3d& frame, d
 // (tests/unit/test_turn_symmetry.cpp), while a symmetric shape's slanted faces reach 1.
 constexpr double kTurnSymmetric = 0.98;
 
+// A body of revolution (a can, a knob): every turn maps it onto itself. turnSymmetryOrder gives it
+// this order, one correct direction per degree, so that an error up to its symmetry is its
+// latitude's to within half a degree of heading: with maxOrder's ring of 8 a knob's estimates
+// read 67 % under 10 degrees, for a target whose every heading is right.
+constexpr int kAnyTurnOrder = 360;
+
 // The largest n in 2..maxOrder whose turn by 360 / n degrees is a symmetry, or 1 (none). An object
-// that every tried turn maps onto itself (a can) gets maxOrder: a ring of maxOrder directions then
-// stands for its circle of them.
+// that the turn by 360 / maxOrder and turns no order up to 12 has (37, 83 and 151 degrees) all map
+// onto itself is a body of revolution: kAnyTurnOrder.
 int turnSymmetryOrder(const TriangleMesh& mesh, const Eigen::Isometry3d& frame = Eigen::Isometry3d::Identity(),
                       int maxOrder = 8);
 

@@ -55,7 +55,14 @@ TEST(TurnSymmetry, FindsTheHalfTurnOfABarAndABoxAndNoneOfALever) {
 
 TEST(TurnSymmetry, ACanHasEveryTurnAndAMugsHandleBreaksThem) {
   const TriangleMesh can = shapes::cylinder(0.035, 0.12, 64);
-  EXPECT_EQ(turnSymmetryOrder(can), 8);
+  EXPECT_EQ(turnSymmetryOrder(can), kAnyTurnOrder);
+  // A knob (a head on a neck on a rose) too; a box or a prism, whose turns are few, is not.
+  const auto knob = shapes::buildKnobHandle(shapes::KnobHandleParams{}, "knob", "trial", "");
+  EXPECT_EQ(turnSymmetryOrder(knob.mesh), kAnyTurnOrder);
+  EXPECT_EQ(turnSymmetryOrder(shapes::roundedBox({0.05, 0.05, 0.05}), kId, 8), 4);
+  // Up to it, only the latitude is wrong: every heading is right.
+  const Eigen::Vector3d truth = ViewDirection{30, 0}.unit(), est = ViewDirection{35, 123}.unit();
+  EXPECT_NEAR(angleUpToTurnsDeg(est, truth, kAnyTurnOrder), 5.0, 0.3);
   EXPECT_GE(turnAgreement(can, kId, 0.3), kTurnSymmetric);
   for (const char* mug : {"ycb_025_mug", "mujoco_mug", "mug_wide", "mug_thin_concave"}) {
     const ObjectModel m = loadObject(mug, test::modelsDir());
