@@ -8,6 +8,7 @@
 #include "app/cli/output.h"
 #include "app/cli/plan_table.h"
 #include "core/common/error.h"
+#include "core/mesh/surface_samples.h"
 #include "core/planning/part_agreement.h"
 #include "core/planning/part_prior.h"
 
@@ -42,10 +43,13 @@ int run(const Args& args) {
   std::printf("%-24s %5s %-12s %6s | %-20s | %-20s\n", "target", "yaw", "part", "own", "rules: IoU, centre", "registered: IoU, centre");
   for (const auto& name : names) {
     const ObjectModel target = loadObject(name, models);
+    // A bare mesh has neither parts nor class: say the first, which is what it lacks here.
+    if (target.info.parts.empty())
+      throw InvalidArgument(target.info.name + " has no part regions to compare with (a bare mesh has none: give an object folder)");
     if (target.info.objectClass != source.info.objectClass)
       throw InvalidArgument(target.info.name + " is a '" + target.info.objectClass + "', " + source.info.name + " a '" +
                             source.info.objectClass + "'");
-    if (target.info.parts.empty()) throw InvalidArgument(target.info.name + " has no part regions to compare with");
+    const std::vector<Eigen::Vector3d> surface = surfaceSamples(target.mesh, kAgreementSamples, kAgreementSeed);  // once for every yaw and method
     for (double yaw : yaws) {
       const TriangleMesh posed = yawedMesh(target.mesh, yaw);
       std::vector<std::vector<PartAgreement>> found;
@@ -54,7 +58,7 @@ int run(const Args& args) {
         const PlacedParts placed = placeParts(m.prior, posed, yaw);
         m.msSum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         ++m.runs;
-        found.push_back(partAgreement(target.mesh, target.info.parts, placed.parts));
+        found.push_back(partAgreement(surface, target.info.parts, placed.parts));
       }
       for (size_t i = 0; i < found[0].size() && i < found[1].size(); ++i) {
         const PartAgreement &a = found[0][i], &b = found[1][i];

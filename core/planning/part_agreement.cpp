@@ -6,8 +6,12 @@ namespace semgrasp {
 
 std::vector<PartAgreement> partAgreement(const TriangleMesh& target, const std::vector<PartRegion>& own,
                                          const std::vector<PartRegion>& placed, int samples, std::uint64_t seed) {
+  return partAgreement(surfaceSamples(target, samples, seed), own, placed);
+}
+
+std::vector<PartAgreement> partAgreement(const std::vector<Eigen::Vector3d>& points, const std::vector<PartRegion>& own,
+                                         const std::vector<PartRegion>& placed) {
   std::vector<PartAgreement> out;
-  const std::vector<Eigen::Vector3d> points = surfaceSamples(target, samples, seed);
   for (const PartRegion& o : own) {
     const PartRegion* p = nullptr;
     for (const PartRegion& c : placed)

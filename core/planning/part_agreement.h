@@ -19,9 +19,15 @@ struct PartAgreement {
   Eigen::AlignedBox3d own, placed;
 };
 
+constexpr int kAgreementSamples = 20000;  // surface samples a target is judged on
+constexpr std::uint64_t kAgreementSeed = 7;
+
 // One entry per part in both lists (matched by name), in `own`'s order. All boxes in the frame of
 // `target`'s mesh.
 std::vector<PartAgreement> partAgreement(const TriangleMesh& target, const std::vector<PartRegion>& own,
-                                         const std::vector<PartRegion>& placed, int samples = 20000, std::uint64_t seed = 7);
+                                         const std::vector<PartRegion>& placed, int samples = kAgreementSamples, std::uint64_t seed = kAgreementSeed);
+// The same on the target's surface samples, drawn once for every placement compared on it.
+std::vector<PartAgreement> partAgreement(const std::vector<Eigen::Vector3d>& surface, const std::vector<PartRegion>& own,
+                                         const std::vector<PartRegion>& placed);
 
 }  // namespace semgrasp

@@ -66,10 +66,6 @@ AxisScaleMap solve(const std::vector<Pair>& pairs, const AxisScaleMap& prop) {
   return m;
 }
 
-}  // namespace
-
-namespace {
-
 // Trimmed two-way ICP from `start`, on these samples; the scale is kept within kScaleLimit of
 // `prop` (the proportions'), so no start can collapse the source.
 SurfaceRegistration icp(const MeshQuery& sourceQuery, const MeshQuery& targetQuery, const std::vector<Eigen::Vector3d>& ps,

@@ -55,6 +55,9 @@ TEST(EvalPartsCli, MeasuresBothMethodsOnEachPartAndRefusesAnotherClass) {
   EXPECT_TRUE(test::refused({"eval-parts", "--source", "gazebo_door_handle", "mug_wide"}, cli::kExitInput, "is a 'mug'"));
   EXPECT_TRUE(test::refused({"eval-parts", "--source", "gazebo_door_handle", "--yaws", "0,x"}, cli::kExitUsage, "'x' is not a number of degrees"));
   EXPECT_TRUE(test::refused({"eval-parts", "handle_bar"}, cli::kExitUsage, "--source"));
+  // A bare mesh has no parts to compare with.
+  EXPECT_TRUE(test::refused({"eval-parts", "--source", "gazebo_door_handle", test::modelsDir() + "/objects/handle_bar/handle_bar.obj"},
+                            cli::kExitInput, "has no part regions to compare with"));
 }
 
 }  // namespace
